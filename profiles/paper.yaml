@@ -1,0 +1,57 @@
+# The paper's parameters (Verrelst et al. 2006) and HRP-2's pattern-generator defaults
+# (jrl-walkgen). "chosen" marks a value the paper does not give.
+name: paper
+preview:                      # section II, Kajita et al. 2003
+  com_height: 0.814           # z_c, m (HRP-2)
+  dt: 0.005                   # T, s
+  preview_time: 1.6           # s: NL = 320 samples
+  q_error: 1.0                # LQ weight on the ZMP error (Kajita et al. 2003)
+  r_input: 1.0e-6             # LQ weight on the jerk (Kajita et al. 2003)
+  second_stage: true          # Fig. 1: re-feed the multibody ZMP error
+margins:                      # section III-A: 0.15 x 0.05 becomes 0.18 x 0.11
+  height: 0.03                # S_h, m
+  width: 0.03                 # S_w, m, each side
+walking:                      # section IV
+  step_length: 0.23           # m, normal step
+  step_width: 0.19            # m, feet at y = +/-0.095
+  single_support: 0.78        # s
+  double_support: 0.02        # s
+  step_height: 0.05           # m, swing height of a normal step (chosen)
+  start_duration: 1.2         # s standing before the first step (chosen)
+  end_duration: 1.6           # s standing after the last step (chosen)
+  recovery_steps: 2           # steps after the step-over before stopping (chosen)
+  first_leg: right            # the leg that steps over first (chosen)
+step_over:                    # sections III-B and IV
+  single_support: 1.5         # s, step-over steps and the steps just before and after
+  double_support: 0.04        # s
+  time_factors: [2.0, 3.7, 1.0, 3.0]  # lift-off-P1, P1-cap, cap-P2, P2-touch-down
+  omega1_deg: 20.0            # foot rotation at P1 (chosen)
+  omega2_deg: 10.0            # foot rotation at P2 (chosen)
+  swing_cap_above_box: 0.04   # m, highest sole point above the safety box (chosen)
+  touchdown_points: 5         # extra points of eq. (8) on [t2, t3] (chosen)
+  cap_points: 2               # extra points of eq. (8) on each side of the cap (chosen)
+  zmp_at_sole_centre: true    # section IV: ZMP in the middle of the foot
+  waist_yaw_deg: 25.0         # waist rotation during the double support over the obstacle
+  chest_pitch_deg: 0.0        # chest pitch during the step-over (chosen)
+  arm_motion: true            # Fig. 5: arms to the back to shift the CoG forward
+  arm_pitch_back_deg: 30.0    # shoulder pitch added during the step-over (chosen)
+  record_no_arm_com: false    # also plan without the arm motion, for Fig. 5
+feasibility:                  # section III-A
+  step_length_max: 0.60       # m
+  step_length_increments: 10
+  hip_height_span: 0.095      # m below the walking hip height
+  hip_height_increments: 10
+  delta_ds_fallback: 0.5      # delta_DS of eq. (5) when the look-up table is off
+  delta_ds_table: true        # build the delta_DS look-up table with the preview controller
+verify:
+  friction: 0.8               # ground friction coefficient (chosen)
+  sim_rate: 1000.0            # Hz
+  settle_time: 0.5            # s standing before the motion starts
+  hold_time: 2.0              # s simulated after the last sample
+  stabilizer: false
+  root_height_error_max: 0.05 # m, simulated against planned root height
+  tilt_max_deg: 10.0          # root tilt
+  zmp_margin_min: 0.0         # m, measured ZMP inside the support polygon
+  slip_max: 0.02              # m, stance-foot slip
+  final_foot_error_max: 0.05  # m, final foot positions against the plan
+  joint_utilisation_max: 1.0  # fraction of the URDF's position, velocity and effort limits

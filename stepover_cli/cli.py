@@ -1,0 +1,105 @@
+"""The ``stepover`` command: a thin shell over the Python API (load inputs, call, write)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from .errors import InfeasibleError, InputError
+
+EXIT_OK, EXIT_VERIFY_FAILED, EXIT_BAD_INPUT, EXIT_INFEASIBLE = 0, 1, 2, 3
+
+
+def fail(message: str, code: int) -> None:
+    """Print one line on stderr and leave with ``code``."""
+    click.echo(f"stepover: {message}", err=True)
+    sys.exit(code)
+
+
+def emit_json(payload: dict) -> None:
+    """Print exactly one JSON object on stdout."""
+    click.echo(json.dumps(payload, sort_keys=True))
+
+
+class Group(click.Group):
+    """Turns the project's errors into one line and an exit code, never a traceback."""
+
+    def invoke(self, ctx: click.Context):
+        try:
+            return super().invoke(ctx)
+        except InputError as exc:
+            fail(str(exc), EXIT_BAD_INPUT)
+        except InfeasibleError as exc:
+            fail(f"infeasible: {exc}", EXIT_INFEASIBLE)
+
+
+@click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="stepover")
+def main() -> None:
+    """Plan, verify and plot a humanoid's dynamic step over a large obstacle."""
+
+
+def not_built(name: str) -> None:
+    fail(f"'{name}' is not built yet in this version", EXIT_BAD_INPUT)
+
+
+@main.command()
+@click.argument("obstacle", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", "output", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("motion"), show_default=True, help="Motion directory to write.")
+@click.option("--robot", help="Robot name (robots/<name>/) or path to robot.yaml.")
+@click.option("--profile", help="Profile name (profiles/<name>.yaml) or path.")
+@click.option("--name", "basename", help="Basename of the .pos/.zmp/.waist files.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def plan(obstacle, output, robot, profile, basename, as_json):
+    """Plan the step over OBSTACLE (a YAML file) and write the motion directory."""
+    not_built("plan")
+
+
+@main.command()
+@click.argument("motion_dir", type=click.Path(file_okay=False, path_type=Path))
+@click.option("--profile", help="Profile name or path (default: the one used to plan).")
+@click.option("--stabilizer/--no-stabilizer", default=None, help="ZMP feedback at the ankles.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def verify(motion_dir, profile, stabilizer, as_json):
+    """Play MOTION_DIR in a PyBullet dynamic simulation and check it."""
+    not_built("verify")
+
+
+@main.command()
+@click.argument("motion_dir", type=click.Path(file_okay=False, path_type=Path))
+@click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path),
+              help="Figure directory (default: MOTION_DIR/plots).")
+@click.option("--format", "fmt", type=click.Choice(["png", "svg", "pdf"]), default="png",
+              show_default=True)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def plot(motion_dir, output, fmt, as_json):
+    """Draw the figures of MOTION_DIR (the paper's Figs. 2-5 and more)."""
+    not_built("plot")
+
+
+@main.command()
+@click.option("--profile", help="Profile name or path.")
+@click.option("--com-height", type=float, help="CoM height z_c in metres (default: profile's).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
+              help="Write to FILE instead of stdout.")
+def gains(profile, com_height, output):
+    """Print the preview-control gains in the layout of PreviewControlParameters.ini."""
+    not_built("gains")
+
+
+@main.group()
+def robot() -> None:
+    """Robot models."""
+
+
+@robot.command("build")
+@click.argument("robot_dir", type=click.Path(file_okay=False, exists=True, path_type=Path))
+def robot_build(robot_dir):
+    """Generate ROBOT_DIR's URDF from its model.yaml."""
+    from .robot.urdf_builder import write_robot
+
+    click.echo(str(write_robot(robot_dir)))

@@ -1,0 +1,119 @@
+"""Planner profiles: timings, margins, preview settings and verification thresholds.
+
+Defaults are the paper's values (Verrelst et al. 2006) or those of HRP-2's pattern generator
+(shared reference sheet); ``profiles/paper.yaml`` spells every one of them out.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+from .schema import from_mapping, read_yaml, spec
+
+LENGTH = "a positive length in metres"
+TIME = "a positive duration in seconds"
+
+
+@dataclass(frozen=True)
+class PreviewSettings:
+    """Cart-table preview control (section II): z_c, T, preview window, LQ weights."""
+
+    com_height: float = spec(0.814, check="positive", doc=LENGTH)
+    dt: float = spec(0.005, check="positive", doc=TIME)
+    preview_time: float = spec(1.6, check="positive", doc=TIME)
+    q_error: float = spec(1.0, check="positive", doc="a positive weight")
+    r_input: float = spec(1.0e-6, check="positive", doc="a positive weight")
+    second_stage: bool = spec(True)
+
+
+@dataclass(frozen=True)
+class Margins:
+    """Safety margins around the obstacle (S_h, S_w of section III-A)."""
+
+    height: float = spec(0.03, check="non_negative", doc="a length >= 0 in metres")
+    width: float = spec(0.03, check="non_negative", doc="a length >= 0 in metres")
+
+
+@dataclass(frozen=True)
+class WalkingSettings:
+    """Normal steps (section IV: 0.78 s single and 0.02 s double support, 0.23 m steps)."""
+
+    step_length: float = spec(0.23, check="positive", doc=LENGTH)
+    step_width: float = spec(0.19, check="positive", doc=LENGTH)
+    single_support: float = spec(0.78, check="positive", doc=TIME)
+    double_support: float = spec(0.02, check="positive", doc=TIME)
+    step_height: float = spec(0.05, check="positive", doc=LENGTH)
+    start_duration: float = spec(1.2, check="positive", doc=TIME)
+    end_duration: float = spec(1.6, check="positive", doc=TIME)
+    recovery_steps: int = spec(2, doc="a number of steps >= 0")
+    first_leg: Literal["right", "left"] = spec("right")
+
+
+@dataclass(frozen=True)
+class StepOverSettings:
+    """The step-over steps (sections III-B and IV)."""
+
+    single_support: float = spec(1.5, check="positive", doc=TIME)
+    double_support: float = spec(0.04, check="positive", doc=TIME)
+    time_factors: tuple[float, float, float, float] = spec((2.0, 3.7, 1.0, 3.0),
+                                                           doc="four positive numbers")
+    omega1: float = spec(20.0, deg=True, doc="an angle in degrees")
+    omega2: float = spec(10.0, deg=True, doc="an angle in degrees")
+    swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
+    touchdown_points: int = spec(5, doc="a number of points >= 2")
+    cap_points: int = spec(2, doc="a number of points >= 1")
+    zmp_at_sole_centre: bool = spec(True)
+    waist_yaw: float = spec(25.0, deg=True, doc="an angle in degrees")
+    chest_pitch: float = spec(0.0, deg=True, doc="an angle in degrees")
+    arm_motion: bool = spec(True)
+    arm_pitch_back: float = spec(30.0, deg=True, doc="an angle in degrees")
+    record_no_arm_com: bool = spec(False)
+
+
+@dataclass(frozen=True)
+class FeasibilitySettings:
+    """The double-support search of section III-A and the delta_DS look-up table (eq. 5)."""
+
+    step_length_max: float = spec(0.60, check="positive", doc=LENGTH)
+    step_length_increments: int = spec(10, doc="a number of increments >= 1")
+    hip_height_span: float = spec(0.095, check="positive", doc=LENGTH)
+    hip_height_increments: int = spec(10, doc="a number of increments >= 1")
+    delta_ds_fallback: float = spec(0.5, check="fraction")
+    delta_ds_table: bool = spec(True)
+
+
+@dataclass(frozen=True)
+class VerifySettings:
+    """The dynamic simulation and the thresholds of its checks."""
+
+    friction: float = spec(0.8, check="positive", doc="a positive friction coefficient")
+    sim_rate: float = spec(1000.0, check="positive", doc="a positive rate in Hz")
+    settle_time: float = spec(0.5, check="non_negative", doc="a duration >= 0 in seconds")
+    hold_time: float = spec(2.0, check="non_negative", doc="a duration >= 0 in seconds")
+    stabilizer: bool = spec(False)
+    root_height_error_max: float = spec(0.05, check="positive", doc=LENGTH)
+    tilt_max: float = spec(10.0, deg=True, check="positive", doc="a positive angle in degrees")
+    zmp_margin_min: float = spec(0.0, doc="a length in metres")
+    slip_max: float = spec(0.02, check="positive", doc=LENGTH)
+    final_foot_error_max: float = spec(0.05, check="positive", doc=LENGTH)
+    joint_utilisation_max: float = spec(1.0, check="positive", doc="a positive fraction")
+
+
+@dataclass(frozen=True)
+class Profile:
+    """A complete planner profile."""
+
+    name: str = spec("paper")
+    preview: PreviewSettings = field(default_factory=PreviewSettings)
+    margins: Margins = field(default_factory=Margins)
+    walking: WalkingSettings = field(default_factory=WalkingSettings)
+    step_over: StepOverSettings = field(default_factory=StepOverSettings)
+    feasibility: FeasibilitySettings = field(default_factory=FeasibilitySettings)
+    verify: VerifySettings = field(default_factory=VerifySettings)
+
+
+def load_profile(path: str | Path) -> Profile:
+    """Read and validate a profile file; omitted fields take the paper's defaults."""
+    return from_mapping(Profile, read_yaml(Path(path)), str(path), "")

@@ -1,0 +1,120 @@
+"""robot.yaml: what the planner needs to know about a robot besides its URDF."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ..errors import InputError
+from .schema import from_mapping, read_yaml, spec
+
+LEG_ROLES = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
+
+
+@dataclass(frozen=True)
+class Leg:
+    """One leg: its six joints in the order of ``LEG_ROLES``, its shank link, its sole frame."""
+
+    joints: tuple[str, str, str, str, str, str] = spec(
+        doc="six joint names: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll")
+    shank_link: str = spec(doc="the URDF link whose frame has its origin on the knee axis")
+    sole_frame: str = spec(doc="the URDF frame on the sole right beneath the ankle")
+
+
+@dataclass(frozen=True)
+class Sole:
+    """The sole rectangle in the sole frame (x forward): the paper's d_ah^X and d_at^X."""
+
+    length: float = spec(check="positive", doc="a positive length in metres")
+    width: float = spec(check="positive", doc="a positive length in metres")
+    heel_to_ankle: float = spec(check="positive", doc="a positive length in metres")
+    ankle_to_tip: float = spec(check="positive", doc="a positive length in metres")
+
+    @property
+    def centre_x(self) -> float:
+        """x of the middle of the sole in the sole frame (m): where the step-over ZMP goes."""
+        return 0.5 * (self.ankle_to_tip - self.heel_to_ankle)
+
+
+@dataclass(frozen=True)
+class LegLayout:
+    """Guan et al.'s leg layout: (x, z) points in the shank frame (origin on the knee axis).
+
+    ``shin`` is the polyline in front of the shank (p1..p4), ``calf`` behind it (p5..p7).
+    """
+
+    shin: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
+    calf: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
+
+
+@dataclass(frozen=True)
+class HalfSitting:
+    """The half-sitting posture, per group of joints, in the order of the group's joints."""
+
+    leg: tuple[float, ...] = spec(doc="six angles in degrees")
+    chest: tuple[float, ...] = spec(doc="angles in degrees")
+    head: tuple[float, ...] = spec(doc="angles in degrees")
+    right_arm: tuple[float, ...] = spec(doc="angles in degrees")
+    left_arm: tuple[float, ...] = spec(doc="angles in degrees")
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder."""
+
+    name: str = spec()
+    urdf: str = spec(doc="the URDF file, relative to robot.yaml or absolute")
+    joint_names: tuple[str, ...] = spec(doc="the joint names in .pos column order")
+    right_leg: Leg = spec()
+    left_leg: Leg = spec()
+    chest: tuple[str, ...] = spec(doc="the chest joints: yaw, pitch")
+    head: tuple[str, ...] = spec(doc="the head joints")
+    right_arm: tuple[str, ...] = spec(doc="the right arm joints, shoulder pitch first")
+    left_arm: tuple[str, ...] = spec(doc="the left arm joints, shoulder pitch first")
+    sole: Sole = spec()
+    ankle_height: float = spec(check="positive", doc="a positive length in metres")
+    leg_layout: LegLayout = spec()
+    knee_min: float = spec(deg=True, check="non_negative", doc="an angle >= 0 in degrees")
+    half_sitting_deg: HalfSitting = spec()
+    path: str = spec("", doc="(set by the loader)")
+
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF's path: ``urdf`` resolved against the folder of robot.yaml."""
+        return (Path(self.path).parent / self.urdf).resolve()
+
+    def half_sitting(self) -> dict[str, float]:
+        """Half-sitting joint angles (rad) by joint name."""
+        hs = self.half_sitting_deg
+        groups = [(self.right_leg.joints, hs.leg), (self.left_leg.joints, hs.leg),
+                  (self.chest, hs.chest), (self.head, hs.head),
+                  (self.right_arm, hs.right_arm), (self.left_arm, hs.left_arm)]
+        return {j: math.radians(a) for names, angles in groups for j, a in zip(names, angles)}
+
+
+def load_robot_config(path: str | Path) -> RobotConfig:
+    """Read robot.yaml; checks that the groups name only joints of ``joint_names``."""
+    path = Path(path)
+    data = read_yaml(path)
+    data.pop("path", None)
+    robot = from_mapping(RobotConfig, data, str(path), "")
+    known = set(robot.joint_names)
+    groups = {"right_leg.joints": robot.right_leg.joints, "left_leg.joints": robot.left_leg.joints,
+              "chest": robot.chest, "head": robot.head, "right_arm": robot.right_arm,
+              "left_arm": robot.left_arm}
+    for field, names in groups.items():
+        missing = [n for n in names if n not in known]
+        if missing:
+            raise InputError(path, field, "joint names listed in joint_names", missing[0])
+    hs = robot.half_sitting_deg
+    for field, names, angles in [("leg", robot.right_leg.joints, hs.leg), ("chest", robot.chest,
+                                 hs.chest), ("head", robot.head, hs.head),
+                                 ("right_arm", robot.right_arm, hs.right_arm),
+                                 ("left_arm", robot.left_arm, hs.left_arm)]:
+        if len(names) != len(angles):
+            raise InputError(path, f"half_sitting_deg.{field}", f"{len(names)} angles", len(angles))
+    robot = replace(robot, path=str(path.resolve()))
+    if not robot.urdf_path.is_file():
+        raise InputError(path, "urdf", "an existing URDF file", str(robot.urdf))
+    return robot

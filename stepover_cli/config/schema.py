@@ -1,0 +1,173 @@
+"""Typed reading of YAML mappings into frozen dataclasses.
+
+Each dataclass field declares what it accepts through its metadata:
+
+- ``check``: ``"positive"``, ``"non_negative"``, ``"fraction"`` (0..1) or ``None``;
+- ``deg``: the YAML key is the field name plus ``_deg`` and holds degrees; the field holds
+  radians (DESIGN.md: degrees only in YAML fields whose name says ``_deg``);
+- ``doc``: a few words on the expected value, used in error messages.
+
+Errors name the file, the dotted field path and what was expected; unknown keys are errors.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import types
+import typing
+from pathlib import Path
+from typing import Any, Literal, TypeVar, get_args, get_origin
+
+import yaml
+
+from ..errors import InputError
+
+T = TypeVar("T")
+
+
+def spec(default: Any = dataclasses.MISSING, *, check: str | None = None, deg: bool = False,
+         doc: str = "") -> Any:
+    """A dataclass field with a validation rule (see the module docstring)."""
+    meta = {"check": check, "deg": deg, "doc": doc}
+    if isinstance(default, (list, dict)):
+        raise TypeError("use tuples or nested dataclasses for defaults")
+    return dataclasses.field(default=default, metadata=meta)
+
+
+def read_yaml(path: Path) -> dict:
+    """Parse a YAML file into a mapping, or raise InputError naming the file."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(path, "", "a readable YAML file", exc.strerror) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"valid YAML (error at line {mark.line + 1})" if mark else "valid YAML"
+        raise InputError(path, "", where) from None
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise InputError(path, "", "a mapping at the top level", type(data).__name__)
+    return data
+
+
+def from_mapping(cls: type[T], data: Any, source: str, path: str) -> T:
+    """Build the frozen dataclass ``cls`` from ``data``, validating every field."""
+    if not isinstance(data, dict):
+        raise InputError(source, path, "a mapping", data)
+    hints = typing.get_type_hints(cls)
+    keys = {}
+    for f in dataclasses.fields(cls):
+        if f.init:
+            keys[f.name + "_deg" if f.metadata.get("deg") else f.name] = f
+    unknown = sorted(set(data) - set(keys))
+    if unknown:
+        raise InputError(source, _join(path, str(unknown[0])),
+                         f"one of the known fields ({', '.join(sorted(keys))})", "unknown field")
+    values = {}
+    for key, f in keys.items():
+        where = _join(path, key)
+        if key not in data:
+            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+                raise InputError(source, where, f"a value ({_describe(f, hints[f.name])})",
+                                 "nothing: the field is missing")
+            continue
+        values[f.name] = _convert(hints[f.name], data[key], f, source, where)
+    return cls(**values)
+
+
+def _join(path: str, key: str) -> str:
+    return f"{path}.{key}" if path else key
+
+
+def _describe(f: dataclasses.Field, hint: Any) -> str:
+    if f.metadata.get("doc"):
+        return f.metadata["doc"]
+    unit = "degrees" if f.metadata.get("deg") else ""
+    check = f.metadata.get("check")
+    words = {"positive": "a positive number", "non_negative": "a number >= 0",
+             "fraction": "a number between 0 and 1"}
+    base = words.get(check, _type_name(hint))
+    return f"{base} in {unit}" if unit else base
+
+
+def _type_name(hint: Any) -> str:
+    origin = get_origin(hint)
+    if origin is Literal:
+        return "one of " + ", ".join(repr(a) for a in get_args(hint))
+    if origin is tuple:
+        return "a list"
+    return {float: "a number", int: "an integer", str: "a string", bool: "true or false"}.get(
+        hint, getattr(hint, "__name__", str(hint)))
+
+
+def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, where: str) -> Any:
+    origin = get_origin(hint)
+    if origin in (typing.Union, types.UnionType):
+        options = [a for a in get_args(hint) if a is not type(None)]
+        if value is None:
+            return None
+        return _convert(options[0], value, f, source, where)
+    if dataclasses.is_dataclass(hint):
+        return from_mapping(hint, value, source, where)
+    if origin is Literal:
+        if value not in get_args(hint):
+            raise InputError(source, where, _type_name(hint), value)
+        return value
+    if origin is tuple:
+        return _convert_tuple(hint, value, source, where)
+    if origin is dict:
+        return _convert_dict(hint, value, source, where)
+    if hint is bool:
+        if not isinstance(value, bool):
+            raise InputError(source, where, "true or false", value)
+        return value
+    if hint is str:
+        if not isinstance(value, str) or not value:
+            raise InputError(source, where, "a non-empty string", value)
+        return value
+    if hint is int:
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise InputError(source, where, "a non-negative integer", value)
+        return value
+    if hint is float:
+        return _convert_number(value, f, source, where)
+    raise TypeError(f"unsupported field type {hint!r}")
+
+
+def _convert_number(value: Any, f: dataclasses.Field | None, source: str, where: str) -> float:
+    meta = f.metadata if f is not None else {}
+    expected = _describe(f, float) if f is not None else "a number"
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(source, where, expected, value)
+    check = meta.get("check")
+    bad = ((check == "positive" and value <= 0) or (check == "non_negative" and value < 0)
+           or (check == "fraction" and not 0 <= value <= 1))
+    if bad:
+        raise InputError(source, where, expected, value)
+    return math.radians(value) if meta.get("deg") else float(value)
+
+
+def _convert_tuple(hint: Any, value: Any, source: str, where: str) -> tuple:
+    args = get_args(hint)
+    if not isinstance(value, (list, tuple)):
+        raise InputError(source, where, "a list", value)
+    if len(args) == 2 and args[1] is Ellipsis:
+        items = [(args[0], v) for v in value]
+    else:
+        if len(value) != len(args):
+            raise InputError(source, where, f"a list of {len(args)} values", value)
+        items = list(zip(args, value))
+    return tuple(_convert(h, v, None, source, f"{where}[{i}]") for i, (h, v) in enumerate(items))
+
+
+def _convert_dict(hint: Any, value: Any, source: str, where: str) -> dict:
+    key_type, value_type = get_args(hint)
+    if not isinstance(value, dict):
+        raise InputError(source, where, "a mapping", value)
+    return {_convert(key_type, k, None, source, where): _convert(value_type, v, None, source,
+                                                                f"{where}.{k}")
+            for k, v in value.items()}

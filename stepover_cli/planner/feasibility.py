@@ -1,0 +1,266 @@
+"""Feasibility of the double support over the obstacle (paper section III-A, Fig. 2).
+
+The search starts at the minimal step length and the normal walking hip height, lengthens the
+step and lowers the hip piecewise, and keeps the first configuration in which both legs reach
+their footholds, both knees stay at or above q_min, the leg joints stay in range and no
+leg-layout segment of either shank meets the obstacle's safety box (eqs. (2)-(4)).
+
+Frames: the obstacle frame has its origin at the centre of the obstacle's footprint, x across
+the obstacle (the crossing direction), y along its length, z up. Footholds are sole points
+right beneath the ankles; the "hip" is the root (waist) link origin.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..robot import Robot, solve_leg
+from ..robot.leg_ik import rot_z
+from ..robot.posture import configuration, frame_placements, half_sitting_joints
+from .collision import SafetyBox, segment_box_distance, segments_hit_box, to_obstacle_frame
+
+
+@dataclass(frozen=True)
+class Foothold:
+    """A foot placed on the ground: sole point beneath the ankle (x, y) and yaw, world frame."""
+
+    side: str
+    x: float
+    y: float
+    yaw: float
+
+    @property
+    def xy(self) -> np.ndarray:
+        return np.array([self.x, self.y])
+
+
+@dataclass(frozen=True)
+class DeltaTable:
+    """delta_DS of eq. (5) against the step length X_aDS (linear interpolation, held at ends)."""
+
+    step_lengths: tuple[float, ...]
+    deltas: tuple[float, ...]
+
+    def __call__(self, step_length: float) -> float:
+        return float(np.interp(step_length, self.step_lengths, self.deltas))
+
+
+@dataclass(frozen=True)
+class CrossingFrame:
+    """Where the robot crosses: the obstacle frame and the lateral coordinate y_c of the
+    crossing line in it (the robot's path line y = 0 where it meets the obstacle's mid-line)."""
+
+    box: SafetyBox
+    lateral: float
+
+    def to_world(self, xy_obstacle: np.ndarray) -> np.ndarray:
+        """Points (..., 2) of the obstacle frame's ground plane to the world frame."""
+        c, s = np.cos(self.box.yaw), np.sin(self.box.yaw)
+        xy = np.asarray(xy_obstacle, dtype=float)
+        return np.stack([c * xy[..., 0] - s * xy[..., 1], s * xy[..., 0] + c * xy[..., 1]],
+                        axis=-1) + np.asarray(self.box.position_xy)
+
+
+@dataclass(frozen=True)
+class DoubleSupport:
+    """The chosen configuration of Fig. 2: step length X_aDS, hip height Z_hDS and the rest.
+
+    ``rear`` stands before the obstacle, ``front`` beyond it with its heel on the safety
+    boundary (point o_4). ``waist_xy`` and ``waist_yaw`` are in the world frame; knee angles
+    (rad) and clearances (m, per leg-layout segment) are those of this configuration.
+    """
+
+    step_length: float
+    hip_height: float
+    delta_ds: float
+    rear: Foothold
+    front: Foothold
+    waist_xy: tuple[float, float]
+    waist_yaw: float
+    knee_rear: float
+    knee_front: float
+    clearance: dict[str, float]
+
+
+@dataclass(frozen=True)
+class FeasibilityProblem:
+    """The numbers the search needs (all lengths in m, angles in rad)."""
+
+    crossing: CrossingFrame
+    heel_to_ankle: float
+    ankle_to_tip: float
+    step_width: float
+    walking_hip_height: float
+    hip_height_span: float
+    step_length_max: float
+    step_length_increments: int
+    hip_height_increments: int
+    knee_min: float
+    waist_yaw: float
+    front_side: str
+    delta_ds: DeltaTable
+
+    @property
+    def minimal_step_length(self) -> float:
+        """O_w + 2 S_w + d_ah + d_at: both feet just outside the safety box."""
+        return 2 * self.crossing.box.half_width_x + self.heel_to_ankle + self.ankle_to_tip
+
+
+SEGMENTS = (("shin", 0), ("shin", 1), ("shin", 2), ("calf", 0), ("calf", 1))
+
+
+def leg_segments(robot: Robot) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """Leg-layout segments in the shank frame: start points (S, 3), end points (S, 3), names."""
+    layout = robot.config.leg_layout
+    starts, ends, names = [], [], []
+    for part, points in (("shin", layout.shin), ("calf", layout.calf)):
+        for i in range(len(points) - 1):
+            (xa, za), (xb, zb) = points[i], points[i + 1]
+            starts.append((xa, 0.0, za))
+            ends.append((xb, 0.0, zb))
+            names.append(f"{part} {i + 1}")
+    return np.array(starts), np.array(ends), names
+
+
+def shank_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """The leg-layout segments of both shanks in the world frame for every sample of q.
+
+    Eq. (4) up to its last factor: Pinocchio's forward kinematics gives R_{b->w} R_{l->b} l^leg.
+    Returns start points (N, 2S, 3), end points (N, 2S, 3) and names ("right shin 1", ...).
+    """
+    local_a, local_b, names = leg_segments(robot)
+    frames = [robot.legs[side].shank_frame for side in ("right", "left")]
+    xyz, rot = frame_placements(robot, q, frames)
+    a = np.einsum("nfij,sj->nfsi", rot, local_a) + xyz[:, :, None, :]
+    b = np.einsum("nfij,sj->nfsi", rot, local_b) + xyz[:, :, None, :]
+    n = len(q)
+    labels = [f"{side} {name}" for side in ("right", "left") for name in names]
+    return a.reshape(n, -1, 3), b.reshape(n, -1, 3), labels
+
+
+def _grid(problem: FeasibilityProblem) -> tuple[np.ndarray, np.ndarray]:
+    lengths = np.linspace(problem.minimal_step_length, problem.step_length_max,
+                          problem.step_length_increments + 1)
+    heights = problem.walking_hip_height - np.linspace(0.0, problem.hip_height_span,
+                                                       problem.hip_height_increments + 1)
+    return lengths, heights
+
+
+def footholds(problem: FeasibilityProblem, step_length: float) -> tuple[Foothold, Foothold]:
+    """Rear and front footholds for a step length: the front heel on o_4 (world frame)."""
+    box, crossing = problem.crossing.box, problem.crossing
+    front_x = box.half_width_x + problem.heel_to_ankle
+    sign = 1.0 if problem.front_side == "left" else -1.0
+    half = 0.5 * problem.step_width
+    front = crossing.to_world(np.array([front_x, crossing.lateral + sign * half]))
+    rear = crossing.to_world(np.array([front_x - step_length, crossing.lateral - sign * half]))
+    rear_side = "right" if problem.front_side == "left" else "left"
+    return (Foothold(rear_side, *rear, box.yaw), Foothold(problem.front_side, *front, box.yaw))
+
+
+def _configurations(robot: Robot, problem: FeasibilityProblem, lengths: np.ndarray,
+                    heights: np.ndarray):
+    """Whole-body q (N, nq) of every (step length, hip height) pair and its leg IK solutions.
+
+    The hip is at X_hDS = delta_DS X_aDS from the rear ankle (eq. 5) and Y_hDS = 0 (midway
+    between the feet laterally), yawed by the waist rotation that brings the front hip forward.
+    """
+    n = len(lengths)
+    crossing = problem.crossing
+    front_x = crossing.box.half_width_x + problem.heel_to_ankle
+    deltas = np.array([problem.delta_ds(length) for length in lengths])
+    waist_obstacle = np.column_stack([front_x - lengths + deltas * lengths,
+                                      np.full(n, crossing.lateral)])
+    yaw = crossing.box.yaw
+    sign = 1.0 if problem.front_side == "left" else -1.0
+    waist_yaw = yaw - sign * problem.waist_yaw
+    root = np.column_stack([crossing.to_world(waist_obstacle), heights])
+    q = configuration(robot, root, rot_z(np.full(n, waist_yaw)),
+                      np.tile(half_sitting_joints(robot), (n, 1)))
+    sole_rot = rot_z(np.full(n, yaw))
+    solutions = {}
+    for length_index, side in ((0, "rear"), (1, "front")):
+        feet = [footholds(problem, length)[length_index] for length in lengths]
+        sole = np.array([[f.x, f.y, 0.0] for f in feet])
+        leg_side = feet[0].side
+        solutions[side] = solve_leg(robot, leg_side, q, sole, sole_rot)
+        q[:, list(robot.legs[leg_side].joint_q)] = solutions[side].angles
+    return q, solutions, deltas, waist_yaw
+
+
+def _failures(robot: Robot, problem: FeasibilityProblem, q, solutions) -> list[list[str]]:
+    """For every configuration, the constraints it breaks (empty when it is feasible)."""
+    n = len(q)
+    out: list[list[str]] = [[] for _ in range(n)]
+    for role, sol in solutions.items():
+        leg = robot.legs[_side_of(problem, role)]
+        in_range = ((sol.angles >= leg.lower - 1e-9) & (sol.angles <= leg.upper + 1e-9)).all(1)
+        for k in range(n):
+            if not sol.reachable[k]:
+                out[k].append(f"the {role} leg cannot reach its foothold")
+            elif sol.knee[k] < problem.knee_min:
+                out[k].append(f"the {role} knee would straighten past q_min "
+                              f"({np.degrees(sol.knee[k]):.1f} deg)")
+            elif not in_range[k]:
+                out[k].append(f"a {role} leg joint leaves its range")
+    a, b, labels = shank_segments_world(robot, q)
+    hits = segments_hit_box(a.reshape(-1, 3), b.reshape(-1, 3), problem.crossing.box)
+    hits = hits.reshape(n, -1)
+    for k in range(n):
+        for j in np.flatnonzero(hits[k]):
+            role = "front" if labels[j].startswith(problem.front_side) else "rear"
+            out[k].append(f"the {role} {labels[j].split(' ', 1)[1].rstrip(' 0123456789')} "
+                          "collides with the obstacle")
+    return [sorted(set(f)) for f in out]
+
+
+def _side_of(problem: FeasibilityProblem, role: str) -> str:
+    other = "right" if problem.front_side == "left" else "left"
+    return problem.front_side if role == "front" else other
+
+
+class Infeasible(Exception):
+    """No configuration of the search passes; the message is the binding reason."""
+
+
+def solve(robot: Robot, problem: FeasibilityProblem) -> DoubleSupport:
+    """Search step lengths (increasing) and hip heights (decreasing) for the first feasible
+    double support, section III-A. Raises Infeasible with the binding reason otherwise."""
+    lengths, heights = _grid(problem)
+    if problem.minimal_step_length > problem.step_length_max:
+        raise Infeasible(f"the obstacle with its margins needs a step of at least "
+                         f"{problem.minimal_step_length:.3f} m, longer than the "
+                         f"{problem.step_length_max:.2f} m allowed")
+    ll, hh = (g.ravel() for g in np.meshgrid(lengths, heights, indexing="ij"))
+    q, solutions, deltas, waist_yaw = _configurations(robot, problem, ll, hh)
+    failures = _failures(robot, problem, q, solutions)
+    feasible = [k for k, f in enumerate(failures) if not f]
+    if not feasible:
+        raise Infeasible(_reason(failures, ll, hh))
+    k = feasible[0]
+    rear, front = footholds(problem, ll[k])
+    a, b, labels = shank_segments_world(robot, q[k:k + 1])
+    distances = segment_box_distance(a[0], b[0], problem.crossing.box)
+    return DoubleSupport(
+        step_length=float(ll[k]), hip_height=float(hh[k]), delta_ds=float(deltas[k]),
+        rear=rear, front=front, waist_xy=tuple(float(v) for v in q[k, :2]),
+        waist_yaw=float(waist_yaw), knee_rear=float(solutions["rear"].knee[k]),
+        knee_front=float(solutions["front"].knee[k]),
+        clearance={label: float(d) for label, d in zip(labels, distances)})
+
+
+def _reason(failures: list[list[str]], lengths: np.ndarray, heights: np.ndarray) -> str:
+    """One line: the constraint that binds over the whole search, with its range."""
+    counts = Counter(f for fs in failures for f in fs)
+    top = ", ".join(f"{what} in {count} of {len(failures)}" for what, count in
+                    counts.most_common(3))
+    longest = [f for f, length in zip(failures, lengths) if length == lengths.max()]
+    everywhere = set.intersection(*(set(f) for f in longest))
+    binding = (f"; at the longest step {lengths.max():.3f} m "
+               + " and ".join(sorted(everywhere)) + " at every hip height") if everywhere else ""
+    return (f"no double support over the obstacle for step lengths {lengths.min():.3f}-"
+            f"{lengths.max():.3f} m and hip heights {heights.max():.3f}-{heights.min():.3f} m: "
+            f"{top} configurations{binding}")
