@@ -6,8 +6,12 @@ preview:                      # section II, Kajita et al. 2003
   dt: 0.005                   # T, s
   preview_time: 1.6           # s: NL = 320 samples
   q_error: 1.0                # LQ weight on the ZMP error (Kajita et al. 2003)
-  r_input: 1.0e-6             # LQ weight on the jerk (Kajita et al. 2003)
+  r_input: 1.0e-9             # LQ weight on the jerk (chosen: HRP-2's generator uses 1e-6,
+                              # whose cart-table ZMP misses the 20 ms double-support
+                              # transitions by 3 cm; 1e-9 by 1.5 mm, same CoM accelerations)
   second_stage: true          # Fig. 1: re-feed the multibody ZMP error
+  second_stage_passes: 2      # passes of the second stage on the remaining error (chosen:
+                              # one leaves 1.4 cm during the step-over swing, two 0.9 cm)
 margins:                      # section III-A: 0.15 x 0.05 becomes 0.18 x 0.11
   height: 0.03                # S_h, m
   width: 0.03                 # S_w, m, each side
@@ -17,7 +21,7 @@ walking:                      # section IV
   single_support: 0.78        # s
   double_support: 0.02        # s
   step_height: 0.05           # m, swing height of a normal step (chosen)
-  start_duration: 1.2         # s standing before the first step (chosen)
+  start_duration: 2.3         # s standing before the first step: >= preview window + ZMP shift
   end_duration: 1.6           # s standing after the last step (chosen)
   recovery_steps: 2           # steps after the step-over before stopping (chosen)
   first_leg: right            # the leg that steps over first (chosen)
@@ -25,8 +29,10 @@ step_over:                    # sections III-B and IV
   single_support: 1.5         # s, step-over steps and the steps just before and after
   double_support: 0.04        # s
   time_factors: [2.0, 3.7, 1.0, 3.0]  # lift-off-P1, P1-cap, cap-P2, P2-touch-down
-  omega1_deg: 20.0            # foot rotation at P1 (chosen)
-  omega2_deg: 10.0            # foot rotation at P2 (chosen)
+  omega1_deg: 20.0            # first leg's foot rotation at P1, toe up positive (chosen)
+  omega2_deg: 10.0            # first leg's foot rotation at P2 (chosen)
+  trailing_omega1_deg: -20.0  # second leg at P1: toe down, heel up behind the obstacle (chosen)
+  trailing_omega2_deg: 0.0    # second leg at P2 (chosen)
   swing_cap_above_box: 0.04   # m, highest sole point above the safety box (chosen)
   touchdown_points: 5         # extra points of eq. (8) on [t2, t3] (chosen)
   cap_points: 2               # extra points of eq. (8) on each side of the cap (chosen)

@@ -1,0 +1,14 @@
+"""stepover: dynamically stepping over large obstacles with an HRP-2-class humanoid.
+
+Implements Verrelst, Stasse, Yokoi and Vanderborght, "Dynamically Stepping Over Obstacles by
+the Humanoid Robot HRP-2" (IEEE-RAS Humanoids 2006).
+"""
+
+from .api import PlanResult, plan
+from .config import load_obstacle, load_profile, resolve_profile, resolve_robot
+from .errors import InfeasibleError, InputError
+from .motion.readers import read_motion
+
+__all__ = ["InfeasibleError", "InputError", "PlanResult", "load_obstacle", "load_profile",
+           "plan", "read_motion", "resolve_profile", "resolve_robot"]
+__version__ = "0.1.0"

@@ -56,7 +56,27 @@ def not_built(name: str) -> None:
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def plan(obstacle, output, robot, profile, basename, as_json):
     """Plan the step over OBSTACLE (a YAML file) and write the motion directory."""
-    not_built("plan")
+    from .api import plan as plan_api
+
+    try:
+        result = plan_api(obstacle, output=output, robot=robot, profile=profile, name=basename)
+    except InfeasibleError as exc:
+        if as_json:
+            emit_json({"feasible": False, "reason": str(exc)})
+        raise
+    info = dict(result.summary, output=str(output),
+                files=sorted(p.name for p in result.files))
+    if as_json:
+        emit_json(info)
+        return
+    click.echo(f"feasible: step length {info['step_length']:.3f} m, hip height "
+               f"{info['hip_height']:.3f} m, motion {info['duration']:.2f} s")
+    click.echo(f"ZMP error max {info['zmp_error_max_stage1'] * 1000:.1f} mm before, "
+               f"{info['zmp_error_max_stage2'] * 1000:.1f} mm after the second stage")
+    click.echo(f"min knee {info['min_knee_deg']:.1f} deg; min clearance "
+               f"{info['min_clearance'] * 1000:.1f} mm to the obstacle "
+               f"({info['min_clearance_safety_box'] * 1000:.1f} mm to its safety box)")
+    click.echo(f"wrote {output}/")
 
 
 @main.command()
@@ -88,7 +108,20 @@ def plot(motion_dir, output, fmt, as_json):
               help="Write to FILE instead of stdout.")
 def gains(profile, com_height, output):
     """Print the preview-control gains in the layout of PreviewControlParameters.ini."""
-    not_built("gains")
+    from .config import resolve_profile
+    from .planner.preview_control import format_gains_ini, preview_gains
+
+    settings = resolve_profile(profile).preview
+    if com_height is not None and com_height <= 0:
+        raise InputError("--com-height", "", "a positive height in metres", com_height)
+    gains_ = preview_gains(com_height or settings.com_height, settings.dt, settings.preview_time,
+                           settings.q_error, settings.r_input)
+    text = format_gains_ini(gains_)
+    if output is None:
+        click.echo(text, nl=not text.endswith("\n"))
+        return
+    output.write_text(text, encoding="utf-8")
+    click.echo(str(output), err=True)
 
 
 @main.group()

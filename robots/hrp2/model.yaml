@@ -12,12 +12,13 @@
 # density): `box: [size_x, size_y, size_z]`, `cylinder: [radius, length]` (axis z of the shape
 # frame), `sphere: radius`, `prism: {mesh, width, profile_xz}` (a convex polygon in the link's
 # x-z plane, listed in order, extruded over `width` along y and written as meshes/<mesh>.obj).
-# `xyz` and `rpy_deg` (URDF roll-pitch-yaw) place the shape frame in the link frame (default zero).
+# `xyz` and `rpy_deg` (URDF roll, pitch, yaw) place the shape frame in the link frame (default
+# zero).
 
 name: hrp2
 urdf_file: hrp2.urdf
 mesh_dir: meshes
-sides: {R: -1.0, L: 1.0}
+sides: {R: -1.0, L: 1.0}        # side prefix: y sign; sided chains are written in this order
 
 colors:
   body: [0.82, 0.83, 0.86, 1.0]

@@ -24,8 +24,9 @@ class PreviewSettings:
     dt: float = spec(0.005, check="positive", doc=TIME)
     preview_time: float = spec(1.6, check="positive", doc=TIME)
     q_error: float = spec(1.0, check="positive", doc="a positive weight")
-    r_input: float = spec(1.0e-6, check="positive", doc="a positive weight")
+    r_input: float = spec(1.0e-9, check="positive", doc="a positive weight")
     second_stage: bool = spec(True)
+    second_stage_passes: int = spec(2, doc="a number of passes >= 1")
 
 
 @dataclass(frozen=True)
@@ -45,7 +46,7 @@ class WalkingSettings:
     single_support: float = spec(0.78, check="positive", doc=TIME)
     double_support: float = spec(0.02, check="positive", doc=TIME)
     step_height: float = spec(0.05, check="positive", doc=LENGTH)
-    start_duration: float = spec(1.2, check="positive", doc=TIME)
+    start_duration: float = spec(2.3, check="positive", doc=TIME)
     end_duration: float = spec(1.6, check="positive", doc=TIME)
     recovery_steps: int = spec(2, doc="a number of steps >= 0")
     first_leg: Literal["right", "left"] = spec("right")
@@ -61,6 +62,8 @@ class StepOverSettings:
                                                            doc="four positive numbers")
     omega1: float = spec(20.0, deg=True, doc="an angle in degrees")
     omega2: float = spec(10.0, deg=True, doc="an angle in degrees")
+    trailing_omega1: float = spec(-20.0, deg=True, doc="an angle in degrees")
+    trailing_omega2: float = spec(0.0, deg=True, doc="an angle in degrees")
     swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
     touchdown_points: int = spec(5, doc="a number of points >= 2")
     cap_points: int = spec(2, doc="a number of points >= 1")

@@ -30,8 +30,8 @@ from stepover_cli.planner.polynomials import cubic_transition
 Point2 = tuple[float, float]
 
 HRP2_TIME_FACTORS = (2.0, 3.7, 1.0, 3.0)
-"""Time-distribution factors of the step-over swing used by HRP-2's pattern generator
-(jrl-walkgen, the HRP-2 walking pattern generator): relative durations of lift-off -> P1,
+"""Time-distribution factors of the step-over swing in HRP-2's walking pattern generator
+(jrl-walkgen), read here as the relative durations of lift-off -> P1,
 P1 -> cap point, cap point -> P2 and P2 -> touch-down."""
 
 _SAME_HEIGHT = 1e-12
@@ -249,6 +249,10 @@ def step_over_knots(
     - pitch, eq. (7c) with pitch = -omega: (t0, 0), (t1, -omega1), (t2, -omega2), (t3, 0).
     - y and yaw: a rest-to-rest cubic from start to end value (knots at t0 and t3, values at
       the inner times read from it), monotone.
+
+    Eq. (6c) puts X_P2 within d_ah (1 - cos omega2) of the first leg's touch-down x, so the
+    clamped x spline passes the touch-down point and comes back (2.2 cm for a 0.48 m step,
+    omega2 = 10 deg, 1.5 s); the height may exceed the cap between knots by a few mm.
 
     Args:
         t0, t3: lift-off and touch-down times, s.

@@ -33,7 +33,7 @@ import scipy.linalg
 from numpy.lib.stride_tricks import sliding_window_view
 
 GRAVITY = 9.81
-"""m/s^2, the value of Kajita 2003 and of jrl-walkgen's cart model."""
+"""m/s^2, as in the cart model of jrl-walkgen (src/PreviewControl/PreviewControl.cpp)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -49,9 +49,9 @@ class PreviewGains:
         A: (3, 3) state matrix of the cart-table model.
         B: (3,) input vector (jerk to state).
         C: (3,) output vector (state to ZMP), eq. (1).
-        integral_gain: G_i, 1/(m s^3) per m of accumulated ZMP error.
-        state_gain: G_x, (3,), on (c, c', c'').
-        preview_gains: G_p(j), j = 1..NL, (NL,), on the future ZMP reference.
+        integral_gain: G_i, s^-3 (jerk per metre of accumulated ZMP error).
+        state_gain: G_x, (3,), on (c, c', c''), (s^-3, s^-2, s^-1).
+        preview_gains: G_p(j), j = 1..NL, (NL,), s^-3, on the future ZMP reference.
     """
 
     com_height: float
@@ -74,7 +74,8 @@ class PreviewGains:
 
 @dataclass(frozen=True, eq=False)
 class PreviewResult:
-    """Cart-table trajectory sampled at t_k = k T, world frame, one column per axis (x, y).
+    """Cart-table trajectory sampled at t_k = k T, world frame, one column per axis (x, y)
+    ((N,) arrays when one axis was tracked).
 
     Attributes:
         com: (N, 2) CoM position c, m.
@@ -194,7 +195,7 @@ def track(
     Args:
         gains: from :func:`preview_gains`.
         zmp_ref: (N, 2) reference ZMP (x, y), m, world frame, at t_k = k T; or (N,), one axis
-            (the result then has one column). Beyond the end it is held at its last value.
+            (the result then has (N,) arrays). Beyond the end it is held at its last value.
         initial_state: (3, 2) or (3,) (c, c', c'') at t_0; default: at rest above zmp_ref[0].
 
     The law u_k = -G_i sum_{i<=k} (C X_i - p_ref,i) - G_x X_k - sum_j G_p(j) p_ref,k+j drives
@@ -249,30 +250,31 @@ def _closed_loop_states(
 
 
 def _lifted_simulation(
-    M: np.ndarray, drive: np.ndarray, z0: np.ndarray, block: int = 64
+    M: np.ndarray, drive: np.ndarray, z0: np.ndarray, block: int = 32
 ) -> np.ndarray:
     """z_0..z_{N-1} of z_{k+1} = M z_k + d_k, drive (N, n, axes), z0 (n, axes).
 
     The system is lifted over blocks of m samples: z_{bm+i} = M^i z_{bm} + y_{b,i} with the
-    forced response y_{b,i} = sum_{l<i} M^(i-1-l) d_{bm+l} computed for all blocks at once;
-    only the N/m block starts z_{(b+1)m} = M^m z_{bm} + y_{b,m} are a loop.
+    forced response y_{b,i} = sum_{l<i} M^(i-1-l) d_{bm+l} computed for all blocks at once
+    (one block-Toeplitz matrix product); only the N/m block starts
+    z_{(b+1)m} = M^m z_{bm} + y_{b,m} are a loop.
     """
     count, n, axes = drive.shape
     blocks = -(-count // block)
-    padded = np.zeros((blocks * block, n, axes))
-    padded[:count] = drive
+    padded = np.zeros((blocks, block, n, axes))
+    padded.reshape(-1, n, axes)[:count] = drive
     powers = _matrix_powers(M, block + 1)
     lag = np.arange(block + 1)[:, None] - 1 - np.arange(block)[None, :]
     toeplitz = np.where((lag >= 0)[..., None, None], powers[np.maximum(lag, 0)], 0.0)
     toeplitz = toeplitz.transpose(0, 2, 1, 3).reshape((block + 1) * n, block * n)
-    forced = toeplitz @ padded.reshape(blocks, block * n, axes)
-    forced = forced.reshape(blocks, block + 1, n, axes)
+    inputs = padded.transpose(1, 2, 0, 3).reshape(block * n, blocks * axes)
+    forced = (toeplitz @ inputs).reshape(block + 1, n, blocks, axes).transpose(2, 0, 1, 3)
     starts = np.empty((blocks, n, axes))
     z = z0
     for b in range(blocks):
         starts[b] = z
         z = powers[block] @ z + forced[b, block]
-    states = np.einsum("iab,kbx->kiax", powers[:block], starts) + forced[:, :block]
+    states = powers[None, :block] @ starts[:, None] + forced[:, :block]
     return states.reshape(blocks * block, n, axes)[:count]
 
 
@@ -308,8 +310,9 @@ def format_gains_ini(gains: PreviewGains) -> str:
     this module's convention that is Kx = G_x, Ks = G_i and F(i) = -G_p(i+1) (hence
     F(0) = Ks), which is what is written: all positive for HRP-2, Kx = (72719, 21550,
     177.01), Ks = 618.7, as in the file shipped with jrl-walkgen (src/data/). One value a
-    line (the reader skips any whitespace), 17 significant digits so that every number
-    reads back exactly in double precision; the C++ reader keeps the gains as float.
+    line (the reader skips any whitespace), each the shortest decimal that reads back to the
+    same double; the C++ reader keeps the gains as float, and counts NL by truncation, so
+    the preview time should be a multiple of T.
     """
     values = np.concatenate(
         [
@@ -319,4 +322,4 @@ def format_gains_ini(gains: PreviewGains) -> str:
             -gains.preview_gains,
         ]
     )
-    return "".join(f"{value:.17g}\n" for value in values)
+    return "".join(f"{float(value)!r}\n" for value in values)

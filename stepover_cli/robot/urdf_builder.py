@@ -84,9 +84,7 @@ def build_urdf(params: dict) -> str:
 def build_meshes(params: dict) -> dict[str, str]:
     """Build the OBJ text of every prism shape, keyed by its path relative to the URDF."""
     return {
-        _mesh_filename(params, shape["prism"]): _prism_mesh(shape["prism"]).export(
-            file_type="obj"
-        )
+        _mesh_filename(params, shape["prism"]): _prism_mesh(shape["prism"]).export(file_type="obj")
         for shape in _all_shapes(params)
         if "prism" in shape
     }
@@ -197,8 +195,10 @@ def _prism_mesh(prism: dict) -> trimesh.Trimesh:
     profile = np.asarray(prism["profile_xz"], dtype=float)
     half_width = prism["width"] / 2.0
     vertices = np.concatenate(
-        [np.column_stack([profile[:, 0], np.full(len(profile), y), profile[:, 1]])
-         for y in (-half_width, half_width)]
+        [
+            np.column_stack([profile[:, 0], np.full(len(profile), y), profile[:, 1]])
+            for y in (-half_width, half_width)
+        ]
     )
     hull = trimesh.convex.convex_hull(vertices)
     x, z = profile.T
@@ -268,7 +268,8 @@ def _link(params: dict, name: str, body: dict, color: str, side_sign: float) -> 
     return yourdfpy.Link(
         name=name,
         inertial=yourdfpy.Inertial(
-            origin=_pose(_clean(com), np.zeros(3)), mass=float(body["mass"]),
+            origin=_pose(_clean(com), np.zeros(3)),
+            mass=float(body["mass"]),
             inertia=_clean(inertia),
         ),
         visuals=[
@@ -288,19 +289,22 @@ def _joint_limit(joint: dict, side_sign: float) -> yourdfpy.Limit:
     if side_sign < 0 and joint["axis"][1] == 0:
         lower, upper = -upper, -lower
     return yourdfpy.Limit(
-        effort=float(joint["effort"]), velocity=float(joint["velocity"]),
-        lower=float(lower), upper=float(upper),
+        effort=float(joint["effort"]),
+        velocity=float(joint["velocity"]),
+        lower=float(lower),
+        upper=float(upper),
     )
 
 
-def _chain(params: dict, chain: dict, side: str, side_sign: float):
+def _chain(
+    params: dict, chain: dict, side: str, side_sign: float
+) -> tuple[list[yourdfpy.Link], list[yourdfpy.Joint]]:
     """Links and joints of one chain on one side (``side`` is "" for the unsided chains)."""
     links, joints = [], []
     parent = chain["parent"]
     for index, joint in enumerate(chain["joints"]):
         link_name = f"{side}{chain['prefix']}_LINK{index}"
-        links.append(_link(params, link_name, joint, joint.get("color", chain["color"]),
-                           side_sign))
+        links.append(_link(params, link_name, joint, joint.get("color", chain["color"]), side_sign))
         joints.append(
             yourdfpy.Joint(
                 name=f"{side}{chain['prefix']}_JOINT{index}",
@@ -319,7 +323,10 @@ def _chain(params: dict, chain: dict, side: str, side_sign: float):
         links.append(yourdfpy.Link(name=frame_name, inertial=MASSLESS))
         joints.append(
             yourdfpy.Joint(
-                name=f"{frame_name}_JOINT", type="fixed", parent=parent, child=frame_name,
+                name=f"{frame_name}_JOINT",
+                type="fixed",
+                parent=parent,
+                child=frame_name,
                 origin=_mirrored_pose(frame["xyz"], [0.0] * 3, side_sign),
             )
         )

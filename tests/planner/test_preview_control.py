@@ -95,7 +95,7 @@ def test_gains_equal_the_riccati_difference_iteration(gains):
         X = closed_loop.T @ X
     np.testing.assert_allclose(gains.integral_gain, K[0], rtol=1e-8)
     np.testing.assert_allclose(gains.state_gain, K[1:], rtol=1e-8)
-    np.testing.assert_allclose(gains.preview_gains, preview, rtol=1e-8, atol=1e-8 * K[0])
+    np.testing.assert_allclose(gains.preview_gains, preview, rtol=1e-8)
 
 
 def test_preview_gains_are_the_optimal_feedback_on_a_reference_buffer():
@@ -115,9 +115,9 @@ def test_preview_gains_are_the_optimal_feedback_on_a_reference_buffer():
     P = _riccati_by_iteration(A_ext, B_ext, Q_ext, 1e-6)
     K = (B_ext.T @ P @ A_ext)[0] / (1e-6 + (B_ext.T @ P @ B_ext)[0, 0])
     result = preview_gains(COM_HEIGHT, dt, preview_time)
-    np.testing.assert_allclose(result.integral_gain, K[0], rtol=1e-7)
-    np.testing.assert_allclose(result.state_gain, K[1:4], rtol=1e-7)
-    np.testing.assert_allclose(result.preview_gains, K[4:], rtol=1e-7, atol=1e-9 * K[0])
+    np.testing.assert_allclose(result.integral_gain, K[0], rtol=1e-8)
+    np.testing.assert_allclose(result.state_gain, K[1:4], rtol=1e-8)
+    np.testing.assert_allclose(result.preview_gains, K[4:], rtol=1e-8)
 
 
 def test_gains_match_the_published_hrp2_parameters(gains):
@@ -187,6 +187,25 @@ def test_walking_reference_is_tracked_away_from_transitions(gains):
     # Lateral CoM sways between the feet, well inside +-0.095 m.
     sway = result.com[t > 2.5, 1]
     assert 0.01 < sway.max() < 0.095 and -0.095 < sway.min() < -0.01
+
+
+def test_track_applies_kajitas_law_sample_by_sample(gains):
+    """u_k = -G_i sum_{i<=k} (C X_i - p_ref,i) - G_x X_k - sum_j G_p(j) p_ref,k+j, applied
+    literally (reference starting at the origin, held at its last value)."""
+    _, ref, _ = _walking_reference(standing_time=0.3)
+    ref = ref[: round(3.0 / DT)]
+    A, B, C = _model(COM_HEIGHT, DT)
+    held = np.vstack([ref, np.repeat(ref[-1:], gains.preview_steps, axis=0)])
+    X = np.zeros((3, 2))
+    error_sum = np.zeros(2)
+    com = []
+    for k in range(ref.shape[0]):
+        com.append(X[0].copy())
+        error_sum += (C @ X)[0] - ref[k]
+        future = held[k + 1 : k + 1 + gains.preview_steps]
+        u = -gains.integral_gain * error_sum - gains.state_gain @ X - gains.preview_gains @ future
+        X = A @ X + B @ u[None, :]
+    np.testing.assert_allclose(track(gains, ref).com, com, rtol=0, atol=1e-12)
 
 
 def test_tracking_does_not_depend_on_the_world_origin(gains):

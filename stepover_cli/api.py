@@ -1,0 +1,55 @@
+"""The Python API: the same results as the command line.
+
+    from stepover_cli import plan, verify
+    result = plan("samples/paper-15x5.yaml", output="motion/")
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from .config import Profile, RobotConfig, load_obstacle, resolve_profile, resolve_robot
+from .motion.plan_file import summary
+from .motion.writers import write_motion
+from .planner.pipeline import Plan, plan_motion
+from .robot import Robot, load_robot
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """A planned motion: the Plan (motion and decisions), the summary, and where it went."""
+
+    plan: Plan
+    robot: Robot
+    summary: dict
+    files: tuple[Path, ...] = ()
+
+    @property
+    def motion(self):
+        return self.plan.motion
+
+
+def plan(obstacle_file: str | Path, output: str | Path | None = None,
+         robot: str | RobotConfig | None = None, profile: str | Profile | None = None,
+         name: str | None = None) -> PlanResult:
+    """Plan the step over the obstacle of ``obstacle_file``; write it to ``output`` if given.
+
+    ``robot`` and ``profile`` default to the obstacle file's, then to hrp2 and paper. Raises
+    InputError (bad input) or InfeasibleError (the obstacle cannot be stepped over).
+    """
+    spec = load_obstacle(obstacle_file)
+    robot_config = robot if isinstance(robot, RobotConfig) else resolve_robot(robot or spec.robot)
+    profile_values = (profile if isinstance(profile, Profile)
+                      else resolve_profile(profile or spec.profile))
+    loaded = load_robot(robot_config)
+    result = plan_motion(loaded, spec.obstacle, profile_values)
+    files: tuple[Path, ...] = ()
+    if output is not None:
+        basename = name or spec.name or Path(obstacle_file).stem
+        inputs = {"obstacle_file": Path(obstacle_file).name, "robot": robot_config.name,
+                  "profile": profile_values.name
+                  if not isinstance(profile, str) or not Path(profile).exists() else
+                  str(Path(profile).resolve())}
+        files = tuple(write_motion(result, loaded, Path(output), basename, inputs))
+    return PlanResult(plan=result, robot=loaded, summary=summary(result), files=files)

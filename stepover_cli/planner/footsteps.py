@@ -1,0 +1,175 @@
+"""Footsteps, their timing and the ZMP reference (paper sections III-A and IV).
+
+The approach steps walk from the start pose at the normal step length and timing so that the
+feet end side by side just before the obstacle, the rear foot where the feasibility study put
+it; the step just before, the two step-over steps and the step just after take the step-over
+timing; recovery steps end with the feet side by side. The desired ZMP lies under the ankle
+on normal steps and in the middle of the sole on the step-over-timed steps (section IV).
+
+All positions are world-frame sole points beneath the ankles; yaw about z; times in s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .feasibility import CrossingFrame, DoubleSupport, Foothold
+
+STEP_OVER_KINDS = ("pre", "over1", "over2", "post")
+ZMP_SHIFT = 0.6
+"""s: time taken by the ZMP to go from between the feet to the first stance foot (and back at
+the end); chosen."""
+
+
+@dataclass(frozen=True)
+class Timing:
+    """Single- and double-support durations of a step, s."""
+
+    single_support: float
+    double_support: float
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step: ``side``'s foot leaves ``start`` at ``t_start`` and lands on ``end`` at
+    ``t_end`` while ``stance`` carries the robot; a double support of ``double_support`` s
+    follows. ``kind``: approach, pre, over1, over2, post or recovery."""
+
+    kind: str
+    side: str
+    start: Foothold
+    end: Foothold
+    stance: Foothold
+    t_start: float
+    t_end: float
+    double_support: float
+
+
+@dataclass(frozen=True)
+class FootstepPlan:
+    """The whole step sequence with the initial and final footholds and durations."""
+
+    initial: dict[str, Foothold]
+    steps: tuple[Step, ...]
+    start_duration: float
+    end_duration: float
+
+    @property
+    def duration(self) -> float:
+        return self.steps[-1].t_end + self.end_duration
+
+    @property
+    def final(self) -> dict[str, Foothold]:
+        feet = dict(self.initial)
+        for step in self.steps:
+            feet[step.side] = step.end
+        return feet
+
+    def step(self, kind: str) -> Step:
+        return next(s for s in self.steps if s.kind == kind)
+
+
+def other(side: str) -> str:
+    return "left" if side == "right" else "right"
+
+
+def _lateral(side: str) -> float:
+    return 1.0 if side == "left" else -1.0
+
+
+def _beside(foot: Foothold, side: str, step_width: float) -> Foothold:
+    """The foothold of ``side`` side by side with ``foot`` (same yaw), ``step_width`` apart."""
+    offset = (_lateral(side) - _lateral(foot.side)) * 0.5 * step_width
+    return Foothold(side, foot.x - math.sin(foot.yaw) * offset,
+                    foot.y + math.cos(foot.yaw) * offset, foot.yaw)
+
+
+def _placement(centre: np.ndarray, yaw: float, side: str, step_width: float) -> Foothold:
+    half = _lateral(side) * 0.5 * step_width
+    return Foothold(side, float(centre[0] - math.sin(yaw) * half),
+                    float(centre[1] + math.cos(yaw) * half), float(yaw))
+
+
+def plan_footsteps(double_support: DoubleSupport, crossing: CrossingFrame, step_length: float,
+                   step_width: float, walking: Timing, step_over: Timing, start_duration: float,
+                   end_duration: float, recovery_steps: int) -> FootstepPlan:
+    """The step sequence from the start pose (feet at (0, +/- step_width / 2), yaw 0) over the
+    obstacle and to the stop. Raises ValueError when the obstacle is too close to the start."""
+    rear, front = double_support.rear, double_support.front
+    first = front.side
+    pre_first = _beside(rear, first, step_width)
+    goal = 0.5 * (rear.xy + pre_first.xy)
+    distance = float(np.hypot(*goal))
+    if goal @ np.array([math.cos(rear.yaw), math.sin(rear.yaw)]) <= 0.0:
+        raise ValueError("the obstacle is too close to the start pose to step over it: the "
+                         "rear foot would have to stand behind the start")
+    strides = max(1, math.ceil(distance / step_length - 1e-9))
+    initial = {s: _placement(np.zeros(2), 0.0, s, step_width) for s in ("right", "left")}
+    # Approach: leading feet at fractions k / strides of the way, the last two side by side.
+    fractions = [min(k, strides) / strides for k in range(1, strides + 2)]
+    sides = [first if (strides - j) % 2 else rear.side for j in range(strides + 1)]
+    targets = [_placement(goal * f, rear.yaw * f, s, step_width) for f, s in zip(fractions, sides)]
+    targets[-2:] = [pre_first, rear] if sides[-1] == rear.side else targets[-2:]
+    kinds = ["approach"] * strides + ["pre"]
+    moves = list(zip(kinds, targets))
+    moves += [("over1", front), ("over2", _beside(front, rear.side, step_width))]
+    direction = np.array([math.cos(front.yaw), math.sin(front.yaw)])
+    centre = 0.5 * (front.xy + moves[-1][1].xy)
+    for i in range(1, recovery_steps + 1):
+        side = first if i % 2 else rear.side
+        advance = min(i, max(recovery_steps - 1, 0)) * step_length
+        kind = "post" if i == 1 else "recovery"
+        moves.append((kind, _placement(centre + advance * direction, front.yaw, side,
+                                       step_width)))
+    return FootstepPlan(initial=initial, steps=_timed(initial, moves, walking, step_over,
+                                                      start_duration),
+                        start_duration=start_duration, end_duration=end_duration)
+
+
+def _timed(initial: dict[str, Foothold], moves, walking: Timing, step_over: Timing,
+           start: float) -> tuple[Step, ...]:
+    feet = dict(initial)
+    t = start
+    steps = []
+    for kind, target in moves:
+        timing = step_over if kind in STEP_OVER_KINDS else walking
+        side = target.side
+        steps.append(Step(kind=kind, side=side, start=feet[side], end=target,
+                          stance=feet[other(side)], t_start=t, t_end=t + timing.single_support,
+                          double_support=timing.double_support))
+        feet[side] = target
+        t += timing.single_support + timing.double_support
+    return tuple(steps)
+
+
+def zmp_point(foot: Foothold, offset_x: float) -> np.ndarray:
+    """The ZMP target on a foot: ``offset_x`` ahead of the ankle along the sole (world frame)."""
+    return foot.xy + offset_x * np.array([math.cos(foot.yaw), math.sin(foot.yaw)])
+
+
+def zmp_reference(plan: FootstepPlan, times: np.ndarray, sole_centre_x: float,
+                  centre_on_step_over: bool) -> np.ndarray:
+    """Desired ZMP (N, 2), world frame: on the stance foot during single support, moving
+    linearly between feet during double support; from and back to midway between the feet at
+    the start and the end, shifting over ZMP_SHIFT s (the standing time before it should be at
+    least the preview window, so that the robot starts from rest)."""
+    offset = {s.kind: (sole_centre_x if centre_on_step_over and s.kind in STEP_OVER_KINDS
+                       else 0.0) for s in plan.steps}
+    points = [zmp_point(s.stance, offset[s.kind]) for s in plan.steps]
+    start_mid = 0.5 * (plan.initial["right"].xy + plan.initial["left"].xy)
+    final = plan.final
+    end_mid = 0.5 * (final["right"].xy + final["left"].xy)
+    last = plan.steps[-1]
+    knots_t = [0.0, plan.start_duration - min(ZMP_SHIFT, 0.5 * plan.start_duration)]
+    knots_p = [start_mid, start_mid]
+    for step, point in zip(plan.steps, points):
+        knots_t += [step.t_start, step.t_end]
+        knots_p += [point, point]
+    knots_t += [last.t_end + min(ZMP_SHIFT, 0.5 * plan.end_duration), plan.duration]
+    knots_p += [end_mid, end_mid]
+    knots_t = np.array(knots_t)
+    knots_p = np.array(knots_p)
+    return np.column_stack([np.interp(times, knots_t, knots_p[:, i]) for i in range(2)])

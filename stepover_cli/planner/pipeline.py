@@ -1,0 +1,253 @@
+"""The pattern generator of Fig. 1, from the obstacle to the motion.
+
+feasibility (III-A) -> footsteps and ZMP reference -> feet, hip, waist and arm trajectories
+(III-B, IV) -> preview control stage 1 -> whole-body IK -> multibody ZMP -> stage 2 on the
+ZMP error -> whole-body IK -> checks. Pure: no file I/O.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..config import Obstacle, Profile
+from ..errors import InfeasibleError
+from ..robot import IKError, Robot
+from ..robot.posture import half_sitting_joints, stand
+from .collision import SafetyBox, safety_box, segment_box_distance, segments_hit_box
+from .delta_ds import delta_table
+from .feasibility import (
+    CrossingFrame,
+    DeltaTable,
+    DoubleSupport,
+    FeasibilityProblem,
+    Infeasible,
+    shank_segments_world,
+    solve,
+)
+from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
+from .multibody_zmp import multibody_zmp
+from .preview_control import PreviewGains, correct, preview_gains, track
+from .trajectories import BodyMotion, FeetMotion, SwingSettings, body_motion, feet_motion
+from .whole_body import check_legs, solve_whole_body
+from ..motion.motion import Motion
+from ..robot.posture import frame_placements
+
+CONTACT_TOLERANCE = 1e-3
+"""m: a point this close to the safety box's surface counts as touching, not entering."""
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """Everything the planner decided: the motion and the decisions behind it."""
+
+    obstacle: Obstacle
+    profile: Profile
+    box: SafetyBox
+    crossing: CrossingFrame
+    delta_table: DeltaTable
+    double_support: DoubleSupport
+    footsteps: FootstepPlan
+    feet: FeetMotion
+    body: BodyMotion
+    motion: Motion
+    min_clearance: float
+    min_clearance_where: str
+    min_clearance_obstacle: float
+
+
+def crossing_frame(obstacle: Obstacle, profile: Profile, sole_width: float) -> CrossingFrame:
+    """The obstacle's safety box and where the robot's path (world y = 0) crosses it."""
+    box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
+                     obstacle.length, profile.margins.height, profile.margins.width)
+    lateral = -obstacle.position[1] / np.cos(obstacle.yaw)
+    room = max(0.0, 0.5 * obstacle.length - 0.5 * profile.walking.step_width - 0.5 * sole_width)
+    return CrossingFrame(box=box, lateral=float(np.clip(lateral, -room, room)))
+
+
+def _delta_table(robot: Robot, profile: Profile, gains: PreviewGains, minimal: float,
+                 com_ahead: float) -> DeltaTable:
+    feas = profile.feasibility
+    if not feas.delta_ds_table:
+        return DeltaTable((minimal,), (feas.delta_ds_fallback,))
+    offset = robot.config.sole.centre_x if profile.step_over.zmp_at_sole_centre else 0.0
+    lengths = np.linspace(min(minimal, feas.step_length_max), feas.step_length_max,
+                          feas.step_length_increments + 1)
+    return delta_table(gains, lengths, profile.step_over.single_support,
+                       profile.step_over.double_support, offset, com_ahead)
+
+
+def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
+    """Plan the step over ``obstacle``; raises InfeasibleError with the binding reason."""
+    sole = robot.config.sole
+    crossing = crossing_frame(obstacle, profile, sole.width)
+    start = stand(robot, half_sitting_joints(robot))
+    walking_height = float(start[2])
+    from ..robot.posture import com_positions
+
+    com_ahead = float(com_positions(robot, start[None])[0, 0] - start[0])
+    pre = profile.preview
+    gains = preview_gains(pre.com_height, pre.dt, pre.preview_time, pre.q_error, pre.r_input)
+    problem = FeasibilityProblem(
+        crossing=crossing, heel_to_ankle=sole.heel_to_ankle, ankle_to_tip=sole.ankle_to_tip,
+        step_width=profile.walking.step_width, walking_hip_height=walking_height,
+        hip_height_span=profile.feasibility.hip_height_span,
+        step_length_max=profile.feasibility.step_length_max,
+        step_length_increments=profile.feasibility.step_length_increments,
+        hip_height_increments=profile.feasibility.hip_height_increments,
+        knee_min=robot.config.knee_min, waist_yaw=profile.step_over.waist_yaw,
+        front_side=profile.walking.first_leg, delta_ds=DeltaTable((0.0,), (0.5,)))
+    table = _delta_table(robot, profile, gains, problem.minimal_step_length, com_ahead)
+    problem = dataclasses.replace(problem, delta_ds=table)
+    try:
+        ds = solve(robot, problem)
+    except Infeasible as exc:
+        raise InfeasibleError(str(exc)) from None
+    walk, over = profile.walking, profile.step_over
+    try:
+        steps = plan_footsteps(ds, crossing, walk.step_length, walk.step_width,
+                               Timing(walk.single_support, walk.double_support),
+                               Timing(over.single_support, over.double_support),
+                               walk.start_duration, walk.end_duration, walk.recovery_steps)
+    except ValueError as exc:
+        raise InfeasibleError(str(exc)) from None
+    return _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walking_height)
+
+
+def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walking_height) -> Plan:
+    pre, over, sole = profile.preview, profile.step_over, robot.config.sole
+    n = int(round(steps.duration / pre.dt)) + 1
+    # Each preview stage reacts to what it sees one window ahead, so the cascade of stages
+    # needs (stages) windows of standing still before t = 0 (section II: "2NL future ZMP
+    # points"); they are planned, then cut off.
+    stages = 1 + (pre.second_stage_passes if pre.second_stage else 0)
+    pad = stages * gains.preview_steps
+    times = np.round(np.arange(-pad, n) * pre.dt, 9)
+    zmp_ref = zmp_reference(steps, times, sole.centre_x, over.zmp_at_sole_centre)
+    settings = SwingSettings(
+        heel_to_ankle=sole.heel_to_ankle, ankle_to_tip=sole.ankle_to_tip,
+        step_height=profile.walking.step_height, omega1=over.omega1, omega2=over.omega2,
+        trailing_omega1=over.trailing_omega1, trailing_omega2=over.trailing_omega2,
+        cap_above_box=over.swing_cap_above_box, time_factors=over.time_factors,
+        touchdown_points=over.touchdown_points, cap_points=over.cap_points)
+    feet = feet_motion(steps, times, crossing.box, settings)
+    rotation = ds.waist_yaw - crossing.box.yaw
+    body = body_motion(steps, times, feet, walking_height, ds.hip_height, rotation,
+                       over.chest_pitch, over.arm_pitch_back if over.arm_motion else 0.0)
+    joints = upper_body_joints(robot, body, len(times))
+    stage1 = track(gains, zmp_ref)
+    try:
+        q1, _ = solve_whole_body(robot, stage1.com, body.hip_height, body.root_yaw, feet, joints)
+        zmp1, _ = multibody_zmp(robot, q1, pre.dt)
+        q, legs, zmp2, com = q1, None, zmp1, None
+        target = stage1
+        for _ in range(pre.second_stage_passes if pre.second_stage else 0):
+            target = correct(gains, target, zmp2 - zmp_ref)
+            q, legs = solve_whole_body(robot, target.com, body.hip_height, body.root_yaw, feet,
+                                       joints)
+            zmp2, com = multibody_zmp(robot, q, pre.dt)
+        if legs is None:
+            q, legs = solve_whole_body(robot, stage1.com, body.hip_height, body.root_yaw, feet,
+                                       joints)
+            com = multibody_zmp(robot, q, pre.dt)[1]
+        check_legs(robot, legs, times)
+    except IKError as exc:
+        raise InfeasibleError(f"the planned motion breaks a leg bound: {exc}") from None
+    keep = slice(pad, None)
+    times, q, zmp_ref, zmp1, zmp2, com = times[keep], q[keep], zmp_ref[keep], zmp1[keep], \
+        zmp2[keep], com[keep]
+    stage1_com = stage1.com[keep]
+    legs = {side: dataclasses.replace(sol, angles=sol.angles[keep], reachable=sol.reachable[keep],
+                                      reach=sol.reach[keep]) for side, sol in legs.items()}
+    feet = crop_feet(feet, keep)
+    body = BodyMotion(*(getattr(body, f.name)[keep] for f in dataclasses.fields(body)))
+    check_joint_limits(robot, q, times)
+    obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
+                              obstacle.length, 0.0, 0.0)
+    (clearance, where), (to_obstacle, _) = (
+        motion_clearance(robot, q, times, box, steps) for box in (crossing.box, obstacle_box))
+    motion = Motion(
+        times=times, joints=q[:, robot.pos_index], root_xyz=q[:, :3].copy(),
+        root_rpy=np.column_stack([np.zeros(n), np.zeros(n), body.root_yaw]),
+        zmp_ref=zmp_ref, zmp_multibody_stage1=zmp1, zmp_multibody_stage2=zmp2,
+        com_stage1=stage1_com, com=com, feet_position=feet.position, feet_pitch=feet.pitch,
+        feet_yaw=feet.yaw, hip_height=body.hip_height, waist_rotation=body.waist_rotation,
+        knee={side: legs[side].knee for side in legs})
+    return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
+                delta_table=table, double_support=ds, footsteps=steps, feet=feet, body=body,
+                motion=motion, min_clearance=clearance, min_clearance_where=where,
+                min_clearance_obstacle=to_obstacle)
+
+
+def crop_feet(feet: FeetMotion, keep: slice) -> FeetMotion:
+    """The feet motion restricted to the samples ``keep``."""
+    return FeetMotion(position={s: v[keep] for s, v in feet.position.items()},
+                      pitch={s: v[keep] for s, v in feet.pitch.items()},
+                      yaw={s: v[keep] for s, v in feet.yaw.items()}, knots=feet.knots)
+
+
+def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
+    """Half-sitting for every joint, with the chest and shoulder-pitch profiles (.pos order);
+    the legs are left to the inverse kinematics."""
+    joints = np.tile(half_sitting_joints(robot), (n, 1))
+    names = list(robot.joint_names)
+    config = robot.config
+    joints[:, names.index(config.chest[0])] += body.chest_yaw
+    joints[:, names.index(config.chest[1])] += body.chest_pitch
+    for arm in (config.right_arm, config.left_arm):
+        joints[:, names.index(arm[0])] += body.arm_pitch
+    return joints
+
+
+def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
+    """Every joint inside its URDF range; InfeasibleError naming the first that is not."""
+    idx = robot.pos_index
+    lower, upper = robot.model.lowerPositionLimit[idx], robot.model.upperPositionLimit[idx]
+    bad = (q[:, idx] < lower - 1e-9) | (q[:, idx] > upper + 1e-9)
+    if bad.any():
+        k, j = np.argwhere(bad)[0]
+        raise InfeasibleError(f"{robot.joint_names[j]} leaves its range at t = {times[k]:.3f} s "
+                              f"({np.degrees(q[k, idx[j]]):.1f} deg)")
+
+
+def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """The four edges of each sole rectangle in the world frame: (N, 8, 3) twice, names."""
+    sole = robot.config.sole
+    corners = np.array([[-sole.heel_to_ankle, -0.5 * sole.width, 0.0],
+                        [sole.ankle_to_tip, -0.5 * sole.width, 0.0],
+                        [sole.ankle_to_tip, 0.5 * sole.width, 0.0],
+                        [-sole.heel_to_ankle, 0.5 * sole.width, 0.0]])
+    frames = [robot.legs[side].sole_frame for side in ("right", "left")]
+    xyz, rot = frame_placements(robot, q, frames)
+    pts = np.einsum("nfij,cj->nfci", rot, corners) + xyz[:, :, None, :]
+    a = pts.reshape(len(q), -1, 3)
+    b = np.roll(pts, -1, axis=2).reshape(len(q), -1, 3)
+    names = [f"{side} sole {edge}" for side in ("right", "left")
+             for edge in ("outer edge", "toe", "inner edge", "heel")]
+    return a, b, names
+
+
+def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, box: SafetyBox,
+                     steps: FootstepPlan) -> tuple[float, str]:
+    """The smallest distance from the shanks' leg layout and the soles to the safety box
+    during the step-over steps (m, and which segment when); InfeasibleError if any segment
+    enters the box anywhere in the motion."""
+    a1, b1, n1 = shank_segments_world(robot, q)
+    a2, b2, n2 = sole_segments_world(robot, q)
+    a, b, names = np.concatenate([a1, a2], 1), np.concatenate([b1, b2], 1), n1 + n2
+    inner = dataclasses.replace(box, half_width_x=box.half_width_x - CONTACT_TOLERANCE,
+                                half_length_y=box.half_length_y - CONTACT_TOLERANCE,
+                                height_z=box.height_z - CONTACT_TOLERANCE)
+    hits = segments_hit_box(a.reshape(-1, 3), b.reshape(-1, 3), inner).reshape(a.shape[:2])
+    if hits.any():
+        k, j = np.argwhere(hits)[0]
+        raise InfeasibleError(f"the {names[j]} enters the obstacle's safety box at "
+                              f"t = {times[k]:.3f} s")
+    window = (times >= steps.step("over1").t_start) & (times <= steps.step("over2").t_end)
+    window &= np.arange(len(times)) % 4 == 0
+    d = segment_box_distance(a[window].reshape(-1, 3), b[window].reshape(-1, 3), box)
+    d = d.reshape(-1, a.shape[1])
+    k, j = np.unravel_index(np.argmin(d), d.shape)
+    return float(d[k, j]), f"{names[j]} at t = {times[window][k]:.3f} s"
