@@ -49,6 +49,8 @@ feasibility:                  # section III-A
   hip_height_increments: 10
   delta_ds_fallback: 0.5      # delta_DS of eq. (5) when the look-up table is off
   delta_ds_table: true        # build the delta_DS look-up table with the preview controller
+  motion_attempts: 12         # feasible double supports tried until the motion keeps every
+                              # bound (Fig. 1's feedback to the planner; chosen)
 verify:
   friction: 0.8               # ground friction coefficient (chosen)
   sim_rate: 1000.0            # Hz

@@ -85,6 +85,7 @@ class FeasibilitySettings:
     hip_height_increments: int = spec(10, doc="a number of increments >= 1")
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
+    motion_attempts: int = spec(12, doc="a number of attempts >= 1")
 
 
 @dataclass(frozen=True)

@@ -49,11 +49,8 @@ def summary(plan: Plan) -> dict:
 def plan_document(plan: Plan, robot: Robot, directory: Path, basename: str, inputs: dict) -> dict:
     """The plan.json mapping for a motion written to ``directory`` as ``basename``.*."""
     ob, ds, box = plan.obstacle, plan.double_support, plan.box
-    urdf = Path(robot.config.urdf_path)
-    try:
-        urdf_ref = str(Path(_relative(urdf, directory)))
-    except ValueError:
-        urdf_ref = str(urdf)
+    urdf_ref = _relative(Path(robot.config.urdf_path), directory)
+    config_ref = _relative(Path(robot.config.path), directory)
     steps = []
     for side, foot in plan.footsteps.initial.items():
         steps.append({**_foothold(foot), "kind": "initial", "t_start": 0.0, "t_end": 0.0})
@@ -70,7 +67,7 @@ def plan_document(plan: Plan, robot: Robot, directory: Path, basename: str, inpu
             "control_points": {name: [_r(v) for v in p] for name, p in marks.items()}})
     return {
         "format": FORMAT,
-        "robot": {"name": robot.config.name, "urdf": urdf_ref},
+        "robot": {"name": robot.config.name, "urdf": urdf_ref, "config": config_ref},
         "joint_names": list(robot.joint_names),
         "dt": _r(plan.motion.dt), "duration": _r(plan.motion.duration),
         "files": {"pos": f"{basename}.pos", "zmp": f"{basename}.zmp",
@@ -99,4 +96,8 @@ def plan_document(plan: Plan, robot: Robot, directory: Path, basename: str, inpu
 
 
 def _relative(target: Path, start: Path) -> str:
-    return os.path.relpath(target.resolve(), start.resolve())
+    """``target`` relative to ``start`` where possible (another drive: absolute)."""
+    try:
+        return os.path.relpath(target.resolve(), start.resolve())
+    except ValueError:
+        return str(target.resolve())

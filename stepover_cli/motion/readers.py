@@ -35,6 +35,11 @@ class MotionDirectory:
         """The robot's URDF, resolved against the motion directory."""
         return (self.path / self.plan["robot"]["urdf"]).resolve()
 
+    @property
+    def robot_config_path(self) -> Path:
+        """The robot.yaml the motion was planned with, resolved against the directory."""
+        return (self.path / self.plan["robot"]["config"]).resolve()
+
 
 def read_motion(directory: str | Path) -> MotionDirectory:
     """Load a motion directory; InputError naming the file and field on anything missing."""

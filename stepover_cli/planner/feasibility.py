@@ -19,7 +19,7 @@ import numpy as np
 
 from ..robot import Robot, solve_leg
 from ..robot.leg_ik import rot_z
-from ..robot.posture import configuration, frame_placements, half_sitting_joints
+from ..robot.posture import configuration, frame_placements, half_sitting_joints, root_rotation
 from .collision import SafetyBox, segment_box_distance, segments_hit_box, to_obstacle_frame
 
 
@@ -141,6 +141,18 @@ def shank_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.nd
     return a.reshape(n, -1, 3), b.reshape(n, -1, 3), labels
 
 
+def leg_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """The shanks' leg-layout segments and the thighs (hip centre to knee axis), world frame:
+    (N, S, 3) twice and the names; the thighs keep the body over the obstacle, the shanks
+    are the paper's leg layout."""
+    a, b, labels = shank_segments_world(robot, q)
+    xyz, _ = frame_placements(robot, q, [robot.legs[s].shank_frame for s in ("right", "left")])
+    rot = root_rotation(q)
+    hips = np.stack([q[:, :3] + rot @ robot.legs[s].hip_offset for s in ("right", "left")], 1)
+    return (np.concatenate([a, hips], 1), np.concatenate([b, xyz], 1),
+            labels + ["right thigh", "left thigh"])
+
+
 def _grid(problem: FeasibilityProblem) -> tuple[np.ndarray, np.ndarray]:
     lengths = np.linspace(problem.minimal_step_length, problem.step_length_max,
                           problem.step_length_increments + 1)
@@ -191,7 +203,8 @@ def _configurations(robot: Robot, problem: FeasibilityProblem, lengths: np.ndarr
     return q, solutions, deltas, waist_yaw
 
 
-def _failures(robot: Robot, problem: FeasibilityProblem, q, solutions) -> list[list[str]]:
+def _failures(robot: Robot, problem: FeasibilityProblem, q: np.ndarray, solutions: dict
+              ) -> list[list[str]]:
     """For every configuration, the constraints it breaks (empty when it is feasible)."""
     n = len(q)
     out: list[list[str]] = [[] for _ in range(n)]
@@ -206,7 +219,7 @@ def _failures(robot: Robot, problem: FeasibilityProblem, q, solutions) -> list[l
                               f"({np.degrees(sol.knee[k]):.1f} deg)")
             elif not in_range[k]:
                 out[k].append(f"a {role} leg joint leaves its range")
-    a, b, labels = shank_segments_world(robot, q)
+    a, b, labels = leg_segments_world(robot, q)
     hits = segments_hit_box(a.reshape(-1, 3), b.reshape(-1, 3), problem.crossing.box)
     hits = hits.reshape(n, -1)
     for k in range(n):
@@ -226,9 +239,10 @@ class Infeasible(Exception):
     """No configuration of the search passes; the message is the binding reason."""
 
 
-def solve(robot: Robot, problem: FeasibilityProblem) -> DoubleSupport:
-    """Search step lengths (increasing) and hip heights (decreasing) for the first feasible
-    double support, section III-A. Raises Infeasible with the binding reason otherwise."""
+def search(robot: Robot, problem: FeasibilityProblem, limit: int) -> list[DoubleSupport]:
+    """Search step lengths (increasing) and hip heights (decreasing) for feasible double
+    supports, section III-A; the first ``limit`` of them in search order. Raises Infeasible
+    with the binding reason when there is none."""
     lengths, heights = _grid(problem)
     if problem.minimal_step_length > problem.step_length_max:
         raise Infeasible(f"the obstacle with its margins needs a step of at least "
@@ -237,19 +251,22 @@ def solve(robot: Robot, problem: FeasibilityProblem) -> DoubleSupport:
     ll, hh = (g.ravel() for g in np.meshgrid(lengths, heights, indexing="ij"))
     q, solutions, deltas, waist_yaw = _configurations(robot, problem, ll, hh)
     failures = _failures(robot, problem, q, solutions)
-    feasible = [k for k, f in enumerate(failures) if not f]
+    feasible = [k for k, f in enumerate(failures) if not f][:limit]
     if not feasible:
         raise Infeasible(_reason(failures, ll, hh))
-    k = feasible[0]
-    rear, front = footholds(problem, ll[k])
-    a, b, labels = shank_segments_world(robot, q[k:k + 1])
-    distances = segment_box_distance(a[0], b[0], problem.crossing.box)
-    return DoubleSupport(
-        step_length=float(ll[k]), hip_height=float(hh[k]), delta_ds=float(deltas[k]),
-        rear=rear, front=front, waist_xy=tuple(float(v) for v in q[k, :2]),
-        waist_yaw=float(waist_yaw), knee_rear=float(solutions["rear"].knee[k]),
-        knee_front=float(solutions["front"].knee[k]),
-        clearance={label: float(d) for label, d in zip(labels, distances)})
+    a, b, labels = leg_segments_world(robot, q[feasible])
+    distances = segment_box_distance(a.reshape(-1, 3), b.reshape(-1, 3), problem.crossing.box)
+    distances = distances.reshape(len(feasible), -1)
+    out = []
+    for row, k in enumerate(feasible):
+        rear, front = footholds(problem, ll[k])
+        out.append(DoubleSupport(
+            step_length=float(ll[k]), hip_height=float(hh[k]), delta_ds=float(deltas[k]),
+            rear=rear, front=front, waist_xy=tuple(float(v) for v in q[k, :2]),
+            waist_yaw=float(waist_yaw), knee_rear=float(solutions["rear"].knee[k]),
+            knee_front=float(solutions["front"].knee[k]),
+            clearance={label: float(d) for label, d in zip(labels, distances[row])}))
+    return out
 
 
 def _reason(failures: list[list[str]], lengths: np.ndarray, heights: np.ndarray) -> str:

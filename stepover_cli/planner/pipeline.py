@@ -25,7 +25,7 @@ from .feasibility import (
     FeasibilityProblem,
     Infeasible,
     shank_segments_world,
-    solve,
+    search,
 )
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
 from .multibody_zmp import multibody_zmp
@@ -102,18 +102,26 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     table = _delta_table(robot, profile, gains, problem.minimal_step_length, com_ahead)
     problem = dataclasses.replace(problem, delta_ds=table)
     try:
-        ds = solve(robot, problem)
+        candidates = search(robot, problem, profile.feasibility.motion_attempts)
     except Infeasible as exc:
         raise InfeasibleError(str(exc)) from None
     walk, over = profile.walking, profile.step_over
-    try:
-        steps = plan_footsteps(ds, crossing, walk.step_length, walk.step_width,
-                               Timing(walk.single_support, walk.double_support),
-                               Timing(over.single_support, over.double_support),
-                               walk.start_duration, walk.end_duration, walk.recovery_steps)
-    except ValueError as exc:
-        raise InfeasibleError(str(exc)) from None
-    return _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walking_height)
+    # Fig. 1's feedback (d)-(g) to the step-over planner: a double support that is feasible
+    # but whose motion breaks a bound (a swing knee overstretching, say) gives way to the next
+    # configuration of the search.
+    failures = []
+    for ds in candidates:
+        try:
+            steps = plan_footsteps(ds, crossing, walk.step_length, walk.step_width,
+                                   Timing(walk.single_support, walk.double_support),
+                                   Timing(over.single_support, over.double_support),
+                                   walk.start_duration, walk.end_duration, walk.recovery_steps)
+            return _generate(robot, profile, obstacle, crossing, table, ds, steps, gains,
+                             walking_height)
+        except (ValueError, InfeasibleError) as exc:
+            failures.append(f"step {ds.step_length:.3f} m, hip {ds.hip_height:.3f} m: {exc}")
+    raise InfeasibleError(f"no feasible double support gives a feasible motion "
+                          f"({len(failures)} tried); " + "; ".join(failures[-2:]))
 
 
 def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walking_height) -> Plan:
@@ -145,8 +153,9 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
         target = stage1
         for _ in range(pre.second_stage_passes if pre.second_stage else 0):
             target = correct(gains, target, zmp2 - zmp_ref)
+            guess = q[:, :2] + (target.com - stage1.com)
             q, legs = solve_whole_body(robot, target.com, body.hip_height, body.root_yaw, feet,
-                                       joints)
+                                       joints, root_guess=guess)
             zmp2, com = multibody_zmp(robot, q, pre.dt)
         if legs is None:
             q, legs = solve_whole_body(robot, stage1.com, body.hip_height, body.root_yaw, feet,
@@ -166,8 +175,8 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
     check_joint_limits(robot, q, times)
     obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                               obstacle.length, 0.0, 0.0)
-    (clearance, where), (to_obstacle, _) = (
-        motion_clearance(robot, q, times, box, steps) for box in (crossing.box, obstacle_box))
+    (clearance, where), (to_obstacle, _) = motion_clearance(robot, q, times,
+                                                            [crossing.box, obstacle_box], steps)
     motion = Motion(
         times=times, joints=q[:, robot.pos_index], root_xyz=q[:, :3].copy(),
         root_rpy=np.column_stack([np.zeros(n), np.zeros(n), body.root_yaw]),
@@ -229,14 +238,15 @@ def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.nda
     return a, b, names
 
 
-def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, box: SafetyBox,
-                     steps: FootstepPlan) -> tuple[float, str]:
-    """The smallest distance from the shanks' leg layout and the soles to the safety box
-    during the step-over steps (m, and which segment when); InfeasibleError if any segment
-    enters the box anywhere in the motion."""
+def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list[SafetyBox],
+                     steps: FootstepPlan) -> list[tuple[float, str]]:
+    """The smallest distance from the shanks' leg layout and the soles to each box during the
+    step-over steps (m, and which segment when); InfeasibleError if any segment enters the
+    first box (the safety box) anywhere in the motion."""
     a1, b1, n1 = shank_segments_world(robot, q)
     a2, b2, n2 = sole_segments_world(robot, q)
     a, b, names = np.concatenate([a1, a2], 1), np.concatenate([b1, b2], 1), n1 + n2
+    box = boxes[0]
     inner = dataclasses.replace(box, half_width_x=box.half_width_x - CONTACT_TOLERANCE,
                                 half_length_y=box.half_length_y - CONTACT_TOLERANCE,
                                 height_z=box.height_z - CONTACT_TOLERANCE)
@@ -247,7 +257,10 @@ def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, box: Safety
                               f"t = {times[k]:.3f} s")
     window = (times >= steps.step("over1").t_start) & (times <= steps.step("over2").t_end)
     window &= np.arange(len(times)) % 4 == 0
-    d = segment_box_distance(a[window].reshape(-1, 3), b[window].reshape(-1, 3), box)
-    d = d.reshape(-1, a.shape[1])
-    k, j = np.unravel_index(np.argmin(d), d.shape)
-    return float(d[k, j]), f"{names[j]} at t = {times[window][k]:.3f} s"
+    out = []
+    for target in boxes:
+        d = segment_box_distance(a[window].reshape(-1, 3), b[window].reshape(-1, 3), target)
+        d = d.reshape(-1, a.shape[1])
+        k, j = np.unravel_index(np.argmin(d), d.shape)
+        out.append((float(d[k, j]), f"{names[j]} at t = {times[window][k]:.3f} s"))
+    return out

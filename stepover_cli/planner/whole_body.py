@@ -18,36 +18,54 @@ from .trajectories import FeetMotion
 
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
-                     iterations: int = 12, tolerance: float = 1e-10
-                     ) -> tuple[np.ndarray, dict[str, LegSolution]]:
+                     root_guess: np.ndarray | None = None, iterations: int = 12,
+                     tolerance: float = 1e-8) -> tuple[np.ndarray, dict[str, LegSolution]]:
     """q (N, nq) whose CoM is above ``com_xy`` (N, 2), world frame, and the leg solutions.
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
     error, to ``tolerance`` (m): the multibody ZMP differentiates the CoM twice, so a loose
-    fit would show as ZMP noise.
+    fit would show as ZMP noise (1e-8 m of CoM noise is 0.1 mm of ZMP at 5 ms). A
+    ``root_guess`` (N, 2), e.g. the root of a previous pass, saves iterations.
     """
     root_rot = rot_z(root_yaw)
-    root_xy = com_xy.copy()
+    root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
     slope = np.full_like(com_xy, 0.85)
+    q = configuration(robot, np.column_stack([root_xy, hip_height]), root_rot, joints)
+    legs = {side: None for side in robot.legs}
+    active = np.arange(len(com_xy))
     previous = None
     for _ in range(iterations):
-        q = configuration(robot, np.column_stack([root_xy, hip_height]), root_rot, joints)
-        legs = {}
+        q[active, :2] = root_xy[active]
         for side, leg in robot.legs.items():
-            legs[side] = solve_leg(robot, side, q, feet.position[side], feet.rotation(side))
-            q[:, list(leg.joint_q)] = legs[side].angles
-        com = com_positions(robot, q)[:, :2]
-        error = com_xy - com
-        if np.abs(error).max() < tolerance:
-            break
+            solution = solve_leg(robot, side, q[active], feet.position[side][active],
+                                 feet.rotation(side)[active])
+            q[np.ix_(active, leg.joint_q)] = solution.angles
+            legs[side] = _merge(legs[side], solution, active, len(q))
+        com = com_positions(robot, q[active])[:, :2]
+        error = com_xy[active] - com
         if previous is not None:
-            moved = root_xy - previous[0]
+            moved = root_xy[active] - previous[0]
             ok = np.abs(moved) > 1e-12
-            slope[ok] = np.clip((com - previous[1])[ok] / moved[ok], 0.3, 1.5)
-        previous = (root_xy.copy(), com)
-        root_xy = root_xy + error / slope
+            rates = slope[active]
+            rates[ok] = np.clip((com - previous[1])[ok] / moved[ok], 0.3, 1.5)
+            slope[active] = rates
+        keep = np.abs(error).max(axis=1) >= tolerance
+        if not keep.any():
+            break
+        previous = (root_xy[active][keep], com[keep])
+        root_xy[active] += error / slope[active]
+        active = active[keep]
     return q, legs
+
+
+def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray, n: int) -> LegSolution:
+    """``into`` with the samples ``rows`` replaced by ``part``."""
+    if into is None:
+        return part
+    angles, reachable, reach = into.angles.copy(), into.reachable.copy(), into.reach.copy()
+    angles[rows], reachable[rows], reach[rows] = part.angles, part.reachable, part.reach
+    return LegSolution(angles=angles, reachable=reachable, reach=reach)
 
 
 def check_legs(robot: Robot, legs: dict[str, LegSolution], times: np.ndarray) -> None:
