@@ -41,7 +41,7 @@ step_over:                    # sections III-B and IV
   chest_pitch_deg: 0.0        # chest pitch during the step-over (chosen)
   arm_motion: true            # Fig. 5: arms to the back to shift the CoG forward
   arm_pitch_back_deg: 30.0    # shoulder pitch added during the step-over (chosen)
-  record_no_arm_com: false    # also plan without the arm motion, for Fig. 5
+  record_without_arms: false  # also plan the hip without the arm motion, for Fig. 5
 feasibility:                  # section III-A
   step_length_max: 0.60       # m
   step_length_increments: 10

@@ -72,7 +72,7 @@ class StepOverSettings:
     chest_pitch: float = spec(0.0, deg=True, doc="an angle in degrees")
     arm_motion: bool = spec(True)
     arm_pitch_back: float = spec(30.0, deg=True, doc="an angle in degrees")
-    record_no_arm_com: bool = spec(False)
+    record_without_arms: bool = spec(False)
 
 
 @dataclass(frozen=True)

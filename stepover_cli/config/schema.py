@@ -32,6 +32,8 @@ def spec(default: Any = dataclasses.MISSING, *, check: str | None = None, deg: b
     meta = {"check": check, "deg": deg, "doc": doc}
     if isinstance(default, (list, dict)):
         raise TypeError("use tuples or nested dataclasses for defaults")
+    if deg and isinstance(default, (int, float)):
+        default = math.radians(default)
     return dataclasses.field(default=default, metadata=meta)
 
 

@@ -18,8 +18,9 @@ class Motion:
     ``joints`` are in .pos column order; ``root_xyz``/``root_rpy`` the waist link pose;
     ``zmp_ref`` the desired ZMP; ``zmp_multibody_stage1``/``_stage2`` the multibody ZMP
     before and after the second preview stage; ``com_stage1`` the cart-table CoM of stage 1
-    and ``com`` the whole-body CoM of the final motion; ``com_no_arms`` (optional) the
-    stage-1-and-2 CoM planned without the backward arm motion (Fig. 5).
+    and ``com`` the whole-body CoM of the final motion; ``root_no_arms`` (optional, (N, 2))
+    the hip (root) position planned without the backward arm motion (Fig. 5: the second
+    stage keeps the ZMP by moving the hip forward when the arms go back).
     """
 
     times: np.ndarray
@@ -37,7 +38,7 @@ class Motion:
     hip_height: np.ndarray
     waist_rotation: np.ndarray
     knee: dict[str, np.ndarray]
-    com_no_arms: np.ndarray | None = None
+    root_no_arms: np.ndarray | None = None
 
     @property
     def dt(self) -> float:

@@ -4,7 +4,8 @@ Columns (in this order): t; zmp_ref_x/y (desired ZMP); zmp_mb1_x/y and zmp_mb2_x
 ZMP before and after the second preview stage); com_stage1_x/y (cart-table CoM of stage 1);
 com_x/y/z (whole-body CoM of the final motion); root_x/y/z, root_roll/pitch/yaw (waist link);
 hip_height; waist_rotation (waist yaw relative to the feet); right_/left_foot_x/y/z/pitch/yaw
-(sole point beneath the ankle); right_/left_knee; optionally com_no_arms_x/y (Fig. 5).
+(sole point beneath the ankle); right_/left_knee; optionally root_no_arms_x/y, the hip planned
+without the backward arm motion (Fig. 5).
 """
 
 from __future__ import annotations
@@ -40,9 +41,9 @@ def columns(motion: Motion) -> dict[str, np.ndarray]:
         out[f"{side}_foot_yaw"] = motion.feet_yaw[side]
     for side in SIDES:
         out[f"{side}_knee"] = motion.knee[side]
-    if motion.com_no_arms is not None:
-        out["com_no_arms_x"] = motion.com_no_arms[:, 0]
-        out["com_no_arms_y"] = motion.com_no_arms[:, 1]
+    if motion.root_no_arms is not None:
+        out["root_no_arms_x"] = motion.root_no_arms[:, 0]
+        out["root_no_arms_y"] = motion.root_no_arms[:, 1]
     return out
 
 
@@ -80,4 +81,5 @@ def motion_from_columns(cols: dict[str, np.ndarray], joints: np.ndarray) -> Moti
         feet_yaw={s: cols[f"{s}_foot_yaw"] for s in SIDES},
         hip_height=cols["hip_height"], waist_rotation=cols["waist_rotation"],
         knee={s: cols[f"{s}_knee"] for s in SIDES},
-        com_no_arms=stack("com_no_arms_x", "com_no_arms_y") if "com_no_arms_x" in cols else None)
+        root_no_arms=(stack("root_no_arms_x", "root_no_arms_y") if "root_no_arms_x" in cols
+                      else None))

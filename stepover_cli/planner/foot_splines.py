@@ -286,7 +286,6 @@ def step_over_knots(
     times = np.concatenate(([t0, t1], rise[0], fall[0], land[0]))
     x_c = x_p1 + (x_p2 - x_p1) * (tc - t1) / (t2 - t1)
     x_knots = _clamped([t0, t1, tc, t2, t3], [start_xy[0], x_p1, x_c, x_p2, end_xy[0]])
-
     pitch_knots = _clamped([t0, t1, t2, t3], [0.0, -omega1, -omega2, 0.0])
     return SwingKnots(
         times=times,

@@ -144,26 +144,19 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
     rotation = ds.waist_yaw - crossing.box.yaw
     body = body_motion(steps, times, feet, walking_height, ds.hip_height, rotation,
                        over.chest_pitch, over.arm_pitch_back if over.arm_motion else 0.0)
-    joints = upper_body_joints(robot, body, len(times))
     stage1 = track(gains, zmp_ref)
     try:
-        q1, _ = solve_whole_body(robot, stage1.com, body.hip_height, body.root_yaw, feet, joints)
-        zmp1, _ = multibody_zmp(robot, q1, pre.dt)
-        q, legs, zmp2, com = q1, None, zmp1, None
-        target = stage1
-        for _ in range(pre.second_stage_passes if pre.second_stage else 0):
-            target = correct(gains, target, zmp2 - zmp_ref)
-            guess = q[:, :2] + (target.com - stage1.com)
-            q, legs = solve_whole_body(robot, target.com, body.hip_height, body.root_yaw, feet,
-                                       joints, root_guess=guess)
-            zmp2, com = multibody_zmp(robot, q, pre.dt)
-        if legs is None:
-            q, legs = solve_whole_body(robot, stage1.com, body.hip_height, body.root_yaw, feet,
-                                       joints)
-            com = multibody_zmp(robot, q, pre.dt)[1]
-        check_legs(robot, legs, times)
+        result = preview_stages(robot, gains, pre, zmp_ref, stage1, body, feet,
+                                upper_body_joints(robot, body, len(times)))
+        check_legs(robot, result.legs, times)
+        no_arms = None
+        if over.record_without_arms and over.arm_motion:
+            still = dataclasses.replace(body, arm_pitch=np.zeros_like(body.arm_pitch))
+            no_arms = preview_stages(robot, gains, pre, zmp_ref, stage1, still, feet,
+                                     upper_body_joints(robot, still, len(times))).q[:, :2]
     except IKError as exc:
         raise InfeasibleError(f"the planned motion breaks a leg bound: {exc}") from None
+    q, legs, zmp1, zmp2, com = result.q, result.legs, result.zmp1, result.zmp2, result.com
     keep = slice(pad, None)
     times, q, zmp_ref, zmp1, zmp2, com = times[keep], q[keep], zmp_ref[keep], zmp1[keep], \
         zmp2[keep], com[keep]
@@ -183,11 +176,43 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
         zmp_ref=zmp_ref, zmp_multibody_stage1=zmp1, zmp_multibody_stage2=zmp2,
         com_stage1=stage1_com, com=com, feet_position=feet.position, feet_pitch=feet.pitch,
         feet_yaw=feet.yaw, hip_height=body.hip_height, waist_rotation=body.waist_rotation,
-        knee={side: legs[side].knee for side in legs})
+        knee={side: legs[side].knee for side in legs},
+        root_no_arms=None if no_arms is None else no_arms[keep])
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=feet, body=body,
                 motion=motion, min_clearance=clearance, min_clearance_where=where,
                 min_clearance_obstacle=to_obstacle)
+
+
+@dataclass(frozen=True, eq=False)
+class Stages:
+    """The outcome of the preview stages: whole-body q (N, nq), the leg IK, the multibody ZMP
+    before (zmp1) and after (zmp2) the second stage, the multibody CoM, and the CoM the last
+    stage asked for (target_com, (N, 2)); world frame."""
+
+    q: np.ndarray
+    legs: dict
+    zmp1: np.ndarray
+    zmp2: np.ndarray
+    com: np.ndarray
+    target_com: np.ndarray
+
+
+def preview_stages(robot: Robot, gains: PreviewGains, settings, zmp_ref: np.ndarray, stage1,
+                   body: BodyMotion, feet: FeetMotion, joints: np.ndarray) -> Stages:
+    """Fig. 1: stage 1's CoM through the whole-body IK to the multibody ZMP, then the second
+    stage on the error Delta-ZMP = ZMP_multibody - ZMP_ref, its Delta-CoM subtracted from the
+    CoM, and the IK again (``settings.second_stage_passes`` times on the remaining error)."""
+    q, legs = solve_whole_body(robot, stage1.com, body.hip_height, body.root_yaw, feet, joints)
+    zmp1, com = multibody_zmp(robot, q, settings.dt)
+    zmp, target = zmp1, stage1
+    for _ in range(settings.second_stage_passes if settings.second_stage else 0):
+        target = correct(gains, target, zmp - zmp_ref)
+        guess = q[:, :2] + (target.com - stage1.com)
+        q, legs = solve_whole_body(robot, target.com, body.hip_height, body.root_yaw, feet,
+                                   joints, root_guess=guess)
+        zmp, com = multibody_zmp(robot, q, settings.dt)
+    return Stages(q=q, legs=legs, zmp1=zmp1, zmp2=zmp, com=com, target_com=target.com)
 
 
 def crop_feet(feet: FeetMotion, keep: slice) -> FeetMotion:

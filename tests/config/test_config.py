@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from stepover_cli.config import load_obstacle, load_profile, resolve_profile, resolve_robot
+from stepover_cli.config import Profile, load_obstacle, load_profile, resolve_profile, resolve_robot
 from stepover_cli.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,6 +72,8 @@ def test_paper_profile_holds_the_papers_values():
     assert round(profile.preview.preview_time / profile.preview.dt) == 320
     assert profile.step_over.waist_yaw == pytest.approx(math.radians(25))
     assert profile == load_profile(ROOT / "profiles" / "paper.yaml")
+    # Every field is spelled out in paper.yaml, and the defaults are the same values.
+    assert Profile() == profile
 
 
 def test_profile_rejects_wrong_types(tmp_path):
