@@ -22,7 +22,7 @@ walking:                      # section IV
   double_support: 0.02        # s
   step_height: 0.05           # m, swing height of a normal step (chosen)
   start_duration: 2.3         # s standing before the first step: >= preview window + ZMP shift
-  end_duration: 1.6           # s standing after the last step (chosen)
+  end_duration: 2.0           # s standing after the last step, the CoM coming to rest (chosen)
   recovery_steps: 2           # steps after the step-over before stopping (chosen)
   first_leg: right            # the leg that steps over first (chosen)
 step_over:                    # sections III-B and IV

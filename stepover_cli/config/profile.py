@@ -47,7 +47,7 @@ class WalkingSettings:
     double_support: float = spec(0.02, check="positive", doc=TIME)
     step_height: float = spec(0.05, check="positive", doc=LENGTH)
     start_duration: float = spec(2.3, check="positive", doc=TIME)
-    end_duration: float = spec(1.6, check="positive", doc=TIME)
+    end_duration: float = spec(2.0, check="positive", doc=TIME)
     recovery_steps: int = spec(2, doc="a number of steps >= 0")
     first_leg: Literal["right", "left"] = spec("right")
 

@@ -1,0 +1,97 @@
+"""The double-support feasibility search of section III-A on the HRP-2 model."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from stepover_cli.config import Obstacle, resolve_profile
+from stepover_cli.planner.collision import segments_hit_box, to_obstacle_frame
+from stepover_cli.planner.feasibility import (
+    DeltaTable,
+    FeasibilityProblem,
+    Infeasible,
+    footholds,
+    leg_segments_world,
+    search,
+)
+from stepover_cli.planner.pipeline import crossing_frame
+from stepover_cli.robot import solve_leg
+from stepover_cli.robot.leg_ik import rot_z
+from stepover_cli.robot.posture import configuration, half_sitting_joints, stand
+
+
+def problem(hrp2, height=0.15, width=0.05, yaw_deg=0.0, position=(0.8, 0.0), **changes):
+    profile = resolve_profile("paper")
+    obstacle = Obstacle(height=height, width=width, length=1.0, position=position,
+                        yaw=math.radians(yaw_deg))
+    sole = hrp2.config.sole
+    base = FeasibilityProblem(
+        crossing=crossing_frame(obstacle, profile, sole.width), heel_to_ankle=sole.heel_to_ankle,
+        ankle_to_tip=sole.ankle_to_tip, step_width=0.19,
+        walking_hip_height=float(stand(hrp2, half_sitting_joints(hrp2))[2]),
+        hip_height_span=0.095, step_length_max=0.60, step_length_increments=10,
+        hip_height_increments=10, knee_min=hrp2.config.knee_min,
+        waist_yaw=profile.step_over.waist_yaw, front_side="right",
+        delta_ds=DeltaTable((0.3, 0.6), (0.5, 0.5)))
+    return dataclasses.replace(base, **changes)
+
+
+def test_minimal_step_length_is_obstacle_margins_and_foot(hrp2):
+    p = problem(hrp2)
+    assert p.minimal_step_length == pytest.approx(0.05 + 2 * 0.03 + 0.10 + 0.14)
+
+
+@pytest.mark.parametrize("yaw_deg, position", [(0.0, (0.8, 0.0)), (20.0, (0.8, 0.05))])
+def test_front_heel_on_o4_and_rear_toe_outside(hrp2, yaw_deg, position):
+    p = problem(hrp2, yaw_deg=yaw_deg, position=position)
+    rear, front = footholds(p, 0.45)
+    box = p.crossing.box
+    local = to_obstacle_frame(np.array([[rear.x, rear.y, 0.0], [front.x, front.y, 0.0]]), box)
+    heel = local[1, 0] - p.heel_to_ankle
+    toe = local[0, 0] + p.ankle_to_tip
+    assert heel == pytest.approx(box.half_width_x, abs=1e-12)
+    assert toe <= -box.half_width_x + 1e-12
+    assert local[1, 0] - local[0, 0] == pytest.approx(0.45, abs=1e-12)
+    assert rear.yaw == front.yaw == pytest.approx(math.radians(yaw_deg))
+
+
+@pytest.mark.parametrize("yaw_deg", [0.0, 20.0])
+def test_chosen_double_support_is_collision_free_and_knees_bent(hrp2, yaw_deg):
+    p = problem(hrp2, yaw_deg=yaw_deg, position=(0.8, 0.05))
+    ds = search(hrp2, p, limit=1)[0]
+    assert min(ds.clearance.values()) > 0.0
+    assert min(ds.knee_rear, ds.knee_front) >= hrp2.config.knee_min
+    # Rebuild the configuration independently and check it with the 3D test of eq. (4).
+    q = configuration(hrp2, np.array([[*ds.waist_xy, ds.hip_height]]),
+                      rot_z(np.array([ds.waist_yaw])), half_sitting_joints(hrp2)[None])
+    for foot in (ds.rear, ds.front):
+        sol = solve_leg(hrp2, foot.side, q, np.array([[foot.x, foot.y, 0.0]]),
+                        rot_z(np.array([foot.yaw])))
+        assert sol.reachable.all()
+        q[:, list(hrp2.legs[foot.side].joint_q)] = sol.angles
+    a, b, _ = leg_segments_world(hrp2, q)
+    assert not segments_hit_box(a[0], b[0], p.crossing.box).any()
+
+
+def test_tall_obstacle_is_infeasible_with_the_binding_reason(hrp2):
+    with pytest.raises(Infeasible, match="collides with the obstacle") as err:
+        search(hrp2, problem(hrp2, height=0.60), limit=1)
+    assert "at every hip height" in str(err.value)
+
+
+def test_knee_bound_binds_when_q_min_is_large(hrp2):
+    with pytest.raises(Infeasible, match="knee would straighten past q_min"):
+        search(hrp2, problem(hrp2, knee_min=math.radians(80)), limit=1)
+
+
+def test_too_wide_obstacle_is_infeasible(hrp2):
+    with pytest.raises(Infeasible, match="needs a step of at least"):
+        search(hrp2, problem(hrp2, width=0.40), limit=1)
+
+
+def test_search_order_shortest_step_then_highest_hip(hrp2):
+    found = search(hrp2, problem(hrp2), limit=50)
+    keys = [(round(d.step_length, 9), -round(d.hip_height, 9)) for d in found]
+    assert keys == sorted(keys)

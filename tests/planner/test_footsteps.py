@@ -1,0 +1,74 @@
+"""Footsteps and timing (sections III-A and IV) for straight and yawed obstacles."""
+
+import math
+
+import numpy as np
+import pytest
+
+from stepover_cli.planner.feasibility import CrossingFrame, DoubleSupport, Foothold
+from stepover_cli.planner.footsteps import STEP_OVER_KINDS, Timing, plan_footsteps, zmp_reference
+from stepover_cli.planner.collision import safety_box
+
+WALK, OVER = Timing(0.78, 0.02), Timing(1.5, 0.04)
+
+
+def double_support(yaw=0.0, rear_x=0.5, length=0.45, lateral=0.0):
+    c, s = math.cos(yaw), math.sin(yaw)
+
+    def at(x, y):
+        return x * c - y * s, x * s + y * c
+
+    rear = Foothold("left", *at(rear_x, lateral + 0.095), yaw)
+    front = Foothold("right", *at(rear_x + length, lateral - 0.095), yaw)
+    return DoubleSupport(step_length=length, hip_height=0.65, delta_ds=0.5, rear=rear,
+                         front=front, waist_xy=(0.0, 0.0), waist_yaw=yaw, knee_rear=0.5,
+                         knee_front=0.5, clearance={})
+
+
+def footsteps(ds):
+    box = safety_box((1.0, 0.0), ds.rear.yaw, 0.15, 0.05, 1.0, 0.03, 0.03)
+    return plan_footsteps(ds, CrossingFrame(box=box, lateral=0.0), 0.23, 0.19, WALK, OVER,
+                          2.3, 2.0, 2)
+
+
+@pytest.mark.parametrize("yaw", [0.0, math.radians(20)])
+def test_sequence_timing_and_lengths(yaw):
+    ds = double_support(yaw=yaw)
+    plan = footsteps(ds)
+    kinds = [s.kind for s in plan.steps]
+    assert kinds[-5:] == ["pre", "over1", "over2", "post", "recovery"]
+    assert kinds.index("pre") == kinds.index("over1") - 1 == kinds.index("over2") - 2
+    for step in plan.steps:
+        timing = OVER if step.kind in STEP_OVER_KINDS else WALK
+        assert step.t_end - step.t_start == pytest.approx(timing.single_support)
+        assert step.double_support == timing.double_support
+        assert step.side != step.stance.side
+    for a, b in zip(plan.steps, plan.steps[1:]):
+        assert b.t_start == pytest.approx(a.t_end + a.double_support)
+        assert b.side != a.side
+    over1, over2 = plan.step("over1"), plan.step("over2")
+    assert over1.end == ds.front and over1.stance == ds.rear and over2.start == ds.rear
+    # Approach steps: no foot lands more than one nominal step ahead of the other.
+    for step in plan.steps[: kinds.index("over1")]:
+        assert np.linalg.norm(step.end.xy - step.stance.xy) <= math.hypot(0.23, 0.19) + 1e-9
+    final = plan.final
+    assert np.linalg.norm(final["right"].xy - final["left"].xy) == pytest.approx(0.19)
+    assert final["right"].yaw == pytest.approx(yaw)
+
+
+def test_zmp_reference_is_continuous_and_starts_and_ends_between_the_feet():
+    plan = footsteps(double_support())
+    t = np.arange(0.0, plan.duration + 1e-9, 0.005)
+    zmp = zmp_reference(plan, t, 0.02, True)
+    # Piecewise linear: no jump faster than crossing 0.35 m within a 20 ms double support.
+    assert np.abs(np.diff(zmp, axis=0)).max() <= 0.35 * 0.005 / 0.02
+    assert zmp[0] == pytest.approx([0.0, 0.0])
+    final = plan.final
+    assert zmp[-1] == pytest.approx(0.5 * (final["right"].xy + final["left"].xy))
+    # Still for a whole preview window at the start: the robot starts from rest.
+    assert np.abs(zmp[t < 1.6]).max() == 0.0
+
+
+def test_obstacle_behind_the_start_is_refused():
+    with pytest.raises(ValueError, match="too close"):
+        footsteps(double_support(rear_x=-0.3))

@@ -1,0 +1,56 @@
+"""The multibody ZMP from Pinocchio's centroidal dynamics, against hand-derived values."""
+
+import numpy as np
+import pytest
+
+from stepover_cli.planner.multibody_zmp import multibody_zmp, velocities
+from stepover_cli.planner.preview_control import GRAVITY
+from stepover_cli.robot.posture import com_positions, half_sitting_joints, stand
+
+DT = 0.005
+
+
+def test_motionless_posture_zmp_is_com_ground_projection(hrp2):
+    q = np.tile(stand(hrp2, half_sitting_joints(hrp2), yaw=0.3), (50, 1))
+    q[:, :2] += [0.2, -0.1]
+    zmp, com = multibody_zmp(hrp2, q, DT)
+    assert np.abs(zmp - com[:, :2]).max() < 1e-12
+    assert np.abs(com - com_positions(hrp2, q[:1])).max() < 1e-12
+
+
+def test_uniformly_accelerated_translation_matches_cart_table(hrp2):
+    """Whole robot translated with x'' = a: p_x = c_x - c_z a / g (eq. 1, no angular momentum)."""
+    accel = 1.5
+    t = np.arange(200) * DT
+    q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (len(t), 1))
+    q[:, 0] += 0.5 * accel * t**2
+    zmp, com = multibody_zmp(hrp2, q, DT)
+    inner = slice(2, -2)
+    expected = com[inner, 0] - com[inner, 2] * accel / GRAVITY
+    assert zmp[inner, 0] == pytest.approx(expected, abs=1e-9)
+    assert np.abs(zmp[inner, 1] - com[inner, 1]).max() < 1e-9
+
+
+def test_swinging_arm_moves_zmp_against_its_acceleration(hrp2):
+    """An arm swung forward with the body still pushes the ZMP backwards at the start."""
+    t = np.arange(120) * DT
+    q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (len(t), 1))
+    shoulder = hrp2.q_indices(["RARM_JOINT0", "LARM_JOINT0"])
+    q[:, shoulder] -= (0.6 * (1 - np.cos(np.pi * t / t[-1])))[:, None]
+    zmp, com = multibody_zmp(hrp2, q, DT)
+    early = slice(3, 20)
+    assert (zmp[early, 0] < com[early, 0] - 1e-3).all()
+
+
+def test_velocities_of_a_yawing_root_are_in_the_root_frame(hrp2):
+    t = np.arange(100) * DT
+    q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (len(t), 1))
+    rate = 0.4
+    from scipy.spatial.transform import Rotation
+
+    q[:, 3:7] = Rotation.from_euler("z", (rate * t)[:, None]).as_quat()
+    q[:, 0] += 0.2 * t
+    v, a = velocities(q, DT)
+    assert v[5:-5, 5] == pytest.approx(rate, abs=1e-9)
+    local_x = 0.2 * np.cos(rate * t)
+    assert v[5:-5, 0] == pytest.approx(local_x[5:-5], abs=1e-6)

@@ -1,0 +1,87 @@
+"""The command line: exit codes, one-line errors, JSON on stdout, nothing half-written."""
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from stepover_cli.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
+
+
+def run(*args):
+    return CliRunner().invoke(main, [str(a) for a in args])
+
+
+def test_help_lists_every_command():
+    out = run("--help").output
+    for command in ("plan", "verify", "plot", "gains", "robot"):
+        assert command in out
+
+
+def test_plan_json_is_one_object_and_exit_0(tmp_path):
+    result = run("plan", SAMPLE, "-o", tmp_path / "m", "--json")
+    assert result.exit_code == 0, result.output
+    info = json.loads(result.stdout)
+    for key in ("feasible", "step_length", "hip_height", "duration", "zmp_error_max_stage1",
+                "zmp_error_max_stage2", "min_knee_deg", "min_clearance"):
+        assert key in info
+    assert info["feasible"] is True
+    assert {"paper-15x5.pos", "paper-15x5.zmp", "paper-15x5.waist", "plan.json",
+            "timeseries.csv"} <= set(info["files"])
+
+
+def test_infeasible_obstacle_exits_3_with_reason_and_writes_nothing(tmp_path):
+    obstacle = tmp_path / "wall.yaml"
+    obstacle.write_text("obstacle: {height: 0.60, width: 0.05, length: 1.0, position: [0.8, 0]}\n")
+    out = tmp_path / "m"
+    result = run("plan", obstacle, "-o", out)
+    assert result.exit_code == 3
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "infeasible" in lines[0] and "collides" in lines[0]
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_infeasible_json_reports_reason(tmp_path):
+    obstacle = tmp_path / "wall.yaml"
+    obstacle.write_text("obstacle: {height: 0.60, width: 0.05, length: 1.0, position: [0.8, 0]}\n")
+    result = run("plan", obstacle, "-o", tmp_path / "m", "--json")
+    assert result.exit_code == 3
+    info = json.loads(result.stdout)
+    assert info["feasible"] is False and "collides" in info["reason"]
+
+
+@pytest.mark.parametrize("text, words", [
+    ("obstacle: {height: -0.1, width: 0.05, length: 1.0, position: [0.8, 0]}\n",
+     "obstacle.height: expected a positive length in metres, got -0.1"),
+    ("obstacle: {height: 0.1, width: 0.05, length: 1.0}\n", "obstacle.position"),
+    ("obstacle: {height: 0.1, width: 0.05, length: 1.0, position: [0.8, 0], mass: 3}\n",
+     "unknown field"),
+    ("obstacle: [\n", "valid YAML"),
+])
+def test_bad_input_exits_2_with_one_line(tmp_path, text, words):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    result = run("plan", path, "-o", tmp_path / "m")
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(path) in lines[0] and words in lines[0]
+    assert "Traceback" not in result.output
+
+
+def test_unknown_profile_exits_2(tmp_path):
+    result = run("plan", SAMPLE, "-o", tmp_path / "m", "--profile", "nonesuch")
+    assert result.exit_code == 2 and "profile" in result.stderr
+
+
+def test_gains_parse_back_in_ini_layout(tmp_path):
+    result = run("gains", "-o", tmp_path / "g.ini")
+    assert result.exit_code == 0
+    values = [float(v) for v in (tmp_path / "g.ini").read_text().split()]
+    assert values[:3] == [0.814, 0.005, 1.6]
+    assert len(values) == 3 + 3 + 1 + 320
+    other = run("gains", "--com-height", "0.7").stdout.split()
+    assert float(other[0]) == 0.7 and other[3:] != [str(v) for v in values[3:]]
