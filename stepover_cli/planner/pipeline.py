@@ -67,6 +67,20 @@ def crossing_frame(obstacle: Obstacle, profile: Profile, sole_width: float) -> C
     return CrossingFrame(box=box, lateral=float(np.clip(lateral, -room, room)))
 
 
+def feasibility_problem(robot: Robot, profile: Profile, crossing: CrossingFrame,
+                        walking_height: float, table: DeltaTable) -> FeasibilityProblem:
+    """The numbers of the section III-A search, taken from the robot and the profile."""
+    sole, feas = robot.config.sole, profile.feasibility
+    return FeasibilityProblem(
+        crossing=crossing, heel_to_ankle=sole.heel_to_ankle, ankle_to_tip=sole.ankle_to_tip,
+        step_width=profile.walking.step_width, walking_hip_height=walking_height,
+        hip_height_span=feas.hip_height_span, step_length_max=feas.step_length_max,
+        step_length_increments=feas.step_length_increments,
+        hip_height_increments=feas.hip_height_increments, knee_min=robot.config.knee_min,
+        waist_yaw=profile.step_over.waist_yaw, front_side=profile.walking.first_leg,
+        delta_ds=table)
+
+
 def _delta_table(robot: Robot, profile: Profile, gains: PreviewGains, minimal: float,
                  com_ahead: float) -> DeltaTable:
     feas = profile.feasibility
@@ -90,15 +104,8 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     com_ahead = float(com_positions(robot, start[None])[0, 0] - start[0])
     pre = profile.preview
     gains = preview_gains(pre.com_height, pre.dt, pre.preview_time, pre.q_error, pre.r_input)
-    problem = FeasibilityProblem(
-        crossing=crossing, heel_to_ankle=sole.heel_to_ankle, ankle_to_tip=sole.ankle_to_tip,
-        step_width=profile.walking.step_width, walking_hip_height=walking_height,
-        hip_height_span=profile.feasibility.hip_height_span,
-        step_length_max=profile.feasibility.step_length_max,
-        step_length_increments=profile.feasibility.step_length_increments,
-        hip_height_increments=profile.feasibility.hip_height_increments,
-        knee_min=robot.config.knee_min, waist_yaw=profile.step_over.waist_yaw,
-        front_side=profile.walking.first_leg, delta_ds=DeltaTable((0.0,), (0.5,)))
+    problem = feasibility_problem(robot, profile, crossing, walking_height,
+                                  DeltaTable((0.0,), (0.5,)))
     table = _delta_table(robot, profile, gains, problem.minimal_step_length, com_ahead)
     problem = dataclasses.replace(problem, delta_ds=table)
     try:
