@@ -26,7 +26,8 @@ def _search(relative: Path) -> list[Path]:
 
 
 def resolve_robot(name_or_path: str | None) -> RobotConfig:
-    """Load a robot by name (``robots/<name>/robot.yaml``) or by a path to robot.yaml or its folder."""
+    """Load a robot by name (``robots/<name>/robot.yaml``) or by a path to a robot.yaml or
+    its folder."""
     given = Path(name_or_path or DEFAULT_ROBOT)
     candidates = [given / "robot.yaml", given] if given.exists() else _search(
         Path("robots") / given.name / "robot.yaml")
@@ -45,5 +46,6 @@ def resolve_profile(name_or_path: str | None) -> Profile:
     for path in candidates:
         if path.is_file():
             return load_profile(path)
-    raise InputError(str(given), "profile", "a profile name under profiles/ or a path to a YAML file",
+    raise InputError(str(given), "profile",
+                     "a profile name under profiles/ or a path to a YAML file",
                      str(name_or_path or DEFAULT_PROFILE))

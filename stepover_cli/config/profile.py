@@ -90,18 +90,31 @@ class FeasibilitySettings:
 
 @dataclass(frozen=True)
 class VerifySettings:
-    """The dynamic simulation and the thresholds of its checks."""
+    """The dynamic simulation (PyBullet), the optional stabilizer and the bounds of the checks."""
 
     friction: float = spec(0.8, check="positive", doc="a positive friction coefficient")
     sim_rate: float = spec(1000.0, check="positive", doc="a positive rate in Hz")
     settle_time: float = spec(0.5, check="non_negative", doc="a duration >= 0 in seconds")
     hold_time: float = spec(2.0, check="non_negative", doc="a duration >= 0 in seconds")
+    position_gain: float = spec(0.3, check="fraction", doc="PyBullet's positionGain, 0..1")
+    velocity_gain: float = spec(1.0, check="non_negative", doc="PyBullet's velocityGain, >= 0")
+    fall_height: float = spec(0.25, check="positive", doc=LENGTH)
     stabilizer: bool = spec(False)
+    stabilizer_gain: float = spec(10.0, check="non_negative",
+                                  doc="a gain >= 0 in rad per second per metre of ZMP error")
+    stabilizer_time_constant: float = spec(0.2, check="positive", doc=TIME)
+    stabilizer_limit: float = spec(5.0, deg=True, check="positive",
+                                   doc="a positive angle in degrees")
     root_height_error_max: float = spec(0.05, check="positive", doc=LENGTH)
     tilt_max: float = spec(10.0, deg=True, check="positive", doc="a positive angle in degrees")
+    clearance_min: float = spec(0.01, doc="a length in metres")
     zmp_margin_min: float = spec(0.0, doc="a length in metres")
+    zmp_error_rms_max: float = spec(0.02, check="positive", doc=LENGTH)
+    zmp_error_max: float = spec(0.05, check="positive", doc=LENGTH)
     slip_max: float = spec(0.02, check="positive", doc=LENGTH)
     final_foot_error_max: float = spec(0.05, check="positive", doc=LENGTH)
+    touchdown_force_max: float = spec(2.0, check="positive",
+                                      doc="a positive multiple of the robot's weight")
     joint_utilisation_max: float = spec(1.0, check="positive", doc="a positive fraction")
 
 

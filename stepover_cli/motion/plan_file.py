@@ -52,7 +52,7 @@ def plan_document(plan: Plan, robot: Robot, directory: Path, basename: str, inpu
     urdf_ref = _relative(Path(robot.config.urdf_path), directory)
     config_ref = _relative(Path(robot.config.path), directory)
     steps = []
-    for side, foot in plan.footsteps.initial.items():
+    for foot in plan.footsteps.initial.values():
         steps.append({**_foothold(foot), "kind": "initial", "t_start": 0.0, "t_end": 0.0})
     for s in plan.footsteps.steps:
         steps.append({**_foothold(s.end), "kind": s.kind, "t_start": _r(s.t_start),

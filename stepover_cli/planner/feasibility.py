@@ -20,7 +20,7 @@ import numpy as np
 from ..robot import Robot, solve_leg
 from ..robot.leg_ik import rot_z
 from ..robot.posture import configuration, frame_placements, half_sitting_joints, root_rotation
-from .collision import SafetyBox, segment_box_distance, segments_hit_box, to_obstacle_frame
+from .collision import SafetyBox, segment_box_distance, segments_hit_box
 
 
 @dataclass(frozen=True)

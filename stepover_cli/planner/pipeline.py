@@ -14,8 +14,9 @@ import numpy as np
 
 from ..config import Obstacle, Profile
 from ..errors import InfeasibleError
+from ..motion.motion import Motion
 from ..robot import IKError, Robot
-from ..robot.posture import half_sitting_joints, stand
+from ..robot.posture import com_positions, frame_placements, half_sitting_joints, stand
 from .collision import SafetyBox, safety_box, segment_box_distance, segments_hit_box
 from .delta_ds import delta_table
 from .feasibility import (
@@ -24,16 +25,14 @@ from .feasibility import (
     DoubleSupport,
     FeasibilityProblem,
     Infeasible,
-    shank_segments_world,
     search,
+    shank_segments_world,
 )
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
 from .multibody_zmp import multibody_zmp
 from .preview_control import PreviewGains, correct, preview_gains, track
 from .trajectories import BodyMotion, FeetMotion, SwingSettings, body_motion, feet_motion
 from .whole_body import check_legs, solve_whole_body
-from ..motion.motion import Motion
-from ..robot.posture import frame_placements
 
 CONTACT_TOLERANCE = 1e-3
 """m: a point this close to the safety box's surface counts as touching, not entering."""
@@ -99,8 +98,6 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     crossing = crossing_frame(obstacle, profile, sole.width)
     start = stand(robot, half_sitting_joints(robot))
     walking_height = float(start[2])
-    from ..robot.posture import com_positions
-
     com_ahead = float(com_positions(robot, start[None])[0, 0] - start[0])
     pre = profile.preview
     gains = preview_gains(pre.com_height, pre.dt, pre.preview_time, pre.q_error, pre.r_input)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..robot.leg_ik import rot_y, rot_z
 from .collision import SafetyBox, to_obstacle_frame
 from .feasibility import Foothold
 from .foot_splines import (
@@ -58,8 +59,6 @@ class FeetMotion:
 
     def rotation(self, side: str) -> np.ndarray:
         """Foot rotations (N, 3, 3): Rz(yaw) Ry(pitch)."""
-        from ..robot.leg_ik import rot_y, rot_z
-
         return rot_z(self.yaw[side]) @ rot_y(self.pitch[side])
 
 

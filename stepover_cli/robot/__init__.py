@@ -2,6 +2,7 @@
 
 from .leg_ik import IKError, LegSolution, check_solution, solve_closed_form, solve_numerical
 from .model import LegGeometry, Robot, load_robot
+from .posture import root_rotation
 
 __all__ = ["IKError", "LegGeometry", "LegSolution", "Robot", "check_solution", "load_robot",
            "solve_closed_form", "solve_numerical", "solve_leg"]
@@ -12,8 +13,6 @@ def solve_leg(robot: Robot, side: str, q, sole_xyz, sole_rot) -> LegSolution:
 
     ``q`` (N, nq) gives the root pose (and the initial guess for the numerical solver).
     """
-    from .posture import root_rotation
-
     leg = robot.legs[side]
     if leg.closed_form:
         return solve_closed_form(leg, q[:, :3], root_rotation(q), sole_xyz, sole_rot)

@@ -68,8 +68,9 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
 
     With r the hip centre seen from the ankle in the ankle frame, |r| = C, the knee follows from
     the law of cosines C^2 = A^2 + B^2 + 2AB cos(q_k); the ankle roll (kept within +/-90 deg)
-    and pitch align the ankle with r; the hip yaw, roll and pitch are read off R = R_root^T R_ankle Rx(-q5) Ry(-(q3+q4)) =
-    Rz(q0) Rx(q1) Ry(q2). A pose out of reach is clipped to the straight leg and flagged.
+    and pitch align the ankle with r; the hip yaw, roll and pitch are read off
+    R = R_root^T R_ankle Rx(-q5) Ry(-(q3+q4)) = Rz(q0) Rx(q1) Ry(q2). A pose out of reach is
+    clipped to the straight leg and flagged. Frames: positions and rotations in the world.
     """
     a, b = leg.thigh, leg.shank
     ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height

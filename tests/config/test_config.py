@@ -1,4 +1,4 @@
-"""Input files: typed values, and one-line errors that name the file, the field and the expectation."""
+"""Input files: typed values; one-line errors naming the file, the field and the expectation."""
 
 import math
 from pathlib import Path

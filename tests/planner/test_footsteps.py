@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
+from stepover_cli.planner.collision import safety_box
 from stepover_cli.planner.feasibility import CrossingFrame, DoubleSupport, Foothold
 from stepover_cli.planner.footsteps import STEP_OVER_KINDS, Timing, plan_footsteps, zmp_reference
-from stepover_cli.planner.collision import safety_box
 
 WALK, OVER = Timing(0.78, 0.02), Timing(1.5, 0.04)
 
