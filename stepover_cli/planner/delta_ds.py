@@ -32,9 +32,7 @@ def delta_table(gains: PreviewGains, step_lengths: np.ndarray, single_support: f
     k_mid = int(round((t_ds + 0.5 * double_support) / dt))
     ramp = np.clip((times - t_ds) / double_support, 0.0, 1.0)
     refs = zmp_offset_x + np.outer(ramp, step_lengths)
-    deltas = []
-    for j, length in enumerate(step_lengths):
-        com = track(gains, refs[:, j]).com
-        deltas.append((com[k_mid] - com_ahead_of_hip) / length)
+    com = track(gains, refs).com
+    deltas = (com[k_mid] - com_ahead_of_hip) / step_lengths
     return DeltaTable(step_lengths=tuple(float(v) for v in step_lengths),
                       deltas=tuple(float(v) for v in deltas))

@@ -193,13 +193,15 @@ def _configurations(robot: Robot, problem: FeasibilityProblem, lengths: np.ndarr
     q = configuration(robot, root, rot_z(np.full(n, waist_yaw)),
                       np.tile(half_sitting_joints(robot), (n, 1)))
     sole_rot = rot_z(np.full(n, yaw))
+    unique, inverse = np.unique(lengths, return_inverse=True)
+    pairs = [footholds(problem, length) for length in unique]
     solutions = {}
-    for length_index, side in ((0, "rear"), (1, "front")):
-        feet = [footholds(problem, length)[length_index] for length in lengths]
-        sole = np.array([[f.x, f.y, 0.0] for f in feet])
-        leg_side = feet[0].side
-        solutions[side] = solve_leg(robot, leg_side, q, sole, sole_rot)
-        q[:, list(robot.legs[leg_side].joint_q)] = solutions[side].angles
+    for index, role in ((0, "rear"), (1, "front")):
+        xy = np.array([pair[index].xy for pair in pairs])[inverse]
+        side = pairs[0][index].side
+        sole = np.column_stack([xy, np.zeros(n)])
+        solutions[role] = solve_leg(robot, side, q, sole, sole_rot)
+        q[:, list(robot.legs[side].joint_q)] = solutions[role].angles
     return q, solutions, deltas, waist_yaw
 
 
