@@ -4,11 +4,12 @@ Implements Verrelst, Stasse, Yokoi and Vanderborght, "Dynamically Stepping Over 
 the Humanoid Robot HRP-2" (IEEE-RAS Humanoids 2006).
 """
 
-from .api import PlanResult, plan
+from .api import PlanResult, plan, verify
+from .api import plot as plot_motion
 from .config import load_obstacle, load_profile, resolve_profile, resolve_robot
 from .errors import InfeasibleError, InputError
 from .motion.readers import read_motion
 
 __all__ = ["InfeasibleError", "InputError", "PlanResult", "load_obstacle", "load_profile",
-           "plan", "read_motion", "resolve_profile", "resolve_robot"]
+           "plan", "plot_motion", "read_motion", "resolve_profile", "resolve_robot", "verify"]
 __version__ = "0.1.0"

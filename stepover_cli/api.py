@@ -53,3 +53,18 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
                   str(Path(profile).resolve())}
         files = tuple(write_motion(result, loaded, Path(output), basename, inputs))
     return PlanResult(plan=result, robot=loaded, summary=summary(result), files=files)
+
+
+def verify(motion_dir: str | Path, profile: str | None = None, stabilizer: bool | None = None,
+           progress: bool | None = None):
+    """Simulate and check a motion directory (``stepover verify``); returns the VerifyReport."""
+    from .verify import verify_motion
+
+    return verify_motion(motion_dir, profile=profile, stabilizer=stabilizer, progress=progress)
+
+
+def plot(motion_dir: str | Path, output: str | Path | None = None, fmt: str = "png"):
+    """Draw the figures of a motion directory (``stepover plot``); returns the PlotResult."""
+    from .plot import plot_motion
+
+    return plot_motion(motion_dir, output=output, fmt=fmt)

@@ -42,8 +42,13 @@ def main() -> None:
     """Plan, verify and plot a humanoid's dynamic step over a large obstacle."""
 
 
-def not_built(name: str) -> None:
-    fail(f"'{name}' is not built yet in this version", EXIT_BAD_INPUT)
+def _figure(value) -> str:
+    """A check's value or threshold as a person reads it."""
+    if isinstance(value, bool) or value is None:
+        return str(value)
+    if isinstance(value, (int, float)):
+        return f"{value:.4g}"
+    return str(value)
 
 
 @main.command()
@@ -86,7 +91,23 @@ def plan(obstacle, output, robot, profile, basename, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def verify(motion_dir, profile, stabilizer, as_json):
     """Play MOTION_DIR in a PyBullet dynamic simulation and check it."""
-    not_built("verify")
+    from .verify import verify_motion
+
+    report = verify_motion(motion_dir, profile=profile, stabilizer=stabilizer)
+    failed = report.failed()
+    if as_json:
+        emit_json({"passed": report.passed, "checks": report.to_dict()["checks"],
+                   "failed": [c.name for c in failed],
+                   "report": str(Path(motion_dir) / "verify" / "report.json")})
+    else:
+        for check in report.checks:
+            mark = "pass" if check.passed else "FAIL"
+            click.echo(f"{mark}  {check.name}: {_figure(check.value)} {check.unit} "
+                       f"(threshold {_figure(check.threshold)} {check.unit})")
+        verdict = "passed" if report.passed else f"FAILED: {', '.join(c.name for c in failed)}"
+        click.echo(f"verification {verdict}; report: {Path(motion_dir) / 'verify' / 'report.md'}")
+    if not report.passed:
+        sys.exit(EXIT_VERIFY_FAILED)
 
 
 @main.command()
@@ -98,7 +119,17 @@ def verify(motion_dir, profile, stabilizer, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def plot(motion_dir, output, fmt, as_json):
     """Draw the figures of MOTION_DIR (the paper's Figs. 2-5 and more)."""
-    not_built("plot")
+    from .plot import plot_motion
+
+    result = plot_motion(motion_dir, output=output, fmt=fmt)
+    if as_json:
+        emit_json({"figures": {path.stem: str(path) for path in result.files},
+                   "missing": list(result.missing)})
+        return
+    for path in result.files:
+        click.echo(str(path))
+    for note in result.missing:
+        click.echo(f"note: {note}", err=True)
 
 
 @main.command()

@@ -216,6 +216,28 @@ def _spaced_knots(
     return times[distinct], values[distinct]
 
 
+def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: CubicSpline,
+             geometry: StepOverGeometry) -> np.ndarray:
+    """x at the knot times: data set (7a), the descent on [t2, t3] kept off the box.
+
+    When the foot lands with its heel on the far face (x_end = x_far + d_ah, as the front
+    foot on o_4), X_P2 is only d_ah (1 - cos omega2) short of the foothold and a spline through
+    (7a) alone overshoots it while the foot comes down. On [t2, t3] x then follows the foot's
+    rotation, x = x_end - d_ah (1 - cos pitch), so the heel slides down the far face; the
+    spline on [t0, t2] meets that descent with the same speed.
+    """
+    t0, t1, tc, t2, t3 = t
+    x_end = x[-1]
+    if not np.isclose(x_end, geometry.x_far + geometry.heel_to_ankle, atol=1e-12):
+        return _clamped(t, x)(times)
+    d = geometry.heel_to_ankle
+    speed = -d * np.sin(pitch(t2)) * pitch(t2, 1)
+    approach = CubicSpline(np.asarray(t[:4], float), np.asarray(x[:4], float),
+                           bc_type=((1, 0.0), (1, float(speed))))
+    descent = x_end - d * (1.0 - np.cos(pitch(times)))
+    return np.where(times <= t2, approach(times), descent)
+
+
 def step_over_knots(
     t0: float,
     t3: float,
@@ -285,11 +307,11 @@ def step_over_knots(
     land = _spaced_knots(t2, t3, z_p2, 0.0, *touchdown_speeds(z_p2, t2, t3), n_touchdown)
     times = np.concatenate(([t0, t1], rise[0], fall[0], land[0]))
     x_c = x_p1 + (x_p2 - x_p1) * (tc - t1) / (t2 - t1)
-    x_knots = _clamped([t0, t1, tc, t2, t3], [start_xy[0], x_p1, x_c, x_p2, end_xy[0]])
     pitch_knots = _clamped([t0, t1, t2, t3], [0.0, -omega1, -omega2, 0.0])
     return SwingKnots(
         times=times,
-        x=x_knots(times),
+        x=_x_knots(times, (t0, t1, tc, t2, t3), (start_xy[0], x_p1, x_c, x_p2, end_xy[0]),
+                   pitch_knots, geometry),
         y=cubic_transition(times, t0, t3, start_xy[1], end_xy[1]),
         z=np.concatenate(([0.0, z_p1], rise[1], fall[1], land[1])),
         pitch=pitch_knots(times),
