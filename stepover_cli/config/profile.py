@@ -66,7 +66,7 @@ class StepOverSettings:
     trailing_omega2: float = spec(0.0, deg=True, doc="an angle in degrees")
     swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
     touchdown_points: int = spec(5, doc="a number of points >= 2")
-    cap_points: int = spec(2, doc="a number of points >= 1")
+    cap_points: int = spec(4, doc="a number of points >= 1")
     zmp_at_sole_centre: bool = spec(True)
     waist_yaw: float = spec(25.0, deg=True, doc="an angle in degrees")
     chest_pitch: float = spec(0.0, deg=True, doc="an angle in degrees")

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..config import RobotConfig, load_robot_config, resolve_robot
 from ..errors import InputError
 from .hrpsys import HrpsysFormatError, read_pos, read_waist, read_zmp
 from .motion import Motion
@@ -39,6 +40,13 @@ class MotionDirectory:
     def robot_config_path(self) -> Path:
         """The robot.yaml the motion was planned with, resolved against the directory."""
         return (self.path / self.plan["robot"]["config"]).resolve()
+
+    def robot_config(self) -> RobotConfig:
+        """The robot the motion was planned with: its robot.yaml where plan.json points, or,
+        when the motion directory has moved since, the robot of that name (robots/<name>/)."""
+        if self.robot_config_path.is_file():
+            return load_robot_config(self.robot_config_path)
+        return resolve_robot(self.plan["robot"]["name"])
 
 
 def read_motion(directory: str | Path) -> MotionDirectory:

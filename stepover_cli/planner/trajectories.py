@@ -100,7 +100,8 @@ def swing_knots(step: Step, box: SafetyBox, settings: SwingSettings) -> SwingKno
     omega1, omega2 = ((settings.omega1, settings.omega2) if step.kind == "over1" else
                       (settings.trailing_omega1, settings.trailing_omega2))
     (_, z1), (_, z2) = control_points(geometry, omega1, omega2)
-    cap = max(box.height_z + settings.cap_above_box, z1, z2)
+    # The cap point limits the swing to the highest of the box top and P1, P2, plus a margin.
+    cap = max(box.height_z, z1, z2) + settings.cap_above_box
     local = step_over_knots(step.t_start, step.t_end, tuple(start), tuple(end), geometry,
                             omega1, omega2, swing_height_cap=cap,
                             n_touchdown=settings.touchdown_points, n_cap=settings.cap_points,

@@ -1,0 +1,87 @@
+"""The look shared by the figures: colours, fonts, support-phase bands, obstacle outlines."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.collections import PolyCollection
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch, Polygon
+
+from .scene import Scene
+
+STYLE = {
+    "font.family": "serif",
+    "font.serif": ["DejaVu Serif"],
+    "mathtext.fontset": "dejavuserif",
+    "font.size": 9.0,
+    "axes.titlesize": 9.0,
+    "axes.labelsize": 9.0,
+    "legend.fontsize": 7.5,
+    "xtick.labelsize": 8.0,
+    "ytick.labelsize": 8.0,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "grid.linewidth": 0.5,
+    "lines.linewidth": 1.2,
+    "legend.framealpha": 0.9,
+    "legend.borderaxespad": 0.3,
+}
+
+SIDE_COLOUR = {"right": "#c0392b", "left": "#2166ac"}
+ZMP_REF = "#000000"
+ZMP_STAGE = {1: "#e08214", 2: "#7b3294"}
+COM = "#1b7837"
+HIP = "#8c510a"
+HIP_NO_ARMS = "#d8b365"
+OBSTACLE = "#8c8c8c"
+SAFETY = "#404040"
+SUPPORT_COLOUR = {"right": "#f4a582", "left": "#92c5de"}
+OVER_DS = "#fdb863"
+NOTE_BOX = {"boxstyle": "round,pad=0.4", "facecolor": "#fff7e6", "edgecolor": "#e08214"}
+
+
+def new_figure(width: float, height: float) -> Figure:
+    """A figure of ``width`` x ``height`` inches with constrained layout (no pyplot state)."""
+    return Figure(figsize=(width, height), layout="constrained")
+
+
+def _bands(ax: Axes, intervals: np.ndarray, name: str, colour: str, alpha: float) -> None:
+    t0, t1 = np.asarray(intervals, dtype=float).reshape(-1, 2).T
+    verts = np.stack([np.column_stack([t0, np.zeros_like(t0)]),
+                      np.column_stack([t1, np.zeros_like(t1)]),
+                      np.column_stack([t1, np.ones_like(t1)]),
+                      np.column_stack([t0, np.ones_like(t0)])], axis=1)
+    ax.add_collection(PolyCollection(verts, transform=ax.get_xaxis_transform(), gid=name,
+                                     label=f"_{name}", facecolor=colour, edgecolor="none",
+                                     alpha=alpha, zorder=0), autolim=False)
+
+
+def mark_phases(ax: Axes, scene: Scene) -> None:
+    """Shade the single-support phases (by stance foot) and the double support over the
+    obstacle as vertical bands on a time axis (s)."""
+    for side in ("right", "left"):
+        _bands(ax, scene.single_support[side], f"{side} single support",
+               SUPPORT_COLOUR[side], 0.22)
+    _bands(ax, np.array([scene.over_double_support]), "double support over the obstacle",
+           OVER_DS, 0.7)
+
+
+def phase_legend(fig: Figure) -> None:
+    """A figure legend for the bands of `mark_phases`, below the panels."""
+    handles = [Patch(facecolor=SUPPORT_COLOUR["right"], alpha=0.4, label="right-foot support"),
+               Patch(facecolor=SUPPORT_COLOUR["left"], alpha=0.4, label="left-foot support"),
+               Patch(facecolor=OVER_DS, alpha=0.8, label="double support over the obstacle"),
+               Patch(facecolor="white", edgecolor="#bbbbbb", label="double support")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=4, frameon=False)
+
+
+def note(ax: Axes, text: str) -> None:
+    """Write a note (what could not be drawn) on the panel; it is reported as missing."""
+    ax.text(0.5, 0.5, text, transform=ax.transAxes, gid="note", ha="center", va="center",
+            fontsize=8.5, bbox=NOTE_BOX, zorder=10)
+
+
+def polygon(ax: Axes, corners: np.ndarray, name: str, label: str, **style) -> None:
+    """A closed polygon (corners (n, 2) in data coordinates) named ``name``."""
+    ax.add_patch(Polygon(corners, closed=True, gid=name, label=label, **style))
