@@ -85,3 +85,21 @@ def test_gains_parse_back_in_ini_layout(tmp_path):
     assert len(values) == 3 + 3 + 1 + 320
     other = run("gains", "--com-height", "0.7").stdout.split()
     assert float(other[0]) == 0.7 and other[3:] != [str(v) for v in values[3:]]
+
+
+def test_plot_json_names_the_figures(paper_plan, tmp_path):
+    _, motion_dir = paper_plan
+    result = run("plot", motion_dir, "-o", tmp_path / "plots", "--json")
+    assert result.exit_code == 0, result.output
+    info = json.loads(result.stdout)
+    assert {"fig4_zmp_com", "fig5_arm_cog", "side_view", "joints_legs", "zmp_error",
+            "top_view"} <= set(info["figures"])
+    assert all(Path(p).is_file() for p in info["figures"].values())
+    assert any("record_without_arms" in note for note in info["missing"])
+
+
+@pytest.mark.parametrize("command", ["plot", "verify"])
+def test_missing_motion_directory_exits_2(command, tmp_path):
+    result = run(command, tmp_path / "nothing-here")
+    assert result.exit_code == 2
+    assert "plan.json" in result.stderr and "Traceback" not in result.output
