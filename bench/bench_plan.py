@@ -65,6 +65,7 @@ def stages() -> None:
     settings = SwingSettings(sole.heel_to_ankle, sole.ankle_to_tip, walk.step_height,
                              over.omega1, over.omega2, over.trailing_omega1,
                              over.trailing_omega2, over.swing_cap_above_box, over.time_factors,
+                             over.trailing_time_factors,
                              over.touchdown_points, over.cap_points)
     t_zmp, zmp = best(lambda: zmp_reference(steps, times, sole.centre_x, True))
     t_feet, feet = best(lambda: feet_motion(steps, times, crossing.box, settings))

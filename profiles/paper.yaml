@@ -28,7 +28,9 @@ walking:                      # section IV
 step_over:                    # sections III-B and IV
   single_support: 1.5         # s, step-over steps and the steps just before and after
   double_support: 0.04        # s
-  time_factors: [2.0, 3.7, 1.0, 3.0]  # lift-off-P1, P1-cap, cap-P2, P2-touch-down
+  time_factors: [2.0, 3.7, 1.0, 3.0]  # first leg: lift-off-P1, P1-cap, cap-P2, P2-touch-down
+  trailing_time_factors: [3.0, 2.7, 1.0, 3.0]  # second leg (chosen: with the first leg's
+                              # factors its knee folds at 5.5 rad/s, past the 4.5 rad/s limit)
   omega1_deg: 20.0            # first leg's foot rotation at P1, toe up positive (chosen)
   omega2_deg: 10.0            # first leg's foot rotation at P2 (chosen)
   trailing_omega1_deg: -20.0  # second leg at P1: toe down, heel up behind the obstacle (chosen)
@@ -51,15 +53,32 @@ feasibility:                  # section III-A
   delta_ds_table: true        # build the delta_DS look-up table with the preview controller
   motion_attempts: 12         # feasible double supports tried until the motion keeps every
                               # bound (Fig. 1's feedback to the planner; chosen)
-verify:
+verify:                       # stepover verify: PyBullet dynamics and the bounds of its checks
   friction: 0.8               # ground friction coefficient (chosen)
-  sim_rate: 1000.0            # Hz
+  sim_rate: 1000.0            # Hz: the simulation step; the 5 ms samples are interpolated
   settle_time: 0.5            # s standing before the motion starts
-  hold_time: 2.0              # s simulated after the last sample
-  stabilizer: false
-  root_height_error_max: 0.05 # m, simulated against planned root height
-  tilt_max_deg: 10.0          # root tilt
-  zmp_margin_min: 0.0         # m, measured ZMP inside the support polygon
-  slip_max: 0.02              # m, stance-foot slip
+  hold_time: 2.0              # s simulated after the last sample, last posture held
+  position_gain: 0.3          # PyBullet positionGain: position error decays in 1/(rate x gain)
+                              # = 3.3 ms, a stiff servo like HRP-2's (chosen)
+  velocity_gain: 1.0          # PyBullet velocityGain: the desired joint velocity is tracked
+  fall_height: 0.25           # m of WAIST below its plan at which the run stops: fallen
+  stabilizer: false           # ZMP feedback at the stance ankle (--stabilizer)
+  stabilizer_gain: 1.0        # rad/s of ankle correction per m of ZMP error (chosen, small:
+                              # gain x time constant x CoM height must stay below 1)
+  stabilizer_time_constant: 0.2  # s, relaxation of the correction back to zero (chosen)
+  stabilizer_limit_deg: 2.0   # saturation of the ankle correction (chosen)
+  root_height_error_max: 0.05 # m, simulated against planned WAIST height
+  tilt_max_deg: 10.0          # WAIST tilt from the vertical
+  clearance_min: 0.01         # m, smallest robot-obstacle distance (the plan keeps 0.03)
+  zmp_margin_min: 0.01        # m, measured ZMP inside the support polygon (chosen: 0 is a
+                              # foot on its edge)
+  zmp_error_rms_max: 0.01     # m, measured against planned ZMP, RMS over the run (chosen)
+  zmp_error_max: 0.08         # m, largest deviation: the planned ZMP crosses 0.2 m between the
+                              # feet in the 20 ms double supports, so a 5 ms lag of the load
+                              # transfer already costs 5 cm (chosen)
+  slip_max: 0.02              # m, horizontal drift of a standing foot
   final_foot_error_max: 0.05  # m, final foot positions against the plan
-  joint_utilisation_max: 1.0  # fraction of the URDF's position, velocity and effort limits
+  touchdown_force_max: 1.5    # peak vertical force at a touch-down, in robot weights (chosen:
+                              # section III-B smooths the touch-down against impacts)
+  joint_utilisation_max: 0.95 # fraction of the URDF's position range (from its middle), velocity
+                              # and effort limits; the motors saturate at 1 (chosen: 5 % reserve)

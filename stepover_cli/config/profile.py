@@ -60,6 +60,8 @@ class StepOverSettings:
     double_support: float = spec(0.04, check="positive", doc=TIME)
     time_factors: tuple[float, float, float, float] = spec((2.0, 3.7, 1.0, 3.0),
                                                            doc="four positive numbers")
+    trailing_time_factors: tuple[float, float, float, float] = spec(
+        (3.0, 2.7, 1.0, 3.0), doc="four positive numbers")
     omega1: float = spec(20.0, deg=True, doc="an angle in degrees")
     omega2: float = spec(10.0, deg=True, doc="an angle in degrees")
     trailing_omega1: float = spec(-20.0, deg=True, doc="an angle in degrees")
@@ -90,7 +92,8 @@ class FeasibilitySettings:
 
 @dataclass(frozen=True)
 class VerifySettings:
-    """The dynamic simulation (PyBullet), the optional stabilizer and the bounds of the checks."""
+    """The dynamic simulation (PyBullet), the optional stabilizer and the bounds of the checks
+    of ``stepover verify`` (profiles/paper.yaml says what each one is)."""
 
     friction: float = spec(0.8, check="positive", doc="a positive friction coefficient")
     sim_rate: float = spec(1000.0, check="positive", doc="a positive rate in Hz")
@@ -100,22 +103,22 @@ class VerifySettings:
     velocity_gain: float = spec(1.0, check="non_negative", doc="PyBullet's velocityGain, >= 0")
     fall_height: float = spec(0.25, check="positive", doc=LENGTH)
     stabilizer: bool = spec(False)
-    stabilizer_gain: float = spec(10.0, check="non_negative",
+    stabilizer_gain: float = spec(1.0, check="non_negative",
                                   doc="a gain >= 0 in rad per second per metre of ZMP error")
     stabilizer_time_constant: float = spec(0.2, check="positive", doc=TIME)
-    stabilizer_limit: float = spec(5.0, deg=True, check="positive",
+    stabilizer_limit: float = spec(2.0, deg=True, check="positive",
                                    doc="a positive angle in degrees")
     root_height_error_max: float = spec(0.05, check="positive", doc=LENGTH)
     tilt_max: float = spec(10.0, deg=True, check="positive", doc="a positive angle in degrees")
     clearance_min: float = spec(0.01, doc="a length in metres")
-    zmp_margin_min: float = spec(0.0, doc="a length in metres")
-    zmp_error_rms_max: float = spec(0.02, check="positive", doc=LENGTH)
-    zmp_error_max: float = spec(0.05, check="positive", doc=LENGTH)
+    zmp_margin_min: float = spec(0.01, doc="a length in metres")
+    zmp_error_rms_max: float = spec(0.01, check="positive", doc=LENGTH)
+    zmp_error_max: float = spec(0.08, check="positive", doc=LENGTH)
     slip_max: float = spec(0.02, check="positive", doc=LENGTH)
     final_foot_error_max: float = spec(0.05, check="positive", doc=LENGTH)
-    touchdown_force_max: float = spec(2.0, check="positive",
+    touchdown_force_max: float = spec(1.5, check="positive",
                                       doc="a positive multiple of the robot's weight")
-    joint_utilisation_max: float = spec(1.0, check="positive", doc="a positive fraction")
+    joint_utilisation_max: float = spec(0.95, check="positive", doc="a positive fraction")
 
 
 @dataclass(frozen=True)

@@ -143,6 +143,7 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
         step_height=profile.walking.step_height, omega1=over.omega1, omega2=over.omega2,
         trailing_omega1=over.trailing_omega1, trailing_omega2=over.trailing_omega2,
         cap_above_box=over.swing_cap_above_box, time_factors=over.time_factors,
+        trailing_time_factors=over.trailing_time_factors,
         touchdown_points=over.touchdown_points, cap_points=over.cap_points)
     feet = feet_motion(steps, times, crossing.box, settings)
     rotation = ds.waist_yaw - crossing.box.yaw
@@ -240,14 +241,24 @@ def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
 
 
 def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
-    """Every joint inside its URDF range; InfeasibleError naming the first that is not."""
+    """Every joint inside its URDF range and under its URDF velocity limit (the paper's HRP-2
+    reached its motors' speed limits at 0.20 m); InfeasibleError naming the first that is not."""
     idx = robot.pos_index
-    lower, upper = robot.model.lowerPositionLimit[idx], robot.model.upperPositionLimit[idx]
-    bad = (q[:, idx] < lower - 1e-9) | (q[:, idx] > upper + 1e-9)
+    model = robot.model
+    angles = q[:, idx]
+    bad = (angles < model.lowerPositionLimit[idx] - 1e-9) | (
+        angles > model.upperPositionLimit[idx] + 1e-9)
     if bad.any():
         k, j = np.argwhere(bad)[0]
         raise InfeasibleError(f"{robot.joint_names[j]} leaves its range at t = {times[k]:.3f} s "
-                              f"({np.degrees(q[k, idx[j]]):.1f} deg)")
+                              f"({np.degrees(angles[k, j]):.1f} deg)")
+    limit = model.velocityLimit[robot.v_index]
+    speed = np.abs(np.gradient(angles, times, axis=0))
+    bad = speed > limit
+    if bad.any():
+        k, j = np.unravel_index(np.argmax(speed / limit), speed.shape)
+        raise InfeasibleError(f"{robot.joint_names[j]} turns at {speed[k, j]:.2f} rad/s, over "
+                              f"its {limit[j]:.2f} rad/s limit, at t = {times[k]:.3f} s")
 
 
 def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:

@@ -42,6 +42,7 @@ class SwingSettings:
     trailing_omega2: float
     cap_above_box: float
     time_factors: tuple[float, float, float, float]
+    trailing_time_factors: tuple[float, float, float, float]
     touchdown_points: int
     cap_points: int
 
@@ -97,15 +98,17 @@ def swing_knots(step: Step, box: SafetyBox, settings: SwingSettings) -> SwingKno
     start = rot.T @ (step.start.xy - origin)
     end = rot.T @ (step.end.xy - origin)
     geometry = step_over_geometry(step, box, settings)
-    omega1, omega2 = ((settings.omega1, settings.omega2) if step.kind == "over1" else
+    leading = step.kind == "over1"
+    omega1, omega2 = ((settings.omega1, settings.omega2) if leading else
                       (settings.trailing_omega1, settings.trailing_omega2))
+    factors = settings.time_factors if leading else settings.trailing_time_factors
     (_, z1), (_, z2) = control_points(geometry, omega1, omega2)
     # The cap point limits the swing to the highest of the box top and P1, P2, plus a margin.
     cap = max(box.height_z, z1, z2) + settings.cap_above_box
     local = step_over_knots(step.t_start, step.t_end, tuple(start), tuple(end), geometry,
                             omega1, omega2, swing_height_cap=cap,
                             n_touchdown=settings.touchdown_points, n_cap=settings.cap_points,
-                            time_factors=settings.time_factors)
+                            time_factors=factors)
     xy = np.column_stack([local.x, local.y]) @ rot.T + origin
     return SwingKnots(times=local.times, x=xy[:, 0], y=xy[:, 1], z=local.z, pitch=local.pitch,
                       yaw=local.yaw + step.stance.yaw)
@@ -121,7 +124,9 @@ def feet_motion(plan: FootstepPlan, times: np.ndarray, box: SafetyBox,
         yaw[side] = np.full(len(times), foot.yaw)
     for step in plan.steps:
         k = swing_knots(step, box, settings)
-        marks = landmarks(step, k, settings.time_factors) if step.kind in ("over1", "over2") else {}
+        factors = (settings.time_factors if step.kind == "over1"
+                   else settings.trailing_time_factors)
+        marks = landmarks(step, k, factors) if step.kind in ("over1", "over2") else {}
         knots.append((step, k, marks))
         inside = (times >= step.t_start) & (times <= step.t_end)
         after = times > step.t_end

@@ -52,6 +52,12 @@ class Robot:
     data: pin.Data = field(repr=False)
 
     @property
+    def v_index(self) -> np.ndarray:
+        """Indices in the velocity vector v of the joints in .pos column order."""
+        model = self.model
+        return np.array([model.joints[model.getJointId(n)].idx_v for n in self.joint_names])
+
+    @property
     def joint_names(self) -> tuple[str, ...]:
         """The joint names in .pos column order."""
         return self.config.joint_names

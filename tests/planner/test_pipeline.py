@@ -127,3 +127,11 @@ def test_yawed_off_centre_obstacle(sample, tmp_path):
     assert ds.front.yaw == pytest.approx(math.radians(20))
     assert result.plan.min_clearance_obstacle > 0.0
     assert min(v.min() for v in result.motion.knee.values()) >= result.robot.config.knee_min
+
+
+def test_joint_speeds_within_the_urdf_limits(planned):
+    """The guard of the planner: HRP-2's motors reached their speed limits at 0.20 m."""
+    result, _ = planned
+    m, robot = result.motion, result.robot
+    speed = np.abs(np.gradient(m.joints, m.times, axis=0))
+    assert (speed <= robot.model.velocityLimit[robot.v_index]).all()
