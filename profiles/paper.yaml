@@ -80,5 +80,6 @@ verify:                       # stepover verify: PyBullet dynamics and the bound
   final_foot_error_max: 0.05  # m, final foot positions against the plan
   touchdown_force_max: 1.5    # peak vertical force at a touch-down, in robot weights (chosen:
                               # section III-B smooths the touch-down against impacts)
-  joint_utilisation_max: 0.95 # fraction of the URDF's position range (from its middle), velocity
-                              # and effort limits; the motors saturate at 1 (chosen: 5 % reserve)
+  joint_utilisation_max: 0.95 # fraction of the URDF's velocity and effort limits a joint may use:
+                              # a motor saturates at 1 (chosen: 5 % reserve); positions may use
+                              # their whole range

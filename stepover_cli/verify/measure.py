@@ -1,0 +1,162 @@
+"""Figures measured on the simulation: ZMP from the contact forces, the support polygon, foot
+slip, touch-down forces and joint utilisation. Pure functions on arrays; world frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.ndimage import maximum_filter1d, uniform_filter1d
+
+CONTACT_FORCE_MIN = 5.0
+"""N: a foot carrying less vertical force than this is not in contact (chosen: 1 % of the
+robot's weight, above the solver's noise on a foot brushing the ground)."""
+ZMP_WINDOW = 5
+"""Samples (25 ms at 200 Hz) of the centred moving average of the contact wrench the ZMP is
+computed from: a force-sensor ZMP's bandwidth (-3 dB near 18 Hz). The rigid feet of the
+simulation load a single corner for up to 10 ms at an impact, which no body tips on; the
+average spreads such transients as a sole's compliance does."""
+TOUCHDOWN_WINDOW = (-0.1, 0.2)
+"""s around a planned touch-down where its impact is looked for (early or late landing)."""
+
+
+def contact_rows(points, step: int) -> list[tuple]:
+    """PyBullet contact points of the robot (body A) with the ground as rows of numbers: the
+    step, the robot link, the point on the ground (3), the ground's normal (3) and the normal
+    force, then each friction direction (3) followed by its force (world frame, m, N)."""
+    return [(step, c[3], *c[6], *c[7], c[9], *c[11], c[10], *c[13], c[12]) for c in points]
+
+
+def contact_wrenches(rows: np.ndarray, feet: tuple[int, int], steps: int) -> np.ndarray:
+    """Contact force and moment about the world origin on each foot and on the other links,
+    at each step, from the ``contact_rows`` (P, 17) of ``steps`` steps.
+
+    The force on the robot at a contact is the normal force along the ground's normal plus
+    the two friction forces along their directions. Returns (steps, 3, 6): right foot, left
+    foot, any other link; force x y z (N), moment x y z (N m).
+    """
+    out = np.zeros((steps, 3, 6))
+    if len(rows) == 0:
+        return out
+    step, link, (x, y, z) = rows[:, 0].astype(int), rows[:, 1], rows[:, 2:5].T
+    fx, fy, fz = (rows[:, 5:8] * rows[:, 8:9] + rows[:, 9:12] * rows[:, 12:13]
+                  + rows[:, 13:16] * rows[:, 16:17]).T
+    wrench = np.column_stack([fx, fy, fz, y * fz - z * fy, z * fx - x * fz, x * fy - y * fx])
+    source = np.where(link == feet[0], 0, np.where(link == feet[1], 1, 2))
+    np.add.at(out, (step, source), wrench)
+    return out
+
+
+def zmp_from_wrench(wrench: np.ndarray) -> np.ndarray:
+    """The ZMP on the ground plane z = 0 from the total contact wrench (..., 6) about the
+    world origin: the point where the horizontal moment vanishes,
+
+        x = -M_y / F_z,  y = M_x / F_z,
+
+    (..., 2) in m; NaN where the vertical force is below ``CONTACT_FORCE_MIN``.
+    """
+    fz = wrench[..., 2]
+    safe = np.where(fz > CONTACT_FORCE_MIN, fz, np.nan)
+    return np.stack([-wrench[..., 4] / safe, wrench[..., 3] / safe], axis=-1)
+
+
+def moving_average(values: np.ndarray, window: int) -> np.ndarray:
+    """Centred moving average of ``values`` (N, ...) over ``window`` samples along the first
+    axis (the end samples repeated beyond the ends)."""
+    return uniform_filter1d(np.asarray(values, dtype=float), window, axis=0, mode="nearest")
+
+
+def window_any(flags: np.ndarray, window: int) -> np.ndarray:
+    """Whether a flag (N, ...) is set at any sample of the centred ``window``."""
+    return maximum_filter1d(np.asarray(flags, dtype=bool), window, axis=0, mode="nearest")
+
+
+def polygon_margin(points: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """Signed distance (N,) from ``p`` (N, 2) to the edges of the convex hull of ``points``
+    (N, M, 2): positive inside (the distance to the nearest edge), negative outside.
+
+    An ordered pair of points is a counter-clockwise hull edge when no point lies on its right;
+    the margin is the smallest distance from ``p`` to the lines of those edges (outside the
+    hull, minus the distance to the farthest violated edge line, a lower bound of the true
+    distance that is exact near the polygon).
+    """
+    edge = points[:, None, :, :] - points[:, :, None, :]
+    normal = np.stack([-edge[..., 1], edge[..., 0]], axis=-1)
+    length = np.linalg.norm(normal, axis=-1)
+    offset = np.einsum("nijd,nid->nij", normal, points)
+    side = np.einsum("nijd,nkd->nijk", normal, points) - offset[..., None]
+    valid = (length > 1e-9) & (side.min(axis=-1) >= -1e-9)
+    distance = (np.einsum("nijd,nd->nij", normal, p) - offset) / np.where(valid, length, 1.0)
+    return np.where(valid, distance, np.inf).min(axis=(1, 2))
+
+
+def support_margin(zmp: np.ndarray, corners: np.ndarray, contact: np.ndarray) -> np.ndarray:
+    """Margin (N,) of the ZMP (N, 2) inside the support polygon: the convex hull of the sole
+    rectangles (``corners`` (N, 2, 4, 2), right foot first, projected on the ground) of the
+    feet in contact (``contact`` (N, 2)); NaN when no foot is in contact."""
+    margin = np.full(len(zmp), np.nan)
+    right, left = contact[:, 0], contact[:, 1]
+    for mask, hull in ((right & ~left, corners[:, 0]), (left & ~right, corners[:, 1]),
+                       (right & left, corners.reshape(len(zmp), 8, 2))):
+        if mask.any():
+            margin[mask] = polygon_margin(hull[mask], zmp[mask])
+    return margin
+
+
+def support_bounds(corners: np.ndarray, contact: np.ndarray) -> np.ndarray:
+    """Extent (N, 2, 2) of the support polygon: [[x_min, x_max], [y_min, y_max]] (m) of the
+    sole corners (N, 2, 4, 2) of the feet in contact; NaN when none is."""
+    masked = np.where(contact[:, :, None, None], corners, np.nan).reshape(len(corners), 8, 2)
+    return np.stack([np.fmin.reduce(masked, axis=1), np.fmax.reduce(masked, axis=1)], axis=-1)
+
+
+@dataclass(frozen=True)
+class Phase:
+    """A planned stance of one foot: ``side``, from touch-down ``start`` to lift-off ``end``
+    (s)."""
+
+    side: str
+    start: float
+    end: float
+
+
+def stance_phases(footsteps: list[dict], end: float) -> tuple[Phase, ...]:
+    """Each foot's stance phases from plan.json's footsteps: a foot stands from a footstep's
+    touch-down (``t_end``) to the next lift-off (``t_start``) of the same side, the last one
+    until ``end``."""
+    phases = []
+    for side in ("right", "left"):
+        steps = sorted((s for s in footsteps if s["side"] == side), key=lambda s: s["t_end"])
+        lift_offs = [s["t_start"] for s in steps[1:]] + [end]
+        phases += [Phase(side, s["t_end"], lift) for s, lift in zip(steps, lift_offs)]
+    return tuple(sorted(phases, key=lambda p: p.start))
+
+
+def slip(times: np.ndarray, sole_xy: np.ndarray, contact: np.ndarray, phase: Phase) -> float:
+    """Largest horizontal drift (m) of a sole (``sole_xy`` (N, 2), ``contact`` (N,)) from where
+    it stood at the first sample in contact of its stance ``phase``; 0 if never in contact."""
+    inside = (times >= phase.start) & (times <= phase.end) & contact
+    if not inside.any():
+        return 0.0
+    xy = sole_xy[inside]
+    return float(np.linalg.norm(xy - xy[0], axis=1).max())
+
+
+def touchdown_peak(times: np.ndarray, force_z: np.ndarray, t_touchdown: float) -> float:
+    """Peak vertical force (N) of a foot (``force_z`` (N,)) around a planned touch-down."""
+    start, end = t_touchdown + TOUCHDOWN_WINDOW[0], t_touchdown + TOUCHDOWN_WINDOW[1]
+    window = (times >= start) & (times <= end)
+    return float(force_z[window].max()) if window.any() else 0.0
+
+
+def utilisation(values: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Fraction (N, J) of the range [lower, upper] (J,) used by ``values`` (N, J), counted from
+    the middle of the range: 0 in the middle, 1 at either end."""
+    middle, half = (upper + lower) / 2, (upper - lower) / 2
+    return np.abs(values - middle) / half
+
+
+def tilt(rotation_matrices: np.ndarray) -> np.ndarray:
+    """Angle (N,) in rad between a body's z axis and the vertical, from (N, 3, 3) rotations."""
+    return np.arccos(np.clip(rotation_matrices[:, 2, 2], -1.0, 1.0))

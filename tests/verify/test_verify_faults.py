@@ -1,0 +1,61 @@
+"""Motions broken on purpose fail verification, on the check that names the fault."""
+
+import pytest
+
+from stepover_cli.verify import verify_motion
+
+from .conftest import copy_motion, move_obstacle, speed_up, swing_joints
+
+FALL = {"root height error", "root tilt"}
+
+
+def failed(directory) -> set[str]:
+    return {c.name for c in verify_motion(directory, progress=False).failed()}
+
+
+@pytest.fixture(scope="module")
+def twice_as_fast(sample_motion):
+    directory = copy_motion(sample_motion, "twice-as-fast")
+    speed_up(directory, 2.0)
+    return failed(directory)
+
+
+@pytest.fixture(scope="module")
+def obstacle_closer(sample_motion):
+    directory = copy_motion(sample_motion, "obstacle-closer")
+    move_obstacle(directory, -0.10)
+    return failed(directory)
+
+
+@pytest.fixture(scope="module")
+def fast_wrist(sample_motion):
+    """The right wrist turned by 0.2 rad at 5 Hz while walking: 6.3 rad/s, the URDF allows 5."""
+    directory = copy_motion(sample_motion, "fast-wrist")
+    assert swing_joints(directory, ["RARM_JOINT4"], 0.2, 5.0, 3.0, 4.0) > 5.0
+    return failed(directory)
+
+
+@pytest.fixture(scope="module")
+def waving_arms(sample_motion):
+    """Both shoulders swung +-0.5 rad at 1.2 Hz in single support before the step-over,
+    within their 4 rad/s: the swing rocks the robot on its stance foot."""
+    directory = copy_motion(sample_motion, "waving-arms")
+    assert swing_joints(directory, ["RARM_JOINT0", "LARM_JOINT0"], 0.5, 1.2, 4.8, 6.0) < 4.0
+    return failed(directory)
+
+
+def test_twice_as_fast_falls(twice_as_fast):
+    assert FALL <= twice_as_fast
+
+
+def test_obstacle_moved_towards_the_robot_is_hit(obstacle_closer):
+    assert {"obstacle contact", "obstacle clearance"} <= obstacle_closer
+
+
+def test_a_joint_beyond_its_velocity_limit_is_named(fast_wrist):
+    assert fast_wrist == {"arms velocity"}
+
+
+def test_arms_swung_hard_tip_the_robot(waving_arms):
+    assert "support margin" in waving_arms
+    assert FALL <= waving_arms
