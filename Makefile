@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test demo bench lint clean
+.PHONY: install test demo docs bench lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,10 +18,17 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 demo: $(STAMP)
-	$(BIN)/stepover plan samples/paper-15x5.yaml -o out/paper-15x5
+	$(BIN)/stepover plan samples/paper-15x5.yaml -o out/paper-15x5 --profile paper-fig5
 	$(BIN)/stepover verify out/paper-15x5
 	$(BIN)/stepover plot out/paper-15x5
 	@echo "figures: out/paper-15x5/plots/  report: out/paper-15x5/verify/report.md"
+
+docs: demo
+	cp out/paper-15x5/plots/fig4_zmp_com.png out/paper-15x5/plots/fig5_arm_cog.png \
+	   out/paper-15x5/plots/side_view.png out/paper-15x5/plots/joints_legs.png \
+	   out/paper-15x5/plots/zmp_error.png out/paper-15x5/plots/top_view.png docs/
+	cp out/paper-15x5/verify/snapshots.png docs/verify_snapshots.png
+	cp out/paper-15x5/verify/zmp.png docs/verify_zmp.png
 
 bench: $(STAMP)
 	@for b in bench/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

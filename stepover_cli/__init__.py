@@ -4,6 +4,7 @@ Implements Verrelst, Stasse, Yokoi and Vanderborght, "Dynamically Stepping Over 
 the Humanoid Robot HRP-2" (IEEE-RAS Humanoids 2006).
 """
 
+from . import verify as _verify_package  # noqa: F401  (bound first: ``verify`` is the function)
 from .api import PlanResult, plan, verify
 from .api import plot as plot_motion
 from .config import load_obstacle, load_profile, resolve_profile, resolve_robot
