@@ -137,7 +137,8 @@ def plot(motion_dir, output, fmt, as_json):
 @click.option("--com-height", type=float, help="CoM height z_c in metres (default: profile's).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
               help="Write to FILE instead of stdout.")
-def gains(profile, com_height, output):
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def gains(profile, com_height, output, as_json):
     """Print the preview-control gains in the layout of PreviewControlParameters.ini."""
     from .config import resolve_profile
     from .planner.preview_control import format_gains_ini, preview_gains
@@ -148,10 +149,19 @@ def gains(profile, com_height, output):
     gains_ = preview_gains(com_height or settings.com_height, settings.dt, settings.preview_time,
                            settings.q_error, settings.r_input)
     text = format_gains_ini(gains_)
+    if output is not None:
+        output.write_text(text, encoding="utf-8")
+    if as_json:
+        emit_json({"com_height": gains_.com_height, "dt": gains_.dt,
+                   "preview_time": gains_.preview_time,
+                   "state_gain": [float(v) for v in gains_.state_gain],
+                   "integral_gain": float(gains_.integral_gain),
+                   "preview_gains": [float(v) for v in gains_.preview_gains],
+                   "ini": str(output) if output is not None else None})
+        return
     if output is None:
         click.echo(text, nl=not text.endswith("\n"))
         return
-    output.write_text(text, encoding="utf-8")
     click.echo(str(output), err=True)
 
 
@@ -162,8 +172,13 @@ def robot() -> None:
 
 @robot.command("build")
 @click.argument("robot_dir", type=click.Path(file_okay=False, exists=True, path_type=Path))
-def robot_build(robot_dir):
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def robot_build(robot_dir, as_json):
     """Generate ROBOT_DIR's URDF from its model.yaml."""
     from .robot.urdf_builder import write_robot
 
-    click.echo(str(write_robot(robot_dir)))
+    urdf = write_robot(robot_dir)
+    if as_json:
+        emit_json({"urdf": str(urdf)})
+    else:
+        click.echo(str(urdf))

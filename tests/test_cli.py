@@ -103,3 +103,42 @@ def test_missing_motion_directory_exits_2(command, tmp_path):
     result = run(command, tmp_path / "nothing-here")
     assert result.exit_code == 2
     assert "plan.json" in result.stderr and "Traceback" not in result.output
+
+
+def test_gains_json_and_bad_height():
+    info = json.loads(run("gains", "--json").stdout)
+    assert info["com_height"] == 0.814 and len(info["preview_gains"]) == 320
+    assert len(info["state_gain"]) == 3 and info["integral_gain"] > 0
+    bad = run("gains", "--com-height", "-1")
+    assert bad.exit_code == 2 and "--com-height" in bad.stderr
+
+
+def test_robot_build_regenerates_the_committed_urdf(tmp_path):
+    import shutil
+
+    robot_dir = tmp_path / "hrp2"
+    shutil.copytree(ROOT / "robots" / "hrp2", robot_dir)
+    (robot_dir / "hrp2.urdf").unlink()
+    info = json.loads(run("robot", "build", robot_dir, "--json").stdout)
+    assert Path(info["urdf"]).read_bytes() == (ROOT / "robots" / "hrp2" / "hrp2.urdf").read_bytes()
+    (robot_dir / "model.yaml").write_text("name: broken\n")
+    bad = run("robot", "build", robot_dir)
+    assert bad.exit_code == 2 and "model.yaml" in bad.stderr and "Traceback" not in bad.output
+
+
+def test_verify_exits_1_naming_the_failed_check(paper_plan, tmp_path):
+    import shutil
+
+    _, motion_dir = paper_plan
+    broken = tmp_path / "moved"
+    shutil.copytree(motion_dir, broken, ignore=shutil.ignore_patterns("verify", "plots"))
+    plan_file = broken / "plan.json"
+    document = json.loads(plan_file.read_text())
+    for key in ("urdf", "config"):
+        document["robot"][key] = str((motion_dir / document["robot"][key]).resolve())
+    document["obstacle"]["position"][0] -= 0.10
+    plan_file.write_text(json.dumps(document))
+    result = run("verify", broken, "--json")
+    assert result.exit_code == 1
+    info = json.loads(result.stdout)
+    assert info["passed"] is False and "obstacle contact" in info["failed"]

@@ -52,3 +52,7 @@ def test_python_example_runs(scratch, capsys):
     printed = capsys.readouterr().out.splitlines()
     assert printed[2].startswith("True")
     assert "inside the support polygon" in printed[3]
+
+
+def test_readme_lists_the_paper_profile_as_it_is():
+    assert blocks("yaml")[0] == (ROOT / "profiles" / "paper.yaml").read_text(encoding="utf-8")

@@ -19,15 +19,18 @@ about the link's centre of mass with the parallel-axis theorem,
 from __future__ import annotations
 
 import io
+import os
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import trimesh
-import yaml
 import yourdfpy
 from scipy.spatial.transform import Rotation
+
+from ..config.schema import read_yaml
+from ..errors import InputError
 
 MODEL_FILE = "model.yaml"
 HEADER = (
@@ -56,8 +59,7 @@ class Solid:
 
 def load_params(path: str | Path) -> dict:
     """Read a robot model description (the YAML file documented in robots/hrp2/model.yaml)."""
-    with Path(path).open(encoding="utf-8") as stream:
-        return yaml.safe_load(stream)
+    return read_yaml(Path(path))
 
 
 def build_urdf(params: dict) -> str:
@@ -102,13 +104,19 @@ def write_robot(robot_dir: Path) -> Path:
     """
     robot_dir = Path(robot_dir)
     params = load_params(robot_dir / MODEL_FILE)
-    for relative_path, text in build_meshes(params).items():
-        mesh_path = robot_dir / relative_path
-        mesh_path.parent.mkdir(parents=True, exist_ok=True)
-        mesh_path.write_text(text, encoding="utf-8")
-    urdf_path = robot_dir / params["urdf_file"]
-    urdf_path.write_text(build_urdf(params), encoding="utf-8")
-    return urdf_path
+    try:
+        files = dict(build_meshes(params))
+        files[params["urdf_file"]] = build_urdf(params)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InputError(robot_dir / MODEL_FILE, str(exc).strip("'\""),
+                         "a model description like robots/hrp2/model.yaml") from None
+    for relative_path, text in files.items():
+        target = robot_dir / relative_path
+        target.parent.mkdir(parents=True, exist_ok=True)
+        staging = target.with_name(f".{target.name}.tmp")
+        staging.write_text(text, encoding="utf-8")
+        os.replace(staging, target)
+    return robot_dir / params["urdf_file"]
 
 
 def box_solid(size: np.ndarray) -> Solid:
