@@ -273,8 +273,9 @@ def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.nda
     pts = np.einsum("nfij,cj->nfci", rot, corners) + xyz[:, :, None, :]
     a = pts.reshape(len(q), -1, 3)
     b = np.roll(pts, -1, axis=2).reshape(len(q), -1, 3)
-    names = [f"{side} sole {edge}" for side in ("right", "left")
-             for edge in ("outer edge", "toe", "inner edge", "heel")]
+    edges = {"right": ("outer edge", "toe", "inner edge", "heel"),
+             "left": ("inner edge", "toe", "outer edge", "heel")}
+    names = [f"{side} sole {edge}" for side in ("right", "left") for edge in edges[side]]
     return a, b, names
 
 
@@ -290,7 +291,14 @@ def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list
     inner = dataclasses.replace(box, half_width_x=box.half_width_x - CONTACT_TOLERANCE,
                                 half_length_y=box.half_length_y - CONTACT_TOLERANCE,
                                 height_z=box.height_z - CONTACT_TOLERANCE)
-    hits = segments_hit_box(a.reshape(-1, 3), b.reshape(-1, 3), inner).reshape(a.shape[:2])
+    # Only segments within reach of the box are tested: the bounding sphere of each against
+    # that of the box.
+    centre = np.array([*box.position_xy, 0.5 * box.height_z])
+    radius = np.linalg.norm([box.half_width_x, box.half_length_y, 0.5 * box.height_z])
+    reach = np.linalg.norm(0.5 * (a + b) - centre, axis=-1) - 0.5 * np.linalg.norm(b - a, axis=-1)
+    near = reach <= radius
+    hits = np.zeros(a.shape[:2], dtype=bool)
+    hits[near] = segments_hit_box(a[near], b[near], inner)
     if hits.any():
         k, j = np.argwhere(hits)[0]
         raise InfeasibleError(f"the {names[j]} enters the obstacle's safety box at "

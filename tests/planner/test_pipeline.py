@@ -135,3 +135,21 @@ def test_joint_speeds_within_the_urdf_limits(planned):
     m, robot = result.motion, result.robot
     speed = np.abs(np.gradient(m.joints, m.times, axis=0))
     assert (speed <= robot.model.velocityLimit[robot.v_index]).all()
+
+
+def test_clearance_guard_catches_a_leg_inside_the_box(planned):
+    """The planner's own check fails when the obstacle stands where a foot swings."""
+    from stepover_cli.errors import InfeasibleError
+    from stepover_cli.planner.pipeline import motion_clearance
+
+    result, _ = planned
+    plan = result.plan
+    q = motion_q(result)
+    over1 = plan.footsteps.step("over1")
+    swing_x = plan.double_support.front.x - 0.2
+    box = safety_box((swing_x, over1.end.y), 0.0, 0.15, 0.05, 0.2, 0.03, 0.03)
+    with pytest.raises(InfeasibleError, match="enters the obstacle's safety box"):
+        motion_clearance(result.robot, q, result.motion.times, [box], plan.footsteps)
+    clear, where = motion_clearance(result.robot, q, result.motion.times, [plan.box],
+                                    plan.footsteps)[0]
+    assert clear >= 0.0 and "at t =" in where
