@@ -57,7 +57,7 @@ def stages() -> None:
                                     plan.delta_table)
     t_feas, _ = best(lambda: P.search(robot, problem, 1))
     t_steps, steps = best(lambda: plan_footsteps(
-        ds, crossing, walk.step_length, walk.step_width,
+        ds, walk.step_length, walk.step_width,
         Timing(walk.single_support, walk.double_support),
         Timing(over.single_support, over.double_support), walk.start_duration,
         walk.end_duration, walk.recovery_steps))

@@ -36,7 +36,7 @@ step_over:                    # sections III-B and IV
   trailing_omega1_deg: -20.0  # second leg at P1: toe down, heel up behind the obstacle (chosen)
   trailing_omega2_deg: 0.0    # second leg at P2 (chosen)
   swing_cap_above_box: 0.04   # m, cap of the swing above the box top and P1, P2 (chosen)
-  touchdown_points: 5         # extra points of eq. (8) on [t2, t3] (chosen)
+  touchdown_points: 5         # extra points of eq. (8) on [t2, t3], >= 4 (chosen)
   cap_points: 4               # extra points of eq. (8) on each side of the cap (chosen)
   zmp_at_sole_centre: true    # section IV: ZMP in the middle of the foot
   waist_yaw_deg: 25.0         # waist rotation during the double support over the obstacle

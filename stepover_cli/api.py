@@ -39,26 +39,36 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     InputError (bad input) or InfeasibleError (the obstacle cannot be stepped over).
     """
     spec = load_obstacle(obstacle_file)
-    robot_config = robot if isinstance(robot, RobotConfig) else resolve_robot(robot or spec.robot)
-    profile_values = (profile if isinstance(profile, Profile)
-                      else resolve_profile(profile or spec.profile))
+    robot_config = robot if isinstance(robot, RobotConfig) else resolve_robot(
+        robot or _beside(obstacle_file, spec.robot))
+    profile_given = profile if profile is not None else _beside(obstacle_file, spec.profile)
+    profile_values = (profile_given if isinstance(profile_given, Profile)
+                      else resolve_profile(profile_given))
     loaded = load_robot(robot_config)
     result = plan_motion(loaded, spec.obstacle, profile_values)
     files: tuple[Path, ...] = ()
     if output is not None:
         basename = name or spec.name or Path(obstacle_file).stem
         inputs = {"obstacle_file": Path(obstacle_file).name, "robot": robot_config.name,
-                  "profile": profile_values.name
-                  if not isinstance(profile, str) or not Path(profile).exists() else
-                  str(Path(profile).resolve())}
+                  "profile": profile_values.name if isinstance(profile_given, Profile | None)
+                  else str(profile_given)}
         files = tuple(write_motion(result, loaded, Path(output), basename, inputs))
     return PlanResult(plan=result, robot=loaded, summary=summary(result), files=files)
+
+
+def _beside(obstacle_file: str | Path, reference: str | None) -> str | None:
+    """A robot or profile named in an obstacle file: a relative path there is relative to
+    the obstacle file's folder; a name stays a name."""
+    if reference is None:
+        return None
+    candidate = Path(obstacle_file).parent / reference
+    return str(candidate) if candidate.exists() else reference
 
 
 def verify(motion_dir: str | Path, profile: str | None = None, stabilizer: bool | None = None,
            progress: bool | None = None):
     """Simulate and check a motion directory (``stepover verify``); returns the VerifyReport."""
-    from .verify import verify_motion
+    from .verify.run import verify_motion
 
     return verify_motion(motion_dir, profile=profile, stabilizer=stabilizer, progress=progress)
 

@@ -91,9 +91,9 @@ def plan(obstacle, output, robot, profile, basename, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def verify(motion_dir, profile, stabilizer, as_json):
     """Play MOTION_DIR in a PyBullet dynamic simulation and check it."""
-    from .verify import verify_motion
+    from .api import verify as verify_api
 
-    report = verify_motion(motion_dir, profile=profile, stabilizer=stabilizer)
+    report = verify_api(motion_dir, profile=profile, stabilizer=stabilizer)
     failed = report.failed()
     if as_json:
         emit_json({"passed": report.passed, "checks": report.to_dict()["checks"],
@@ -119,9 +119,9 @@ def verify(motion_dir, profile, stabilizer, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def plot(motion_dir, output, fmt, as_json):
     """Draw the figures of MOTION_DIR (the paper's Figs. 2-5 and more)."""
-    from .plot import plot_motion
+    from .api import plot as plot_api
 
-    result = plot_motion(motion_dir, output=output, fmt=fmt)
+    result = plot_api(motion_dir, output=output, fmt=fmt)
     if as_json:
         emit_json({"figures": {path.stem: str(path) for path in result.files},
                    "missing": list(result.missing)})

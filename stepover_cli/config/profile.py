@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
+from ..errors import InputError
 from .schema import from_mapping, read_yaml, spec
 
 LENGTH = "a positive length in metres"
@@ -26,7 +27,7 @@ class PreviewSettings:
     q_error: float = spec(1.0, check="positive", doc="a positive weight")
     r_input: float = spec(1.0e-9, check="positive", doc="a positive weight")
     second_stage: bool = spec(True)
-    second_stage_passes: int = spec(2, doc="a number of passes >= 1")
+    second_stage_passes: int = spec(2, minimum=1, doc="a number of passes >= 1")
 
 
 @dataclass(frozen=True)
@@ -48,7 +49,7 @@ class WalkingSettings:
     step_height: float = spec(0.05, check="positive", doc=LENGTH)
     start_duration: float = spec(2.3, check="positive", doc=TIME)
     end_duration: float = spec(2.0, check="positive", doc=TIME)
-    recovery_steps: int = spec(2, doc="a number of steps >= 0")
+    recovery_steps: int = spec(2, doc="0, or a number of steps >= 2")
     first_leg: Literal["right", "left"] = spec("right")
 
 
@@ -58,17 +59,17 @@ class StepOverSettings:
 
     single_support: float = spec(1.5, check="positive", doc=TIME)
     double_support: float = spec(0.04, check="positive", doc=TIME)
-    time_factors: tuple[float, float, float, float] = spec((2.0, 3.7, 1.0, 3.0),
-                                                           doc="four positive numbers")
+    time_factors: tuple[float, float, float, float] = spec(
+        (2.0, 3.7, 1.0, 3.0), check="positive", doc="four positive numbers")
     trailing_time_factors: tuple[float, float, float, float] = spec(
-        (3.0, 2.7, 1.0, 3.0), doc="four positive numbers")
+        (3.0, 2.7, 1.0, 3.0), check="positive", doc="four positive numbers")
     omega1: float = spec(20.0, deg=True, doc="an angle in degrees")
     omega2: float = spec(10.0, deg=True, doc="an angle in degrees")
     trailing_omega1: float = spec(-20.0, deg=True, doc="an angle in degrees")
     trailing_omega2: float = spec(0.0, deg=True, doc="an angle in degrees")
     swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
-    touchdown_points: int = spec(5, doc="a number of points >= 2")
-    cap_points: int = spec(4, doc="a number of points >= 1")
+    touchdown_points: int = spec(5, minimum=4, doc="a number of points >= 4")
+    cap_points: int = spec(4, minimum=1, doc="a number of points >= 1")
     zmp_at_sole_centre: bool = spec(True)
     waist_yaw: float = spec(25.0, deg=True, doc="an angle in degrees")
     chest_pitch: float = spec(0.0, deg=True, doc="an angle in degrees")
@@ -82,12 +83,12 @@ class FeasibilitySettings:
     """The double-support search of section III-A and the delta_DS look-up table (eq. 5)."""
 
     step_length_max: float = spec(0.60, check="positive", doc=LENGTH)
-    step_length_increments: int = spec(10, doc="a number of increments >= 1")
+    step_length_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
     hip_height_span: float = spec(0.095, check="positive", doc=LENGTH)
-    hip_height_increments: int = spec(10, doc="a number of increments >= 1")
+    hip_height_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
-    motion_attempts: int = spec(12, doc="a number of attempts >= 1")
+    motion_attempts: int = spec(12, minimum=1, doc="a number of attempts >= 1")
 
 
 @dataclass(frozen=True)
@@ -136,4 +137,8 @@ class Profile:
 
 def load_profile(path: str | Path) -> Profile:
     """Read and validate a profile file; omitted fields take the paper's defaults."""
-    return from_mapping(Profile, read_yaml(Path(path)), str(path), "")
+    profile = from_mapping(Profile, read_yaml(Path(path)), str(path), "")
+    if profile.walking.recovery_steps == 1:
+        raise InputError(path, "walking.recovery_steps",
+                         "0, or at least 2 steps to stop with the feet side by side", 1)
+    return profile

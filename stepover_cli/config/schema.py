@@ -5,6 +5,7 @@ Each dataclass field declares what it accepts through its metadata:
 - ``check``: ``"positive"``, ``"non_negative"``, ``"fraction"`` (0..1) or ``None``;
 - ``deg``: the YAML key is the field name plus ``_deg`` and holds degrees; the field holds
   radians (DESIGN.md: degrees only in YAML fields whose name says ``_deg``);
+- ``minimum``: the smallest value an integer field takes;
 - ``doc``: a few words on the expected value, used in error messages.
 
 Errors name the file, the dotted field path and what was expected; unknown keys are errors.
@@ -27,9 +28,9 @@ T = TypeVar("T")
 
 
 def spec(default: Any = dataclasses.MISSING, *, check: str | None = None, deg: bool = False,
-         doc: str = "") -> Any:
+         minimum: int = 0, doc: str = "") -> Any:
     """A dataclass field with a validation rule (see the module docstring)."""
-    meta = {"check": check, "deg": deg, "doc": doc}
+    meta = {"check": check, "deg": deg, "minimum": minimum, "doc": doc}
     if isinstance(default, (list, dict)):
         raise TypeError("use tuples or nested dataclasses for defaults")
     if deg and isinstance(default, (int, float)):
@@ -120,9 +121,7 @@ def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, wh
             raise InputError(source, where, _type_name(hint), value)
         return value
     if origin is tuple:
-        return _convert_tuple(hint, value, source, where)
-    if origin is dict:
-        return _convert_dict(hint, value, source, where)
+        return _convert_tuple(hint, value, f, source, where)
     if hint is bool:
         if not isinstance(value, bool):
             raise InputError(source, where, "true or false", value)
@@ -132,8 +131,9 @@ def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, wh
             raise InputError(source, where, "a non-empty string", value)
         return value
     if hint is int:
-        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-            raise InputError(source, where, "a non-negative integer", value)
+        minimum = f.metadata.get("minimum", 0) if f is not None else 0
+        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+            raise InputError(source, where, f"an integer >= {minimum}", value)
         return value
     if hint is float:
         return _convert_number(value, f, source, where)
@@ -153,7 +153,9 @@ def _convert_number(value: Any, f: dataclasses.Field | None, source: str, where:
     return math.radians(value) if meta.get("deg") else float(value)
 
 
-def _convert_tuple(hint: Any, value: Any, source: str, where: str) -> tuple:
+def _convert_tuple(hint: Any, value: Any, f: dataclasses.Field | None, source: str,
+                   where: str) -> tuple:
+    """A list: every item checked like the field (its ``check`` applies to each number)."""
     args = get_args(hint)
     if not isinstance(value, (list, tuple)):
         raise InputError(source, where, "a list", value)
@@ -163,13 +165,4 @@ def _convert_tuple(hint: Any, value: Any, source: str, where: str) -> tuple:
         if len(value) != len(args):
             raise InputError(source, where, f"a list of {len(args)} values", value)
         items = list(zip(args, value))
-    return tuple(_convert(h, v, None, source, f"{where}[{i}]") for i, (h, v) in enumerate(items))
-
-
-def _convert_dict(hint: Any, value: Any, source: str, where: str) -> dict:
-    key_type, value_type = get_args(hint)
-    if not isinstance(value, dict):
-        raise InputError(source, where, "a mapping", value)
-    return {_convert(key_type, k, None, source, where): _convert(value_type, v, None, source,
-                                                                f"{where}.{k}")
-            for k, v in value.items()}
+    return tuple(_convert(h, v, f, source, f"{where}[{i}]") for i, (h, v) in enumerate(items))

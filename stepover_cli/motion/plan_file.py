@@ -41,8 +41,9 @@ def summary(plan: Plan) -> dict:
         "zmp_error_rms_stage2": _r(np.sqrt(np.mean(e2**2))),
         "min_knee_deg": _r(math.degrees(min(v.min() for v in m.knee.values())), 6),
         "min_clearance": _r(plan.min_clearance_obstacle),
-        "min_clearance_safety_box": _r(plan.min_clearance),
-        "min_clearance_where": plan.min_clearance_where,
+        "min_clearance_where": plan.min_clearance_obstacle_where,
+        "min_clearance_safety_box": _r(plan.min_clearance_box),
+        "min_clearance_safety_box_where": plan.min_clearance_box_where,
     }
 
 

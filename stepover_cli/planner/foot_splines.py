@@ -217,19 +217,24 @@ def _spaced_knots(
 
 
 def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: CubicSpline,
-             geometry: StepOverGeometry) -> np.ndarray:
+             geometry: StepOverGeometry, heel_on_far_face: bool) -> np.ndarray:
     """x at the knot times: data set (7a), the descent on [t2, t3] kept off the box.
 
-    When the foot lands with its heel on the far face (x_end = x_far + d_ah, as the front
-    foot on o_4), X_P2 is only d_ah (1 - cos omega2) short of the foothold and a spline through
-    (7a) alone overshoots it while the foot comes down. On [t2, t3] x then follows the foot's
+    When the foot lands with its heel on the far face (``heel_on_far_face``: x_end = x_far +
+    d_ah, as the front foot on o_4, and the second foot beside it), X_P2 is only
+    d_ah (1 - cos omega2) short of the foothold and a spline through (7a) alone overshoots it
+    while the foot comes down. On [t2, t3] x then follows the foot's
     rotation, x = x_end - d_ah (1 - cos pitch), so the heel slides down the far face; the
     spline on [t0, t2] meets that descent with the same speed.
     """
     t0, t1, tc, t2, t3 = t
     x_end = x[-1]
-    if not np.isclose(x_end, geometry.x_far + geometry.heel_to_ankle, atol=1e-12):
+    if not heel_on_far_face:
         return _clamped(t, x)(times)
+    if not np.isclose(x_end, geometry.x_far + geometry.heel_to_ankle, atol=1e-9):
+        raise ValueError(f"a foot landing with its heel on the far face has its ankle at "
+                         f"x_far + d_ah = {geometry.x_far + geometry.heel_to_ankle} m, not "
+                         f"{x_end} m")
     d = geometry.heel_to_ankle
     speed = -d * np.sin(pitch(t2)) * pitch(t2, 1)
     approach = CubicSpline(np.asarray(t[:4], float), np.asarray(x[:4], float),
@@ -253,6 +258,7 @@ def step_over_knots(
     time_factors: Sequence[float] = HRP2_TIME_FACTORS,
     yaw_start: float = 0.0,
     yaw_end: float = 0.0,
+    heel_on_far_face: bool = False,
 ) -> SwingKnots:
     """Knots of a step-over swing, data sets (7a)-(7c) with the extra points of eqs. (8)-(9).
 
@@ -272,9 +278,13 @@ def step_over_knots(
     - y and yaw: a rest-to-rest cubic from start to end value (knots at t0 and t3, values at
       the inner times read from it), monotone.
 
-    Eq. (6c) puts X_P2 within d_ah (1 - cos omega2) of the first leg's touch-down x, so the
-    clamped x spline passes the touch-down point and comes back (2.2 cm for a 0.48 m step,
-    omega2 = 10 deg, 1.5 s); the height may exceed the cap between knots by a few mm.
+    Eq. (6c) puts X_P2 within d_ah (1 - cos omega2) of the touch-down x of a foot landing with
+    its heel on the far face; a clamped x spline through (7a) alone then passes the touch-down
+    point and comes back (2.2 cm for a 0.48 m step, omega2 = 10 deg, 1.5 s). With
+    ``heel_on_far_face`` the descent instead follows the foot's rotation (see _x_knots). The
+    height may exceed the cap between knots by a few mm. The cap point sits where the time
+    factors put it (79 % of [t1, t2] with HRP-2's), not in the middle of [t1, t2] as the
+    paper's text has it: the factors are those of the HRP-2 generator.
 
     Args:
         t0, t3: lift-off and touch-down times, s.
@@ -288,6 +298,7 @@ def step_over_knots(
         n_cap: eq. (8)'s n on each of [t1, tc] and [tc, t2].
         time_factors: relative durations of the four intervals.
         yaw_start, yaw_end: foot yaw about +z at lift-off and touch-down, rad.
+        heel_on_far_face: the foot lands with its heel on the far face (x_end = x_far + d_ah).
 
     Returns:
         The knots, step frame.
@@ -311,7 +322,7 @@ def step_over_knots(
     return SwingKnots(
         times=times,
         x=_x_knots(times, (t0, t1, tc, t2, t3), (start_xy[0], x_p1, x_c, x_p2, end_xy[0]),
-                   pitch_knots, geometry),
+                   pitch_knots, geometry, heel_on_far_face),
         y=cubic_transition(times, t0, t3, start_xy[1], end_xy[1]),
         z=np.concatenate(([0.0, z_p1], rise[1], fall[1], land[1])),
         pitch=pitch_knots(times),

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .feasibility import CrossingFrame, DoubleSupport, Foothold
+from ..errors import InfeasibleError
+from .feasibility import DoubleSupport, Foothold
 
 STEP_OVER_KINDS = ("pre", "over1", "over2", "post")
 ZMP_SHIFT = 0.6
@@ -93,26 +94,27 @@ def _placement(centre: np.ndarray, yaw: float, side: str, step_width: float) -> 
                     float(centre[1] + math.cos(yaw) * half), float(yaw))
 
 
-def plan_footsteps(double_support: DoubleSupport, crossing: CrossingFrame, step_length: float,
-                   step_width: float, walking: Timing, step_over: Timing, start_duration: float,
+def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width: float,
+                   walking: Timing, step_over: Timing, start_duration: float,
                    end_duration: float, recovery_steps: int) -> FootstepPlan:
     """The step sequence from the start pose (feet at (0, +/- step_width / 2), yaw 0) over the
-    obstacle and to the stop. Raises ValueError when the obstacle is too close to the start."""
+    obstacle and to the stop. Raises InfeasibleError when the obstacle is too close to the
+    start."""
     rear, front = double_support.rear, double_support.front
     first = front.side
     pre_first = _beside(rear, first, step_width)
     goal = 0.5 * (rear.xy + pre_first.xy)
     distance = float(np.hypot(*goal))
     if goal @ np.array([math.cos(rear.yaw), math.sin(rear.yaw)]) <= 0.0:
-        raise ValueError("the obstacle is too close to the start pose to step over it: the "
-                         "rear foot would have to stand behind the start")
+        raise InfeasibleError("the obstacle is too close to the start pose to step over it: "
+                              "the rear foot would have to stand behind the start")
     strides = max(1, math.ceil(distance / step_length - 1e-9))
     initial = {s: _placement(np.zeros(2), 0.0, s, step_width) for s in ("right", "left")}
     # Approach: leading feet at fractions k / strides of the way, the last two side by side.
     fractions = [min(k, strides) / strides for k in range(1, strides + 2)]
     sides = [first if (strides - j) % 2 else rear.side for j in range(strides + 1)]
     targets = [_placement(goal * f, rear.yaw * f, s, step_width) for f, s in zip(fractions, sides)]
-    targets[-2:] = [pre_first, rear] if sides[-1] == rear.side else targets[-2:]
+    targets[-2:] = [pre_first, rear]
     kinds = ["approach"] * strides + ["pre"]
     moves = list(zip(kinds, targets))
     moves += [("over1", front), ("over2", _beside(front, rear.side, step_width))]

@@ -52,9 +52,10 @@ class Plan:
     feet: FeetMotion
     body: BodyMotion
     motion: Motion
-    min_clearance: float
-    min_clearance_where: str
+    min_clearance_box: float
+    min_clearance_box_where: str
     min_clearance_obstacle: float
+    min_clearance_obstacle_where: str
 
 
 def crossing_frame(obstacle: Obstacle, profile: Profile, sole_width: float) -> CrossingFrame:
@@ -116,13 +117,13 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     failures = []
     for ds in candidates:
         try:
-            steps = plan_footsteps(ds, crossing, walk.step_length, walk.step_width,
+            steps = plan_footsteps(ds, walk.step_length, walk.step_width,
                                    Timing(walk.single_support, walk.double_support),
                                    Timing(over.single_support, over.double_support),
                                    walk.start_duration, walk.end_duration, walk.recovery_steps)
             return _generate(robot, profile, obstacle, crossing, table, ds, steps, gains,
                              walking_height)
-        except (ValueError, InfeasibleError) as exc:
+        except InfeasibleError as exc:
             failures.append(f"step {ds.step_length:.3f} m, hip {ds.hip_height:.3f} m: {exc}")
     raise InfeasibleError(f"no feasible double support gives a feasible motion "
                           f"({len(failures)} tried); " + "; ".join(failures[-2:]))
@@ -173,8 +174,8 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
     check_joint_limits(robot, q, times)
     obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                               obstacle.length, 0.0, 0.0)
-    (clearance, where), (to_obstacle, _) = motion_clearance(robot, q, times,
-                                                            [crossing.box, obstacle_box], steps)
+    (to_box, box_where), (to_obstacle, obstacle_where) = motion_clearance(
+        robot, q, times, [crossing.box, obstacle_box], steps)
     motion = Motion(
         times=times, joints=q[:, robot.pos_index], root_xyz=q[:, :3].copy(),
         root_rpy=np.column_stack([np.zeros(n), np.zeros(n), body.root_yaw]),
@@ -185,22 +186,20 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
         root_no_arms=None if no_arms is None else no_arms[keep])
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=feet, body=body,
-                motion=motion, min_clearance=clearance, min_clearance_where=where,
-                min_clearance_obstacle=to_obstacle)
+                motion=motion, min_clearance_box=to_box, min_clearance_box_where=box_where,
+                min_clearance_obstacle=to_obstacle, min_clearance_obstacle_where=obstacle_where)
 
 
 @dataclass(frozen=True, eq=False)
 class Stages:
     """The outcome of the preview stages: whole-body q (N, nq), the leg IK, the multibody ZMP
-    before (zmp1) and after (zmp2) the second stage, the multibody CoM, and the CoM the last
-    stage asked for (target_com, (N, 2)); world frame."""
+    before (zmp1) and after (zmp2) the second stage and the multibody CoM; world frame."""
 
     q: np.ndarray
     legs: dict
     zmp1: np.ndarray
     zmp2: np.ndarray
     com: np.ndarray
-    target_com: np.ndarray
 
 
 def preview_stages(robot: Robot, gains: PreviewGains, settings, zmp_ref: np.ndarray, stage1,
@@ -212,12 +211,12 @@ def preview_stages(robot: Robot, gains: PreviewGains, settings, zmp_ref: np.ndar
     zmp1, com = multibody_zmp(robot, q, settings.dt)
     zmp, target = zmp1, stage1
     for _ in range(settings.second_stage_passes if settings.second_stage else 0):
-        target = correct(gains, target, zmp - zmp_ref)
-        guess = q[:, :2] + (target.com - stage1.com)
+        previous, target = target, correct(gains, target, zmp - zmp_ref)
+        guess = q[:, :2] + (target.com - previous.com)
         q, legs = solve_whole_body(robot, target.com, body.hip_height, body.root_yaw, feet,
                                    joints, root_guess=guess)
         zmp, com = multibody_zmp(robot, q, settings.dt)
-    return Stages(q=q, legs=legs, zmp1=zmp1, zmp2=zmp, com=com, target_com=target.com)
+    return Stages(q=q, legs=legs, zmp1=zmp1, zmp2=zmp, com=com)
 
 
 def crop_feet(feet: FeetMotion, keep: slice) -> FeetMotion:
@@ -282,8 +281,8 @@ def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.nda
 def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list[SafetyBox],
                      steps: FootstepPlan) -> list[tuple[float, str]]:
     """The smallest distance from the shanks' leg layout and the soles to each box during the
-    step-over steps (m, and which segment when); InfeasibleError if any segment enters the
-    first box (the safety box) anywhere in the motion."""
+    step-over steps (m, and which segment when; sampled every 20 ms); InfeasibleError if any
+    segment enters the first box (the safety box) anywhere in the motion (every sample)."""
     a1, b1, n1 = shank_segments_world(robot, q)
     a2, b2, n2 = sole_segments_world(robot, q)
     a, b, names = np.concatenate([a1, a2], 1), np.concatenate([b1, b2], 1), n1 + n2

@@ -108,7 +108,7 @@ def swing_knots(step: Step, box: SafetyBox, settings: SwingSettings) -> SwingKno
     local = step_over_knots(step.t_start, step.t_end, tuple(start), tuple(end), geometry,
                             omega1, omega2, swing_height_cap=cap,
                             n_touchdown=settings.touchdown_points, n_cap=settings.cap_points,
-                            time_factors=factors)
+                            time_factors=factors, heel_on_far_face=True)
     xy = np.column_stack([local.x, local.y]) @ rot.T + origin
     return SwingKnots(times=local.times, x=xy[:, 0], y=xy[:, 1], z=local.z, pitch=local.pitch,
                       yaw=local.yaw + step.stance.yaw)

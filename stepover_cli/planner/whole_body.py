@@ -15,6 +15,9 @@ from ..robot.leg_ik import rot_z
 from ..robot.posture import com_positions, configuration
 from .trajectories import FeetMotion
 
+CONVERGED = 1e-6
+"""m: a CoM fit worse than this after all iterations is an error, not a motion."""
+
 
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
@@ -35,13 +38,14 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
+    sole_rot = {side: feet.rotation(side) for side in robot.legs}
     for _ in range(iterations):
         q[active, :2] = root_xy[active]
         for side, leg in robot.legs.items():
             solution = solve_leg(robot, side, q[active], feet.position[side][active],
-                                 feet.rotation(side)[active])
+                                 sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
-            legs[side] = _merge(legs[side], solution, active, len(q))
+            legs[side] = _merge(legs[side], solution, active)
         com = com_positions(robot, q[active])[:, :2]
         error = com_xy[active] - com
         if previous is not None:
@@ -56,10 +60,15 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
         previous = (root_xy[active][keep], com[keep])
         root_xy[active] += error / slope[active]
         active = active[keep]
+    else:
+        worst = float(np.abs(error).max())
+        if worst > CONVERGED:
+            raise IKError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
+                          f"after {iterations} iterations")
     return q, legs
 
 
-def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray, n: int) -> LegSolution:
+def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
     """``into`` with the samples ``rows`` replaced by ``part``."""
     if into is None:
         return part

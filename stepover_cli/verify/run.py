@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pybullet
 
-from ..config import Profile, RobotConfig, load_robot_config, resolve_profile
+from ..config import Profile, RobotConfig, resolve_profile
 from ..config.profile import VerifySettings
 from ..errors import InputError
 from ..motion.readers import MotionDirectory, read_motion
@@ -38,7 +38,7 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
         profile or motion.plan.get("inputs", {}).get("profile") or "paper")
     settings = chosen.verify if stabilizer is None else replace(chosen.verify,
                                                                 stabilizer=bool(stabilizer))
-    config = load_robot_config(motion.robot_config_path)
+    config = motion.robot_config()
     names = list(motion.plan["joint_names"])
     if tuple(names) != config.joint_names or len(motion.times) < 2:
         raise InputError(motion.path, "", f"a motion of two samples or more of the joints of "
@@ -63,7 +63,7 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
 def _simulate(motion: MotionDirectory, config: RobotConfig, settings: VerifySettings,
               progress: bool | None) -> tuple[World, Playback, Recording]:
     """Build the world, place the robot on its first posture and play the motion."""
-    world = build_world(motion.urdf_path, config, motion.plan["obstacle"], settings.friction,
+    world = build_world(config.urdf_path, config, motion.plan["obstacle"], settings.friction,
                         1.0 / settings.sim_rate)
     playback = _playback(settings, float(motion.times[1] - motion.times[0]))
     names = list(motion.plan["joint_names"])

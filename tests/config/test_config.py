@@ -110,3 +110,16 @@ def test_unknown_robot_and_profile_names():
         resolve_robot("no-such-robot")
     with pytest.raises(InputError, match="profile name"):
         resolve_profile("no-such-profile")
+
+
+@pytest.mark.parametrize("text, field", [
+    ("step_over:\n  touchdown_points: 3\n", "step_over.touchdown_points: expected an integer >= 4"),
+    ("step_over:\n  time_factors: [2.0, -1.0, 1.0, 3.0]\n", "step_over.time_factors[1]"),
+    ("feasibility:\n  motion_attempts: 0\n", "feasibility.motion_attempts"),
+    ("walking:\n  recovery_steps: 1\n", "walking.recovery_steps"),
+])
+def test_profile_bounds_are_input_errors(tmp_path, text, field):
+    path = tmp_path / "p.yaml"
+    path.write_text(text)
+    with pytest.raises(InputError, match=field.replace("[", r"\[").replace("]", r"\]")):
+        load_profile(path)

@@ -47,7 +47,7 @@ SAMPLES = np.arange(0.0, SWING + 0.5e-3, 1e-3)  # 1 ms
 
 
 def first_leg_knots(**overrides):
-    arguments = {"swing_height_cap": CAP} | overrides
+    arguments = {"swing_height_cap": CAP, "heel_on_far_face": True} | overrides
     return step_over_knots(
         0.0, SWING, (0.0, LATERAL), (X_ADS, LATERAL), FIRST_LEG, OMEGA1, OMEGA2, **arguments
     )
@@ -232,7 +232,8 @@ def test_extra_points_keep_pitch_on_7c_and_x_through_its_control_points():
 def test_step_over_swing_clears_the_safety_box(leg, omegas_deg):
     geometry, start, end = LEGS[leg]
     omega1, omega2 = np.radians(omegas_deg)
-    knots = step_over_knots(0.0, SWING, start, end, geometry, omega1, omega2, swing_height_cap=CAP)
+    knots = step_over_knots(0.0, SWING, start, end, geometry, omega1, omega2, swing_height_cap=CAP,
+                            heel_on_far_face=True)
     positions, pitch, _ = swing_trajectory(knots).evaluate(SAMPLES)
     x, z = sole_points(positions, pitch, geometry)
     # The clamped spline through the descent knots ripples by a fraction of a millimetre where
@@ -330,3 +331,11 @@ def test_cap_below_the_control_points_is_refused():
 def test_too_few_touchdown_points_are_refused():
     with pytest.raises(ValueError, match="n_touchdown"):
         first_leg_knots(n_touchdown=3)
+
+
+def test_plain_7a_spline_overshoots_the_foothold_that_the_heel_mode_avoids():
+    """Why the descent follows the foot's rotation: (7a) alone passes the touch-down point."""
+    plain = swing_trajectory(first_leg_knots(heel_on_far_face=False)).evaluate(SAMPLES)[0]
+    heel = swing_trajectory(first_leg_knots()).evaluate(SAMPLES)[0]
+    assert plain[:, 0].max() > X_ADS + 0.01
+    assert heel[:, 0].max() <= X_ADS + 1e-4

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from stepover_cli.planner.collision import safety_box
-from stepover_cli.planner.feasibility import CrossingFrame, DoubleSupport, Foothold
+from stepover_cli.errors import InfeasibleError
+from stepover_cli.planner.feasibility import DoubleSupport, Foothold
 from stepover_cli.planner.footsteps import STEP_OVER_KINDS, Timing, plan_footsteps, zmp_reference
 
 WALK, OVER = Timing(0.78, 0.02), Timing(1.5, 0.04)
@@ -26,8 +26,7 @@ def double_support(yaw=0.0, rear_x=0.5, length=0.45, lateral=0.0):
 
 
 def footsteps(ds):
-    box = safety_box((1.0, 0.0), ds.rear.yaw, 0.15, 0.05, 1.0, 0.03, 0.03)
-    return plan_footsteps(ds, CrossingFrame(box=box, lateral=0.0), 0.23, 0.19, WALK, OVER,
+    return plan_footsteps(ds, 0.23, 0.19, WALK, OVER,
                           2.3, 2.0, 2)
 
 
@@ -70,5 +69,5 @@ def test_zmp_reference_is_continuous_and_starts_and_ends_between_the_feet():
 
 
 def test_obstacle_behind_the_start_is_refused():
-    with pytest.raises(ValueError, match="too close"):
+    with pytest.raises(InfeasibleError, match="too close"):
         footsteps(double_support(rear_x=-0.3))
