@@ -43,7 +43,7 @@ def stages() -> None:
     from stepover_cli.planner import pipeline as P
     from stepover_cli.planner.footsteps import Timing, plan_footsteps, zmp_reference
     from stepover_cli.planner.preview_control import preview_gains, track
-    from stepover_cli.planner.trajectories import SwingSettings, body_motion, feet_motion
+    from stepover_cli.planner.trajectories import body_motion, feet_motion
     from stepover_cli.robot import load_robot
 
     spec = load_obstacle(ROOT / "samples" / "paper-15x5.yaml")
@@ -62,11 +62,7 @@ def stages() -> None:
         Timing(over.single_support, over.double_support), walk.start_duration,
         walk.end_duration, walk.recovery_steps))
     times = np.arange(int(round(steps.duration / pre.dt)) + 1) * pre.dt
-    settings = SwingSettings(sole.heel_to_ankle, sole.ankle_to_tip, walk.step_height,
-                             over.omega1, over.omega2, over.trailing_omega1,
-                             over.trailing_omega2, over.swing_cap_above_box, over.time_factors,
-                             over.trailing_time_factors,
-                             over.touchdown_points, over.cap_points)
+    settings = P.swing_settings(robot, profile)
     t_zmp, zmp = best(lambda: zmp_reference(steps, times, sole.centre_x, True))
     t_feet, feet = best(lambda: feet_motion(steps, times, crossing.box, settings))
     body = body_motion(steps, times, feet, float(plan.motion.hip_height[0]), ds.hip_height,

@@ -6,6 +6,8 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import InputError
 from .schema import from_mapping, read_yaml, spec
 
@@ -30,6 +32,13 @@ class Sole:
     width: float = spec(check="positive", doc="a positive length in metres")
     heel_to_ankle: float = spec(check="positive", doc="a positive length in metres")
     ankle_to_tip: float = spec(check="positive", doc="a positive length in metres")
+
+    def corners(self) -> np.ndarray:
+        """The sole rectangle's corners (4, 3) in the sole frame (z = 0), counter-clockwise
+        from the heel on the -y side: heel -y, tip -y, tip +y, heel +y."""
+        half = 0.5 * self.width
+        return np.array([[-self.heel_to_ankle, -half, 0.0], [self.ankle_to_tip, -half, 0.0],
+                         [self.ankle_to_tip, half, 0.0], [-self.heel_to_ankle, half, 0.0]])
 
     @property
     def centre_x(self) -> float:
@@ -114,6 +123,10 @@ def load_robot_config(path: str | Path) -> RobotConfig:
                                  ("left_arm", robot.left_arm, hs.left_arm)]:
         if len(names) != len(angles):
             raise InputError(path, f"half_sitting_deg.{field}", f"{len(names)} angles", len(angles))
+    sole = robot.sole
+    if abs(sole.heel_to_ankle + sole.ankle_to_tip - sole.length) > 1e-9:
+        raise InputError(path, "sole.length", "heel_to_ankle + ankle_to_tip",
+                         sole.length)
     robot = replace(robot, path=str(path.resolve()))
     if not robot.urdf_path.is_file():
         raise InputError(path, "urdf", "an existing URDF file", str(robot.urdf))

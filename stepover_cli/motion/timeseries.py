@@ -18,7 +18,6 @@ import numpy as np
 from .motion import Motion
 
 SIDES = ("right", "left")
-FOOT = ("x", "y", "z", "pitch", "yaw")
 
 
 def columns(motion: Motion) -> dict[str, np.ndarray]:

@@ -106,10 +106,12 @@ class FeasibilityProblem:
     @property
     def minimal_step_length(self) -> float:
         """O_w + 2 S_w + d_ah + d_at: both feet just outside the safety box."""
-        return 2 * self.crossing.box.half_width_x + self.heel_to_ankle + self.ankle_to_tip
+        return minimal_step_length(self.crossing.box, self.heel_to_ankle, self.ankle_to_tip)
 
 
-SEGMENTS = (("shin", 0), ("shin", 1), ("shin", 2), ("calf", 0), ("calf", 1))
+def minimal_step_length(box: SafetyBox, heel_to_ankle: float, ankle_to_tip: float) -> float:
+    """O_w + 2 S_w + d_ah + d_at (m): the shortest step with both feet outside the box."""
+    return 2 * box.half_width_x + heel_to_ankle + ankle_to_tip
 
 
 def leg_segments(robot: Robot) -> tuple[np.ndarray, np.ndarray, list[str]]:
@@ -131,12 +133,16 @@ def shank_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.nd
     Eq. (4) up to its last factor: Pinocchio's forward kinematics gives R_{b->w} R_{l->b} l^leg.
     Returns start points (N, 2S, 3), end points (N, 2S, 3) and names ("right shin 1", ...).
     """
-    local_a, local_b, names = leg_segments(robot)
     frames = [robot.legs[side].shank_frame for side in ("right", "left")]
-    xyz, rot = frame_placements(robot, q, frames)
+    return _layout_in_world(robot, *frame_placements(robot, q, frames))
+
+
+def _layout_in_world(robot: Robot, xyz: np.ndarray, rot: np.ndarray):
+    """The leg layout placed by the shank frames' world poses (N, 2, 3) and (N, 2, 3, 3)."""
+    local_a, local_b, names = leg_segments(robot)
     a = np.einsum("nfij,sj->nfsi", rot, local_a) + xyz[:, :, None, :]
     b = np.einsum("nfij,sj->nfsi", rot, local_b) + xyz[:, :, None, :]
-    n = len(q)
+    n = len(xyz)
     labels = [f"{side} {name}" for side in ("right", "left") for name in names]
     return a.reshape(n, -1, 3), b.reshape(n, -1, 3), labels
 
@@ -145,10 +151,10 @@ def leg_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndar
     """The shanks' leg-layout segments and the thighs (hip centre to knee axis), world frame:
     (N, S, 3) twice and the names; the thighs keep the body over the obstacle, the shanks
     are the paper's leg layout."""
-    a, b, labels = shank_segments_world(robot, q)
-    xyz, _ = frame_placements(robot, q, [robot.legs[s].shank_frame for s in ("right", "left")])
-    rot = root_rotation(q)
-    hips = np.stack([q[:, :3] + rot @ robot.legs[s].hip_offset for s in ("right", "left")], 1)
+    xyz, rot = frame_placements(robot, q, [robot.legs[s].shank_frame for s in ("right", "left")])
+    a, b, labels = _layout_in_world(robot, xyz, rot)
+    root = root_rotation(q)
+    hips = np.stack([q[:, :3] + root @ robot.legs[s].hip_offset for s in ("right", "left")], 1)
     return (np.concatenate([a, hips], 1), np.concatenate([b, xyz], 1),
             labels + ["right thigh", "left thigh"])
 

@@ -25,6 +25,7 @@ from .feasibility import (
     DoubleSupport,
     FeasibilityProblem,
     Infeasible,
+    minimal_step_length,
     search,
     shank_segments_world,
 )
@@ -67,6 +68,18 @@ def crossing_frame(obstacle: Obstacle, profile: Profile, sole_width: float) -> C
     return CrossingFrame(box=box, lateral=float(np.clip(lateral, -room, room)))
 
 
+def swing_settings(robot: Robot, profile: Profile) -> SwingSettings:
+    """What the swing splines need, from the robot's sole and the profile."""
+    sole, over = robot.config.sole, profile.step_over
+    return SwingSettings(
+        heel_to_ankle=sole.heel_to_ankle, ankle_to_tip=sole.ankle_to_tip,
+        step_height=profile.walking.step_height, omega1=over.omega1, omega2=over.omega2,
+        trailing_omega1=over.trailing_omega1, trailing_omega2=over.trailing_omega2,
+        cap_above_box=over.swing_cap_above_box, time_factors=over.time_factors,
+        trailing_time_factors=over.trailing_time_factors,
+        touchdown_points=over.touchdown_points, cap_points=over.cap_points)
+
+
 def feasibility_problem(robot: Robot, profile: Profile, crossing: CrossingFrame,
                         walking_height: float, table: DeltaTable) -> FeasibilityProblem:
     """The numbers of the section III-A search, taken from the robot and the profile."""
@@ -102,10 +115,9 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     com_ahead = float(com_positions(robot, start[None])[0, 0] - start[0])
     pre = profile.preview
     gains = preview_gains(pre.com_height, pre.dt, pre.preview_time, pre.q_error, pre.r_input)
-    problem = feasibility_problem(robot, profile, crossing, walking_height,
-                                  DeltaTable((0.0,), (0.5,)))
-    table = _delta_table(robot, profile, gains, problem.minimal_step_length, com_ahead)
-    problem = dataclasses.replace(problem, delta_ds=table)
+    minimal = minimal_step_length(crossing.box, sole.heel_to_ankle, sole.ankle_to_tip)
+    table = _delta_table(robot, profile, gains, minimal, com_ahead)
+    problem = feasibility_problem(robot, profile, crossing, walking_height, table)
     try:
         candidates = search(robot, problem, profile.feasibility.motion_attempts)
     except Infeasible as exc:
@@ -139,14 +151,7 @@ def _generate(robot, profile, obstacle, crossing, table, ds, steps, gains, walki
     pad = stages * gains.preview_steps
     times = np.round(np.arange(-pad, n) * pre.dt, 9)
     zmp_ref = zmp_reference(steps, times, sole.centre_x, over.zmp_at_sole_centre)
-    settings = SwingSettings(
-        heel_to_ankle=sole.heel_to_ankle, ankle_to_tip=sole.ankle_to_tip,
-        step_height=profile.walking.step_height, omega1=over.omega1, omega2=over.omega2,
-        trailing_omega1=over.trailing_omega1, trailing_omega2=over.trailing_omega2,
-        cap_above_box=over.swing_cap_above_box, time_factors=over.time_factors,
-        trailing_time_factors=over.trailing_time_factors,
-        touchdown_points=over.touchdown_points, cap_points=over.cap_points)
-    feet = feet_motion(steps, times, crossing.box, settings)
+    feet = feet_motion(steps, times, crossing.box, swing_settings(robot, profile))
     rotation = ds.waist_yaw - crossing.box.yaw
     body = body_motion(steps, times, feet, walking_height, ds.hip_height, rotation,
                        over.chest_pitch, over.arm_pitch_back if over.arm_motion else 0.0)
@@ -262,11 +267,7 @@ def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
 
 def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
     """The four edges of each sole rectangle in the world frame: (N, 8, 3) twice, names."""
-    sole = robot.config.sole
-    corners = np.array([[-sole.heel_to_ankle, -0.5 * sole.width, 0.0],
-                        [sole.ankle_to_tip, -0.5 * sole.width, 0.0],
-                        [sole.ankle_to_tip, 0.5 * sole.width, 0.0],
-                        [-sole.heel_to_ankle, 0.5 * sole.width, 0.0]])
+    corners = robot.config.sole.corners()
     frames = [robot.legs[side].sole_frame for side in ("right", "left")]
     xyz, rot = frame_placements(robot, q, frames)
     pts = np.einsum("nfij,cj->nfci", rot, corners) + xyz[:, :, None, :]

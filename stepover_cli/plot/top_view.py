@@ -25,10 +25,7 @@ def rotate(xy: np.ndarray, yaw: float) -> np.ndarray:
 def sole_corners(position: np.ndarray, yaw: float, sole: Sole) -> np.ndarray:
     """The sole rectangle (4, 2) in the world frame: the foothold ``position`` is the point
     beneath the ankle, d_ah^X behind it to the heel and d_at^X ahead to the tip."""
-    half = 0.5 * sole.width
-    local = np.array([[-sole.heel_to_ankle, -half], [sole.ankle_to_tip, -half],
-                      [sole.ankle_to_tip, half], [-sole.heel_to_ankle, half]])
-    return rotate(local, yaw) + np.asarray(position, dtype=float)
+    return rotate(sole.corners()[:, :2], yaw) + np.asarray(position, dtype=float)
 
 
 def sole_point(step: dict, x: float, y: float) -> np.ndarray:

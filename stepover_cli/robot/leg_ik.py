@@ -122,14 +122,11 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
         ok[k] = np.linalg.norm(err) < 1e-6
         out[k] = qk[rows]
     straight = leg.thigh + leg.shank
-    hip = q[:, :3] + np.einsum("nij,j->ni", _root_rot(q), leg.hip_offset)
+    hip = q[:, :3] + np.einsum("nij,j->ni", Rotation.from_quat(q[:, 3:7]).as_matrix(),
+                               leg.hip_offset)
     ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
     return LegSolution(angles=out, reachable=ok,
                        reach=np.linalg.norm(hip - ankle, axis=1) / straight)
-
-
-def _root_rot(q: np.ndarray) -> np.ndarray:
-    return Rotation.from_quat(q[:, 3:7]).as_matrix()
 
 
 def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,

@@ -78,6 +78,11 @@ def load_robot(config: RobotConfig) -> Robot:
             raise InputError(config.path, "joint_names", "joints of the URDF", name)
     pos_index = np.array([model.joints[model.getJointId(n)].idx_q for n in config.joint_names])
     legs = {side: _leg_geometry(model, config, side) for side in ("right", "left")}
+    for side, leg in legs.items():
+        if abs(leg.ankle_height - config.ankle_height) > 1e-6:
+            raise InputError(config.path, "ankle_height",
+                             f"the URDF's ankle-to-sole height ({leg.ankle_height:.4f} m, "
+                             f"{side} leg)", config.ankle_height)
     return Robot(config=config, model=model, pos_index=pos_index, legs=legs,
                  mass=float(pin.computeTotalMass(model)), data=model.createData())
 

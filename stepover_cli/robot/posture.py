@@ -25,11 +25,6 @@ def configuration(robot: Robot, root_xyz: np.ndarray, root_rot: np.ndarray,
     return q
 
 
-def pos_angles(robot: Robot, q: np.ndarray) -> np.ndarray:
-    """The joint angles (N, n_joints) of q (N, nq) in .pos column order."""
-    return np.atleast_2d(q)[:, robot.pos_index]
-
-
 def root_rotation(q: np.ndarray) -> np.ndarray:
     """The root rotations (N, 3, 3) in the world frame."""
     return Rotation.from_quat(np.atleast_2d(q)[:, 3:7]).as_matrix()

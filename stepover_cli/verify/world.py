@@ -37,8 +37,8 @@ from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
 from ..errors import InputError
+from ..planner.preview_control import GRAVITY
 
-GRAVITY = 9.81
 """m/s^2."""
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
@@ -201,9 +201,7 @@ def sole_corners(sole: Sole, sole_xyz: np.ndarray, sole_rotation: Rotation) -> n
     The rectangle lies in the sole frame's x-y plane: from ``heel_to_ankle`` behind to
     ``ankle_to_tip`` in front of the ankle, ``width`` wide.
     """
-    xs = (-sole.heel_to_ankle, sole.ankle_to_tip, sole.ankle_to_tip, -sole.heel_to_ankle)
-    ys = (-sole.width / 2, -sole.width / 2, sole.width / 2, sole.width / 2)
-    local = np.column_stack([xs, ys, np.zeros(4)])
+    local = sole.corners()
     matrices = sole_rotation.as_matrix().reshape(-1, 3, 3)
     return np.asarray(sole_xyz).reshape(-1, 1, 3) + np.einsum("nij,kj->nki", matrices, local)
 

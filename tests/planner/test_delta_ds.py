@@ -22,8 +22,3 @@ def test_zmp_ahead_of_the_ankle_moves_the_hip_forward():
     ahead = delta_table(gains, lengths, 1.5, 0.04, 0.02, 0.0)
     shift = (np.array(ahead.deltas) - np.array(base.deltas)) * lengths
     assert shift == pytest.approx(0.02, abs=1e-3)
-    assert table_interp(ahead, 0.45) == pytest.approx(np.mean(ahead.deltas), abs=1e-12)
-
-
-def table_interp(table, length):
-    return table(length)

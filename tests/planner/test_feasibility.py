@@ -10,31 +10,26 @@ from stepover_cli.config import Obstacle, resolve_profile
 from stepover_cli.planner.collision import segments_hit_box, to_obstacle_frame
 from stepover_cli.planner.feasibility import (
     DeltaTable,
-    FeasibilityProblem,
     Infeasible,
     footholds,
     leg_segments_world,
     search,
 )
-from stepover_cli.planner.pipeline import crossing_frame
+from stepover_cli.planner.pipeline import crossing_frame, feasibility_problem
 from stepover_cli.robot import solve_leg
 from stepover_cli.robot.leg_ik import rot_z
 from stepover_cli.robot.posture import configuration, half_sitting_joints, stand
 
 
 def problem(hrp2, height=0.15, width=0.05, yaw_deg=0.0, position=(0.8, 0.0), **changes):
+    """The search of the paper profile for an obstacle, delta_DS fixed at 0.5."""
     profile = resolve_profile("paper")
     obstacle = Obstacle(height=height, width=width, length=1.0, position=position,
                         yaw=math.radians(yaw_deg))
-    sole = hrp2.config.sole
-    base = FeasibilityProblem(
-        crossing=crossing_frame(obstacle, profile, sole.width), heel_to_ankle=sole.heel_to_ankle,
-        ankle_to_tip=sole.ankle_to_tip, step_width=0.19,
-        walking_hip_height=float(stand(hrp2, half_sitting_joints(hrp2))[2]),
-        hip_height_span=0.095, step_length_max=0.60, step_length_increments=10,
-        hip_height_increments=10, knee_min=hrp2.config.knee_min,
-        waist_yaw=profile.step_over.waist_yaw, front_side="right",
-        delta_ds=DeltaTable((0.3, 0.6), (0.5, 0.5)))
+    crossing = crossing_frame(obstacle, profile, hrp2.config.sole.width)
+    base = feasibility_problem(hrp2, profile, crossing,
+                               float(stand(hrp2, half_sitting_joints(hrp2))[2]),
+                               DeltaTable((0.3, 0.6), (0.5, 0.5)))
     return dataclasses.replace(base, **changes)
 
 

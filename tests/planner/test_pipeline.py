@@ -118,11 +118,10 @@ def test_same_inputs_give_identical_files(planned, tmp_path):
     assert a == b
 
 
-@pytest.mark.parametrize("sample", ["yawed-15x5"])
-def test_yawed_off_centre_obstacle(sample, tmp_path):
+def test_yawed_off_centre_obstacle():
     from stepover_cli import plan
 
-    result = plan(ROOT / "samples" / f"{sample}.yaml")
+    result = plan(ROOT / "samples" / "yawed-15x5.yaml")
     ds = result.plan.double_support
     assert ds.front.yaw == pytest.approx(math.radians(20))
     assert result.plan.min_clearance_obstacle > 0.0
