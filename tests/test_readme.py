@@ -29,9 +29,12 @@ def usage_commands() -> list[list[str]]:
 
 @pytest.fixture
 def scratch(tmp_path, monkeypatch):
-    """A working directory with the repository's samples, robots and profiles beside it."""
+    """A working directory with copies of the repository's samples, robots and profiles (the
+    README's `stepover robot build robots/hrp2/` rewrites its copy)."""
+    import shutil
+
     for name in ("samples", "robots", "profiles"):
-        (tmp_path / name).symlink_to(ROOT / name, target_is_directory=True)
+        shutil.copytree(ROOT / name, tmp_path / name)
     monkeypatch.chdir(tmp_path)
     return tmp_path
 
