@@ -141,4 +141,8 @@ def test_verify_exits_1_naming_the_failed_check(paper_plan, tmp_path):
     result = run("verify", broken, "--json")
     assert result.exit_code == 1
     info = json.loads(result.stdout)
+    assert set(info) == {"passed", "checks", "failed", "report"}
     assert info["passed"] is False and "obstacle contact" in info["failed"]
+    for check in info["checks"]:
+        assert {"name", "value", "threshold", "unit", "passed", "bound", "detail"} <= set(check)
+    assert Path(info["report"]).is_file()
