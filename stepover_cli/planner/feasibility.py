@@ -134,11 +134,12 @@ def shank_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.nd
     Returns start points (N, 2S, 3), end points (N, 2S, 3) and names ("right shin 1", ...).
     """
     frames = [robot.legs[side].shank_frame for side in ("right", "left")]
-    return _layout_in_world(robot, *frame_placements(robot, q, frames))
+    return layout_in_world(robot, *frame_placements(robot, q, frames))
 
 
-def _layout_in_world(robot: Robot, xyz: np.ndarray, rot: np.ndarray):
-    """The leg layout placed by the shank frames' world poses (N, 2, 3) and (N, 2, 3, 3)."""
+def layout_in_world(robot: Robot, xyz: np.ndarray, rot: np.ndarray):
+    """The leg layout of both shanks placed by the shank frames' world positions (N, 2, 3) and
+    rotations (N, 2, 3, 3): start points (N, 2S, 3), end points (N, 2S, 3), names."""
     local_a, local_b, names = leg_segments(robot)
     a = np.einsum("nfij,sj->nfsi", rot, local_a) + xyz[:, :, None, :]
     b = np.einsum("nfij,sj->nfsi", rot, local_b) + xyz[:, :, None, :]
@@ -152,7 +153,7 @@ def leg_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndar
     (N, S, 3) twice and the names; the thighs keep the body over the obstacle, the shanks
     are the paper's leg layout."""
     xyz, rot = frame_placements(robot, q, [robot.legs[s].shank_frame for s in ("right", "left")])
-    a, b, labels = _layout_in_world(robot, xyz, rot)
+    a, b, labels = layout_in_world(robot, xyz, rot)
     root = root_rotation(q)
     hips = np.stack([q[:, :3] + root @ robot.legs[s].hip_offset for s in ("right", "left")], 1)
     return (np.concatenate([a, hips], 1), np.concatenate([b, xyz], 1),

@@ -188,7 +188,7 @@ def _clamped(times: ArrayLike, values: ArrayLike) -> CubicSpline:
     return CubicSpline(np.asarray(times, float), np.asarray(values, float), bc_type="clamped")
 
 
-def _split_times(t0: float, t3: float, time_factors: Sequence[float]) -> tuple[float, float, float]:
+def split_times(t0: float, t3: float, time_factors: Sequence[float]) -> tuple[float, float, float]:
     """t1, tc, t2 splitting [t0, t3] into four intervals proportional to time_factors."""
     factors = np.asarray(time_factors, float)
     if factors.shape != (4,) or np.any(factors <= 0.0):
@@ -312,7 +312,7 @@ def step_over_knots(
         )
     if n_touchdown < _MIN_TOUCHDOWN_POINTS:
         raise ValueError(f"n_touchdown must be at least {_MIN_TOUCHDOWN_POINTS}, got {n_touchdown}")
-    t1, tc, t2 = _split_times(t0, t3, time_factors)
+    t1, tc, t2 = split_times(t0, t3, time_factors)
     rise = _spaced_knots(t1, tc, z_p1, cap, (cap - z_p1) / (tc - t1), 0.0, n_cap)
     fall = _spaced_knots(tc, t2, cap, z_p2, 0.0, (z_p2 - cap) / (t2 - tc), n_cap)
     land = _spaced_knots(t2, t3, z_p2, 0.0, *touchdown_speeds(z_p2, t2, t3), n_touchdown)

@@ -25,9 +25,9 @@ from .feasibility import (
     DoubleSupport,
     FeasibilityProblem,
     Infeasible,
+    layout_in_world,
     minimal_step_length,
     search,
-    shank_segments_world,
 )
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
 from .multibody_zmp import multibody_zmp
@@ -267,12 +267,17 @@ def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
 
 def sole_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
     """The four edges of each sole rectangle in the world frame: (N, 8, 3) twice, names."""
-    corners = robot.config.sole.corners()
     frames = [robot.legs[side].sole_frame for side in ("right", "left")]
-    xyz, rot = frame_placements(robot, q, frames)
-    pts = np.einsum("nfij,cj->nfci", rot, corners) + xyz[:, :, None, :]
-    a = pts.reshape(len(q), -1, 3)
-    b = np.roll(pts, -1, axis=2).reshape(len(q), -1, 3)
+    return soles_in_world(robot, *frame_placements(robot, q, frames))
+
+
+def soles_in_world(robot: Robot, xyz: np.ndarray, rot: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """The sole edges placed by the sole frames' world positions (N, 2, 3) and rotations
+    (N, 2, 3, 3)."""
+    pts = np.einsum("nfij,cj->nfci", rot, robot.config.sole.corners()) + xyz[:, :, None, :]
+    a = pts.reshape(len(xyz), -1, 3)
+    b = np.roll(pts, -1, axis=2).reshape(len(xyz), -1, 3)
     edges = {"right": ("outer edge", "toe", "inner edge", "heel"),
              "left": ("inner edge", "toe", "outer edge", "heel")}
     names = [f"{side} sole {edge}" for side in ("right", "left") for edge in edges[side]]
@@ -284,8 +289,11 @@ def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list
     """The smallest distance from the shanks' leg layout and the soles to each box during the
     step-over steps (m, and which segment when; sampled every 20 ms); InfeasibleError if any
     segment enters the first box (the safety box) anywhere in the motion (every sample)."""
-    a1, b1, n1 = shank_segments_world(robot, q)
-    a2, b2, n2 = sole_segments_world(robot, q)
+    legs = [robot.legs[side] for side in ("right", "left")]
+    xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
+                                + [leg.sole_frame for leg in legs])
+    a1, b1, n1 = layout_in_world(robot, xyz[:, :2], rot[:, :2])
+    a2, b2, n2 = soles_in_world(robot, xyz[:, 2:], rot[:, 2:])
     a, b, names = np.concatenate([a1, a2], 1), np.concatenate([b1, b2], 1), n1 + n2
     box = boxes[0]
     inner = dataclasses.replace(box, half_width_x=box.half_width_x - CONTACT_TOLERANCE,

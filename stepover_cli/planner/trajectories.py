@@ -22,6 +22,7 @@ from .foot_splines import (
     SwingKnots,
     control_points,
     normal_step_knots,
+    split_times,
     step_over_knots,
     swing_trajectory,
 )
@@ -76,24 +77,14 @@ def step_over_geometry(step: Step, box: SafetyBox, settings: SwingSettings) -> S
                             ankle_to_tip=settings.ankle_to_tip)
 
 
-def landmarks(step: Step, knots: SwingKnots, time_factors) -> dict[str, tuple[float, ...]]:
-    """P1, the cap point and P2 of a step-over swing as (t, x, y, z), world frame."""
-    f = np.cumsum(time_factors) / np.sum(time_factors)
-    t1, tc, t2 = step.t_start + (step.t_end - step.t_start) * f[:3]
-    out = {}
-    for name, t in (("P1", t1), ("cap", tc), ("P2", t2)):
-        k = int(np.argmin(np.abs(knots.times - t)))
-        out[name] = (float(knots.times[k]), float(knots.x[k]), float(knots.y[k]),
-                     float(knots.z[k]))
-    return out
-
-
-def swing_knots(step: Step, box: SafetyBox, settings: SwingSettings) -> SwingKnots:
-    """The knots of one swing in the world frame."""
+def swing_knots(step: Step, box: SafetyBox, settings: SwingSettings
+                ) -> tuple[SwingKnots, dict[str, tuple[float, ...]]]:
+    """The knots of one swing in the world frame and, for a step-over swing, its control
+    points P1, cap and P2 as (t, x, y, z), world frame (empty for a normal step)."""
     if step.kind not in ("over1", "over2"):
         return normal_step_knots(step.t_start, step.t_end, tuple(step.start.xy),
                                  tuple(step.end.xy), settings.step_height,
-                                 yaw_start=step.start.yaw, yaw_end=step.end.yaw)
+                                 yaw_start=step.start.yaw, yaw_end=step.end.yaw), {}
     rot, origin = _step_frame(step.stance)
     start = rot.T @ (step.start.xy - origin)
     end = rot.T @ (step.end.xy - origin)
@@ -110,8 +101,14 @@ def swing_knots(step: Step, box: SafetyBox, settings: SwingSettings) -> SwingKno
                             n_touchdown=settings.touchdown_points, n_cap=settings.cap_points,
                             time_factors=factors, heel_on_far_face=True)
     xy = np.column_stack([local.x, local.y]) @ rot.T + origin
-    return SwingKnots(times=local.times, x=xy[:, 0], y=xy[:, 1], z=local.z, pitch=local.pitch,
-                      yaw=local.yaw + step.stance.yaw)
+    knots = SwingKnots(times=local.times, x=xy[:, 0], y=xy[:, 1], z=local.z,
+                       pitch=local.pitch, yaw=local.yaw + step.stance.yaw)
+    marks = {}
+    for name, t in zip(("P1", "cap", "P2"), split_times(step.t_start, step.t_end, factors)):
+        k = int(np.argmin(np.abs(knots.times - t)))
+        marks[name] = (float(knots.times[k]), float(knots.x[k]), float(knots.y[k]),
+                       float(knots.z[k]))
+    return knots, marks
 
 
 def feet_motion(plan: FootstepPlan, times: np.ndarray, box: SafetyBox,
@@ -123,10 +120,7 @@ def feet_motion(plan: FootstepPlan, times: np.ndarray, box: SafetyBox,
         pitch[side] = np.zeros(len(times))
         yaw[side] = np.full(len(times), foot.yaw)
     for step in plan.steps:
-        k = swing_knots(step, box, settings)
-        factors = (settings.time_factors if step.kind == "over1"
-                   else settings.trailing_time_factors)
-        marks = landmarks(step, k, factors) if step.kind in ("over1", "over2") else {}
+        k, marks = swing_knots(step, box, settings)
         knots.append((step, k, marks))
         inside = (times >= step.t_start) & (times <= step.t_end)
         after = times > step.t_end
