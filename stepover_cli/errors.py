@@ -1,12 +1,35 @@
-"""The errors the command line turns into exit codes (DESIGN.md: 2 bad input, 3 infeasible)."""
+"""The project's errors: one base, one subclass per exit code (DESIGN.md).
+
+Raise them where the cause is known; the command line turns each into one line on stderr
+and its ``exit_code``, never a traceback.
+"""
 
 from __future__ import annotations
 
+MAX_QUOTED = 80
+"""Characters of a value quoted in a message at most (a long value is cut)."""
 
-class InputError(ValueError):
+
+def quote(value: object) -> str:
+    """``value`` as a message shows it: plain numbers, at most MAX_QUOTED characters."""
+    if hasattr(value, "item") and getattr(value, "ndim", 1) == 0:
+        value = value.item()
+    text = repr(value)
+    return text if len(text) <= MAX_QUOTED else text[: MAX_QUOTED - 3] + "..."
+
+
+class StepoverError(Exception):
+    """Base of every error the project raises on purpose; ``exit_code`` is the CLI's."""
+
+    exit_code = 1
+
+
+class InputError(StepoverError, ValueError):
     """Bad input: names the file, the field path and what was expected (exit code 2)."""
 
-    def __init__(self, source: str, field: str, expected: str, got: object = None):
+    exit_code = 2
+
+    def __init__(self, source: object, field: str, expected: str, got: object = None):
         self.source = str(source)
         self.field = field
         self.expected = expected
@@ -15,9 +38,18 @@ class InputError(ValueError):
 
     def __str__(self) -> str:
         where = f"{self.source}: {self.field}" if self.field else self.source
-        tail = "" if self.got is None else f", got {self.got!r}"
+        tail = "" if self.got is None else f", got {quote(self.got)}"
         return f"{where}: expected {self.expected}{tail}"
 
 
-class InfeasibleError(RuntimeError):
+class InfeasibleError(StepoverError):
     """The obstacle cannot be stepped over; the message is the binding reason (exit code 3)."""
+
+    exit_code = 3
+
+
+class SolverError(StepoverError):
+    """The planner's own solver failed (an IK or CoM fit did not converge): a limitation of
+    the planner, not a property of the obstacle (exit code 4)."""
+
+    exit_code = 4

@@ -11,7 +11,7 @@ import numpy as np
 from ..config import RobotConfig, load_robot_config, resolve_robot
 from ..errors import InputError
 from .hrpsys import HrpsysFormatError, read_pos, read_waist, read_zmp
-from .motion import Motion
+from ..planner.motion import Motion
 from .timeseries import motion_from_columns, read_timeseries
 
 

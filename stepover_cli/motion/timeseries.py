@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .motion import Motion
+from ..planner.motion import Motion
 
 SIDES = ("right", "left")
 

@@ -18,7 +18,7 @@ import pinocchio as pin
 from scipy.spatial.transform import Rotation
 
 from ..robot.model import Robot
-from .preview_control import GRAVITY
+from ..constants import GRAVITY
 
 
 def velocities(q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..config import Obstacle, Profile
 from ..errors import InfeasibleError
-from ..motion.motion import Motion
+from .motion import Motion
 from ..robot import IKError, Robot
 from ..robot.posture import com_positions, frame_placements, half_sitting_joints, stand
 from .collision import SafetyBox, safety_box, segment_box_distance, segments_hit_box

@@ -32,8 +32,8 @@ import numpy as np
 import scipy.linalg
 from numpy.lib.stride_tricks import sliding_window_view
 
-GRAVITY = 9.81
-"""m/s^2, as in the cart model of jrl-walkgen (src/PreviewControl/PreviewControl.cpp)."""
+from ..constants import GRAVITY
+
 
 
 @dataclass(frozen=True, eq=False)

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..config import RobotConfig
 from ..errors import InputError
-from ..motion.motion import Motion
+from ..planner.motion import Motion
 from ..motion.readers import MotionDirectory
 from ..planner.collision import SafetyBox, safety_box
 

@@ -37,7 +37,7 @@ from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
 from ..errors import InputError
-from ..planner.preview_control import GRAVITY
+from ..constants import GRAVITY
 
 """m/s^2."""
 CONSTRAINT_FORCE_MIXING = 1e-6

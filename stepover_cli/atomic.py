@@ -1,0 +1,62 @@
+"""Atomic output: a file or a whole directory appears complete or not at all.
+
+Every writer of the project goes through here: the new content is staged beside its target
+(same file system) and renamed into place only once complete; a failure removes the staging
+and leaves any previous content as it was.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import IO
+
+
+@contextmanager
+def atomic_file(path: str | os.PathLike, binary: bool = False) -> Iterator[IO]:
+    """A stream to write ``path`` through: it replaces ``path`` when the block ends without
+    an error (mode 0o644), and is removed otherwise."""
+    path = Path(path)
+    handle, staging = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(handle, "wb" if binary else "w", encoding=None if binary else "utf-8",
+                       newline=None if binary else "") as stream:
+            yield stream
+        os.chmod(staging, 0o644)
+        os.replace(staging, path)
+    except BaseException:
+        Path(staging).unlink(missing_ok=True)
+        raise
+
+
+def write_text(path: str | os.PathLike, text: str) -> None:
+    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    with atomic_file(path) as stream:
+        stream.write(text)
+
+
+@contextmanager
+def replaced_directory(target: str | os.PathLike) -> Iterator[Path]:
+    """A fresh staging directory that replaces ``target`` as a whole when the block ends
+    without an error: the previous ``target`` (if any) is moved aside, the staging renamed
+    into place, then the previous one removed. On an error the staging is removed and
+    ``target`` is left as it was."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.staging-", dir=target.parent))
+    try:
+        yield staging
+        os.chmod(staging, 0o755)
+        if target.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+            os.replace(target, old / target.name)
+            os.replace(staging, target)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(staging, target)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
