@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test demo docs bench lint clean
+.PHONY: install test demo docs bench lint smoke clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,21 @@ docs: demo
 
 bench: $(STAMP)
 	@for b in bench/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+
+# The wheel, not the clone: install it into a fresh virtual environment and use it from an
+# empty folder, with a bundled sample, an own obstacle file and the gains.
+SMOKE := build/smoke
+smoke:
+	rm -rf $(SMOKE) && mkdir -p $(SMOKE)/run
+	$(PYTHON) -m venv $(SMOKE)/venv
+	$(SMOKE)/venv/bin/pip install --quiet --upgrade pip
+	$(SMOKE)/venv/bin/pip install --quiet .
+	cd $(SMOKE)/run && ../venv/bin/stepover samples
+	cd $(SMOKE)/run && ../venv/bin/stepover plan paper-15x5 -o m && ../venv/bin/stepover verify m
+	printf 'obstacle:\n  height: 0.12\n  width: 0.05\n  length: 1.0\n  position: [0.8, 0.0]\n' \
+	  > $(SMOKE)/run/own.yaml
+	cd $(SMOKE)/run && ../venv/bin/stepover plan own.yaml -o own && ../venv/bin/stepover plot own
+	cd $(SMOKE)/run && ../venv/bin/stepover gains > gains.ini && test -s gains.ini
 
 lint: $(STAMP)
 	$(BIN)/ruff check stepover_cli tests bench

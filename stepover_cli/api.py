@@ -1,7 +1,7 @@
 """The Python API: the same results as the command line.
 
     from stepover_cli import plan, verify
-    result = plan("samples/paper-15x5.yaml", output="motion/")
+    result = plan("paper-15x5", output="motion/")     # a bundled sample, or a YAML path
 """
 
 from __future__ import annotations
@@ -9,7 +9,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .config import Profile, RobotConfig, load_obstacle, resolve_profile, resolve_robot
+from .config import (
+    Profile,
+    RobotConfig,
+    load_obstacle,
+    resolve_obstacle,
+    resolve_profile,
+    resolve_robot,
+)
 from .motion.plan_file import summary
 from .motion.writers import write_motion
 from .planner.pipeline import Plan, plan_motion
@@ -33,11 +40,14 @@ class PlanResult:
 def plan(obstacle_file: str | Path, output: str | Path | None = None,
          robot: str | RobotConfig | None = None, profile: str | Profile | None = None,
          name: str | None = None) -> PlanResult:
-    """Plan the step over the obstacle of ``obstacle_file``; write it to ``output`` if given.
+    """Plan the step over the obstacle of ``obstacle_file`` (a path, or the name of a bundled
+    sample); write it to ``output`` if given.
 
-    ``robot`` and ``profile`` default to the obstacle file's, then to hrp2 and paper. Raises
-    InputError (bad input) or InfeasibleError (the obstacle cannot be stepped over).
+    ``robot`` and ``profile`` default to the obstacle file's, then to the bundled hrp2 and
+    paper. Raises InputError (bad input) or InfeasibleError (the obstacle cannot be stepped
+    over).
     """
+    obstacle_file = resolve_obstacle(obstacle_file)
     spec = load_obstacle(obstacle_file)
     robot_config = robot if isinstance(robot, RobotConfig) else resolve_robot(
         robot or _beside(obstacle_file, spec.robot))

@@ -3,20 +3,33 @@
 from __future__ import annotations
 
 import json
+import math
+import signal
 import sys
 from pathlib import Path
 
 import click
 
-from .errors import InfeasibleError, InputError
+from .errors import InfeasibleError, InputError, StepoverError
 
-EXIT_OK, EXIT_VERIFY_FAILED, EXIT_BAD_INPUT, EXIT_INFEASIBLE = 0, 1, 2, 3
+EXIT_VERIFY_FAILED = 1
 
 
-def fail(message: str, code: int) -> None:
-    """Print one line on stderr and leave with ``code``."""
-    click.echo(f"stepover: {message}", err=True)
-    sys.exit(code)
+EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
+"""128 + SIGINT; a SIGTERM leaves with 128 + 15 (Interrupted carries its own code)."""
+
+
+class Interrupted(Exception):
+    """SIGINT or SIGTERM arrived: unwinds like any error, so staging folders are removed."""
+
+    def __init__(self, signum: int):
+        self.exit_code = 128 + signum
+        super().__init__("interrupted")
+
+
+def _interrupt(signum: int, _frame) -> None:
+    raise Interrupted(signum)
 
 
 def emit_json(payload: dict) -> None:
@@ -24,16 +37,56 @@ def emit_json(payload: dict) -> None:
     click.echo(json.dumps(payload, sort_keys=True))
 
 
+def _failure(exc: BaseException) -> tuple[str, int, dict]:
+    """The one line, the exit code and the JSON object of a run that ended with ``exc``."""
+    if isinstance(exc, InfeasibleError):
+        return f"infeasible: {exc}", exc.exit_code, {"feasible": False, "reason": str(exc)}
+    if isinstance(exc, StepoverError):
+        return str(exc), exc.exit_code, {"error": str(exc)}
+    if isinstance(exc, click.UsageError):
+        command = exc.ctx.command_path if exc.ctx is not None else "stepover"
+        where = command.partition(" ")[2]
+        message = (f"{where}: " if where else "") + (f"{exc.format_message()} "
+                                                     f"(see '{command} --help')")
+        return message, EXIT_USAGE, {"error": message}
+    if isinstance(exc, click.ClickException):
+        return exc.format_message(), EXIT_USAGE, {"error": exc.format_message()}
+    if isinstance(exc, Interrupted):
+        return "interrupted", exc.exit_code, {"error": "interrupted"}
+    if isinstance(exc, (KeyboardInterrupt, click.Abort)):
+        return "interrupted", EXIT_INTERRUPTED, {"error": "interrupted"}
+    if isinstance(exc, OSError):
+        where = f"{exc.filename}: " if exc.filename else ""
+        message = f"{where}{exc.strerror or exc}"
+        return message, EXIT_USAGE, {"error": message}
+    raise exc
+
+
 class Group(click.Group):
-    """Turns the project's errors into one line and an exit code, never a traceback."""
+    """The command group: every way a run ends is one line on stderr (or one JSON object on
+    stdout with ``--json``) and an exit code (DESIGN.md), never a traceback."""
+
+    def main(self, args=None, prog_name=None, **extra):  # noqa: D102 (click's signature)
+        args = list(sys.argv[1:] if args is None else args)
+        signal.signal(signal.SIGTERM, _interrupt)
+        try:
+            code = super().main(args=args, prog_name=prog_name or "stepover",
+                                standalone_mode=False, **extra)
+        except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 (each kind mapped below)
+            message, code, payload = _failure(exc)
+            if "--json" in args:
+                emit_json(dict(payload, exit_code=code))
+            click.echo(f"stepover: {message}", err=True)
+        finally:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        sys.exit(code if isinstance(code, int) else 0)
 
     def invoke(self, ctx: click.Context):
+        """Ctrl-C becomes Interrupted here, before click would print its own blank line."""
         try:
             return super().invoke(ctx)
-        except InputError as exc:
-            fail(str(exc), EXIT_BAD_INPUT)
-        except InfeasibleError as exc:
-            fail(f"infeasible: {exc}", EXIT_INFEASIBLE)
+        except KeyboardInterrupt:
+            raise Interrupted(signal.SIGINT) from None
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})
@@ -52,23 +105,19 @@ def _figure(value) -> str:
 
 
 @main.command()
-@click.argument("obstacle", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("obstacle")
 @click.option("-o", "--output", "output", type=click.Path(file_okay=False, path_type=Path),
               default=Path("motion"), show_default=True, help="Motion directory to write.")
-@click.option("--robot", help="Robot name (robots/<name>/) or path to robot.yaml.")
-@click.option("--profile", help="Profile name (profiles/<name>.yaml) or path.")
+@click.option("--robot", help="Bundled robot name, or path to a robot.yaml or its folder.")
+@click.option("--profile", help="Bundled profile name, or path to a profile YAML.")
 @click.option("--name", "basename", help="Basename of the .pos/.zmp/.waist files.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def plan(obstacle, output, robot, profile, basename, as_json):
-    """Plan the step over OBSTACLE (a YAML file) and write the motion directory."""
+    """Plan the step over OBSTACLE (a YAML file, or a bundled sample's name: see `stepover
+    samples`) and write the motion directory."""
     from .api import plan as plan_api
 
-    try:
-        result = plan_api(obstacle, output=output, robot=robot, profile=profile, name=basename)
-    except InfeasibleError as exc:
-        if as_json:
-            emit_json({"feasible": False, "reason": str(exc)})
-        raise
+    result = plan_api(obstacle, output=output, robot=robot, profile=profile, name=basename)
     info = dict(result.summary, output=str(output),
                 files=sorted(p.name for p in result.files))
     if as_json:
@@ -145,7 +194,7 @@ def gains(profile, com_height, output, as_json):
 
     settings = resolve_profile(profile).preview
     if com_height is not None and com_height <= 0:
-        raise InputError("--com-height", "", "a positive height in metres", com_height)
+        raise InputError("gains", "--com-height", "a positive height in metres", com_height)
     gains_ = preview_gains(com_height or settings.com_height, settings.dt, settings.preview_time,
                            settings.q_error, settings.r_input)
     text = format_gains_ini(gains_)
@@ -182,3 +231,25 @@ def robot_build(robot_dir, as_json):
         emit_json({"urdf": str(urdf)})
     else:
         click.echo(str(urdf))
+
+
+@main.command()
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def samples(as_json):
+    """List the bundled sample obstacles (`stepover plan NAME` plans one)."""
+    from .config import load_obstacle, names
+    from .config.bundled import sample_file
+
+    rows = []
+    for name in names("samples"):
+        spec = load_obstacle(sample_file(name))
+        ob = spec.obstacle
+        rows.append({"name": name, "height": ob.height, "width": ob.width, "length": ob.length,
+                     "position": list(ob.position), "yaw_deg": round(math.degrees(ob.yaw), 9),
+                     "robot": spec.robot, "profile": spec.profile})
+    if as_json:
+        emit_json({"samples": rows})
+        return
+    for row in rows:
+        click.echo(f"{row['name']:<16} {row['height']:.3f} m high, {row['width']:.3f} m wide, "
+                   f"yaw {row['yaw_deg']:g} deg, robot {row['robot'] or 'default'}")
