@@ -146,3 +146,50 @@ def test_verify_exits_1_naming_the_failed_check(paper_plan, tmp_path):
     for check in info["checks"]:
         assert {"name", "value", "threshold", "unit", "passed", "bound", "detail"} <= set(check)
     assert Path(info["report"]).is_file()
+
+
+def test_samples_lists_the_bundled_obstacles():
+    info = json.loads(run("samples", "--json").stdout)
+    rows = {row["name"]: row for row in info["samples"]}
+    assert rows["paper-15x5"]["height"] == 0.15 and rows["paper-15x5"]["width"] == 0.05
+    assert "paper-20x5" in run("samples").stdout
+
+
+def test_plan_a_bundled_sample_by_name_from_an_empty_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = run("plan", "paper-15x5", "-o", "m", "--json")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "m" / "paper-15x5.pos").is_file()
+
+
+def test_an_obstacle_file_without_robot_or_profile_uses_the_bundled_defaults(tmp_path):
+    obstacle = tmp_path / "own.yaml"
+    obstacle.write_text("obstacle: {height: 0.12, width: 0.05, length: 1.0, position: [0.8, 0]}\n")
+    result = run("plan", obstacle, "-o", tmp_path / "m", "--json")
+    assert result.exit_code == 0, result.output
+    assert json.loads((tmp_path / "m" / "plan.json").read_text())["robot"]["name"] == "hrp2"
+
+
+@pytest.mark.parametrize("args", [["plan"], ["gains", "--com-height", "abc"], ["nosuch"],
+                                  ["plan", "paper-15x5", "--bogus"]])
+def test_usage_errors_are_one_line_and_one_json_object(args):
+    result = run(*args)
+    assert result.exit_code == 2
+    assert len(result.stderr.strip().splitlines()) == 1 and "Usage" not in result.stderr
+    as_json = run(*args, "--json")
+    assert as_json.exit_code == 2
+    info = json.loads(as_json.stdout)
+    assert info["exit_code"] == 2 and info["error"]
+
+
+def test_bad_input_with_json_prints_one_object(tmp_path):
+    result = run("plan", tmp_path / "missing.yaml", "--json")
+    assert result.exit_code == 2
+    info = json.loads(result.stdout)
+    assert info["exit_code"] == 2 and "missing.yaml" in info["error"]
+
+
+def test_an_unwritable_output_is_one_line_exit_2():
+    result = run("gains", "-o", "/proc/no/gains.ini")
+    assert result.exit_code == 2
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.output
