@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,6 +18,7 @@ from .config import (
     resolve_profile,
     resolve_robot,
 )
+from .errors import InputError
 from .motion.plan_file import summary
 from .motion.writers import write_motion
 from .planner.pipeline import Plan, plan_motion
@@ -58,12 +60,29 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     result = plan_motion(loaded, spec.obstacle, profile_values)
     files: tuple[Path, ...] = ()
     if output is not None:
-        basename = name or spec.name or Path(obstacle_file).stem
+        basename = motion_name(name, spec.name, obstacle_file)
         inputs = {"obstacle_file": Path(obstacle_file).name, "robot": robot_config.name,
                   "profile": profile_values.name if isinstance(profile_given, Profile | None)
                   else str(profile_given)}
         files = tuple(write_motion(result, loaded, Path(output), basename, inputs))
     return PlanResult(plan=result, robot=loaded, summary=summary(result), files=files)
+
+
+NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
+"""A motion name: a plain file stem of at most 100 characters, so <name>.pos stays inside the
+motion directory on every file system."""
+
+
+def motion_name(given: str | None, in_file: str | None, obstacle_file: Path) -> str:
+    """The basename of the .pos/.zmp/.waist files: ``--name``, else the obstacle file's
+    ``name``, else the file's stem; InputError unless it is a plain file stem."""
+    source, field, value = (("--name", "", given) if given is not None else
+                            (obstacle_file, "name", in_file) if in_file is not None else
+                            (obstacle_file, "", Path(obstacle_file).stem))
+    if not NAME_PATTERN.fullmatch(value):
+        raise InputError(source, field, "a plain file name of letters, digits, '.', '_' and "
+                         "'-' (at most 100 characters, no folder)", value)
+    return value
 
 
 def _beside(obstacle_file: str | Path, reference: str | None) -> str | None:

@@ -15,6 +15,8 @@ from .errors import InfeasibleError, InputError, StepoverError
 EXIT_VERIFY_FAILED = 1
 
 
+MAX_COM_HEIGHT = 10.0
+"""m: the largest CoM height `stepover gains` takes (a humanoid's is about 1 m)."""
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130
 """128 + SIGINT; a SIGTERM leaves with 128 + 15 (Interrupted carries its own code)."""
@@ -193,8 +195,8 @@ def gains(profile, com_height, output, as_json):
     from .planner.preview_control import format_gains_ini, preview_gains
 
     settings = resolve_profile(profile).preview
-    if com_height is not None and com_height <= 0:
-        raise InputError("gains", "--com-height", "a positive height in metres", com_height)
+    if com_height is not None and not 0.0 < com_height <= MAX_COM_HEIGHT:
+        raise InputError("gains", "--com-height", f"a height in metres in (0, {MAX_COM_HEIGHT:g}]", com_height)
     gains_ = preview_gains(com_height or settings.com_height, settings.dt, settings.preview_time,
                            settings.q_error, settings.r_input)
     text = format_gains_ini(gains_)

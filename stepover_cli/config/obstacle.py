@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,6 +16,7 @@ class Obstacle:
     ``position`` is the centre of its footprint on the ground in the world frame (x, y), m;
     ``yaw`` its rotation about z (rad, the YAML gives ``yaw_deg``); ``width`` (O_w) is its
     extent along the walking direction, ``length`` its lateral extent, ``height`` is O_h.
+    A box is the same box turned by 180 deg, so ``yaw`` is kept in [-90 deg, 90 deg).
     """
 
     height: float = spec(check="positive", doc="a positive length in metres")
@@ -22,6 +24,17 @@ class Obstacle:
     length: float = spec(check="positive", doc="a positive length in metres")
     position: tuple[float, float] = spec(doc="[x, y] in metres")
     yaw: float = spec(0.0, deg=True, doc="an angle in degrees")
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "yaw", box_yaw(self.yaw))
+
+
+def box_yaw(yaw: float) -> float:
+    """``yaw`` (rad) of a box brought into [-pi/2, pi/2): the box is symmetric under a half
+    turn about z. A yaw already in range is returned as it is (no rounding)."""
+    if -0.5 * math.pi <= yaw < 0.5 * math.pi:
+        return float(yaw)
+    return float((yaw + 0.5 * math.pi) % math.pi - 0.5 * math.pi)
 
 
 @dataclass(frozen=True)
