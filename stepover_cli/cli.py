@@ -196,7 +196,8 @@ def gains(profile, com_height, output, as_json):
 
     settings = resolve_profile(profile).preview
     if com_height is not None and not 0.0 < com_height <= MAX_COM_HEIGHT:
-        raise InputError("gains", "--com-height", f"a height in metres in (0, {MAX_COM_HEIGHT:g}]", com_height)
+        raise InputError("gains", "--com-height", f"a height in metres in (0, {MAX_COM_HEIGHT:g}]",
+                         com_height)
     gains_ = preview_gains(com_height or settings.com_height, settings.dt, settings.preview_time,
                            settings.q_error, settings.r_input)
     text = format_gains_ini(gains_)

@@ -1,5 +1,5 @@
 """Physical constants (SI)."""
 
 GRAVITY = 9.81
-"""m/s^2, the standard gravity the cart-table model, the multibody ZMP and the simulation use (as in the cart model of
-jrl-walkgen, src/PreviewControl/PreviewControl.cpp)."""
+"""m/s^2: the gravity of the cart-table model, the multibody ZMP and the simulation (the value
+of jrl-walkgen's cart model, src/PreviewControl/PreviewControl.cpp)."""
