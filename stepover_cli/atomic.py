@@ -7,6 +7,7 @@ and leaves any previous content as it was.
 
 from __future__ import annotations
 
+import fcntl
 import os
 import shutil
 import tempfile
@@ -14,6 +15,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import IO
+
+from .errors import InputError
 
 
 @contextmanager
@@ -40,13 +43,61 @@ def write_text(path: str | os.PathLike, text: str) -> None:
 
 
 @contextmanager
+def exclusive(target: Path) -> Iterator[None]:
+    """Hold the lock of ``target`` (a lock file ``.<name>.lock`` beside it, removed on
+    release): a second writer of the same target gets InputError at once instead of mixing
+    its output with the first one's."""
+    lock_path = target.parent / f".{target.name}.lock"
+    while True:
+        handle = os.open(lock_path, os.O_CREAT | os.O_RDWR, 0o644)
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(handle)
+            raise InputError(target, "", "an output no other stepover run is writing",
+                             "another run holds its lock") from None
+        if _same_file(handle, lock_path):
+            break
+        os.close(handle)
+    try:
+        yield
+    finally:
+        lock_path.unlink(missing_ok=True)
+        os.close(handle)
+
+
+def _same_file(handle: int, path: Path) -> bool:
+    """Whether the locked ``handle`` is still the file at ``path`` (a releasing writer may
+    have removed it between our open and our lock)."""
+    try:
+        return os.stat(path).st_ino == os.fstat(handle).st_ino
+    except FileNotFoundError:
+        return False
+
+
+def _remove_leftovers(target: Path) -> None:
+    """Staging and old copies of ``target`` left by a run that was killed outright."""
+    for pattern in (f".{target.name}.staging-*", f".{target.name}.old-*"):
+        for path in target.parent.glob(pattern):
+            shutil.rmtree(path, ignore_errors=True)
+
+
+@contextmanager
 def replaced_directory(target: str | os.PathLike) -> Iterator[Path]:
     """A fresh staging directory that replaces ``target`` as a whole when the block ends
     without an error: the previous ``target`` (if any) is moved aside, the staging renamed
-    into place, then the previous one removed. On an error the staging is removed and
-    ``target`` is left as it was."""
+    into place, then the previous one removed. On an error (an interrupt included) the
+    staging is removed and ``target`` is left as it was. The target is locked meanwhile."""
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
+    with exclusive(target):
+        _remove_leftovers(target)
+        with _staged(target) as staging:
+            yield staging
+
+
+@contextmanager
+def _staged(target: Path) -> Iterator[Path]:
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.staging-", dir=target.parent))
     try:
         yield staging
