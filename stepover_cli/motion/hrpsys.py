@@ -14,7 +14,6 @@ increase strictly. The writer puts one sample on a line.
 from __future__ import annotations
 
 import os
-import secrets
 from pathlib import Path
 
 import numpy as np
@@ -130,9 +129,9 @@ def write_sequence(
 
     Times are printed with `TIME_FORMAT`, values with `precision` significant digits
     (`%.<precision>g`; the default 12 keeps 1e-9 resolution for magnitudes below 1000), so
-    the same arrays always give byte-identical files. The file is written to a temporary
-    file in the same directory, then moved into place (os.replace): a failure never leaves
-    a half-written file.
+    the same arrays always give byte-identical files. The arrays are checked before the file
+    is opened; the file is written in place (the motion directory's writer stages the whole
+    directory, see `stepover_cli.motion.writers`).
 
     Args:
         path: the file to write.
@@ -147,15 +146,8 @@ def write_sequence(
     path = Path(path)
     samples = _checked_samples(path, times, values, dim)
     formats = [TIME_FORMAT] + [f"%.{precision}g"] * (samples.shape[1] - 1)
-    temporary = path.with_name(f".{path.name}.{secrets.token_hex(8)}.tmp")
-    descriptor = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
-    try:
-        with os.fdopen(descriptor, "w", newline="\n") as stream:
-            np.savetxt(stream, samples, fmt=formats, delimiter=" ", newline="\n")
-        os.replace(temporary, path)
-    except BaseException:
-        temporary.unlink(missing_ok=True)
-        raise
+    with open(path, "w", encoding="ascii", newline="\n") as stream:
+        np.savetxt(stream, samples, fmt=formats, delimiter=" ", newline="\n")
 
 
 def write_pos(path: str | os.PathLike, times: np.ndarray, q: np.ndarray) -> None:

@@ -1,4 +1,5 @@
-"""Reading a motion directory written by ``stepover plan``."""
+"""Reading a motion directory written by ``stepover plan``: plan.json as its PlanRecord, the
+hrpsys files and timeseries.csv, checked to agree with each other."""
 
 from __future__ import annotations
 
@@ -8,23 +9,27 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config import RobotConfig, load_robot_config, resolve_robot
 from ..errors import InputError
-from .hrpsys import HrpsysFormatError, read_pos, read_waist, read_zmp
 from ..planner.motion import Motion
+from .hrpsys import HrpsysFormatError, read_pos, read_waist, read_zmp
+from .record import PlanRecord
 from .timeseries import motion_from_columns, read_timeseries
+
+PLAN_FILE = "plan.json"
+TIME_TOLERANCE = 1e-6
+"""s: timeseries.csv prints times with 10 significant digits, the hrpsys files with 12."""
 
 
 @dataclass(frozen=True, eq=False)
 class MotionDirectory:
-    """A motion directory: plan.json, the planner's time series and the hrpsys files.
+    """A motion directory: its PlanRecord, the planner's time series and the hrpsys files.
 
-    ``pos`` (N, joints) in ``plan["joint_names"]`` order; ``zmp`` (N, 3) in the waist frame;
-    ``waist`` (N, 6) x y z roll pitch yaw in the world frame; ``times`` (N,).
+    ``pos`` (N, joints) in ``record.joint_names`` order; ``zmp`` (N, 3) in the waist frame;
+    ``waist`` (N, 6) x y z roll pitch yaw in the world frame; ``times`` (N,) s.
     """
 
     path: Path
-    plan: dict
+    record: PlanRecord
     motion: Motion
     times: np.ndarray
     pos: np.ndarray
@@ -33,42 +38,51 @@ class MotionDirectory:
 
     @property
     def urdf_path(self) -> Path:
-        """The robot's URDF, resolved against the motion directory."""
-        return (self.path / self.plan["robot"]["urdf"]).resolve()
+        """The robot's URDF as plan.json names it, resolved against the motion directory."""
+        return (self.path / self.record.robot.urdf).resolve()
 
     @property
     def robot_config_path(self) -> Path:
-        """The robot.yaml the motion was planned with, resolved against the directory."""
-        return (self.path / self.plan["robot"]["config"]).resolve()
+        """The robot.yaml as plan.json names it, resolved against the motion directory."""
+        return (self.path / self.record.robot.config).resolve()
 
-    def robot_config(self) -> RobotConfig:
-        """The robot the motion was planned with: its robot.yaml where plan.json points, or,
-        when the motion directory has moved since, the robot of that name (robots/<name>/)."""
-        if self.robot_config_path.is_file():
-            return load_robot_config(self.robot_config_path)
-        return resolve_robot(self.plan["robot"]["name"])
+
+def read_record(directory: str | Path) -> PlanRecord:
+    """The PlanRecord of ``directory/plan.json``; InputError naming the file and the field."""
+    path = Path(directory) / PLAN_FILE
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError:
+        raise InputError(path, "", "a plan.json written by 'stepover plan'") from None
+    except json.JSONDecodeError as exc:
+        raise InputError(path, "", "valid JSON", f"error at line {exc.lineno}") from None
+    return PlanRecord.from_dict(data, path)
 
 
 def read_motion(directory: str | Path) -> MotionDirectory:
-    """Load a motion directory; InputError naming the file and field on anything missing."""
+    """Load a motion directory; InputError naming the file and field on anything missing, a
+    file name that leaves the directory, or files that disagree on their samples."""
     directory = Path(directory)
-    plan_path = directory / "plan.json"
+    record = read_record(directory)
+    files = record.files
+    for field in ("pos", "zmp", "waist", "timeseries"):
+        name = getattr(files, field)
+        if name in ("", ".", "..") or Path(name).name != name:
+            raise InputError(directory / PLAN_FILE, f"files.{field}",
+                             "a plain file name inside the motion directory", name)
     try:
-        plan = json.loads(plan_path.read_text(encoding="utf-8"))
-    except OSError:
-        raise InputError(plan_path, "", "a plan.json written by 'stepover plan'") from None
-    except json.JSONDecodeError as exc:
-        raise InputError(plan_path, "", "valid JSON", f"error at line {exc.lineno}") from None
-    for key in ("joint_names", "files", "obstacle", "robot", "dt"):
-        if key not in plan:
-            raise InputError(plan_path, key, "a field written by 'stepover plan'", "nothing")
-    files = plan["files"]
-    try:
-        times, pos = read_pos(directory / files["pos"], len(plan["joint_names"]))
-        _, zmp = read_zmp(directory / files["zmp"])
-        _, waist = read_waist(directory / files["waist"])
-        cols = read_timeseries(directory / files.get("timeseries", "timeseries.csv"))
+        times, pos = read_pos(directory / files.pos, len(record.joint_names))
+        zmp_times, zmp = read_zmp(directory / files.zmp)
+        waist_times, waist = read_waist(directory / files.waist)
+        columns = read_timeseries(directory / files.timeseries)
+        motion = motion_from_columns(columns, pos)
     except (HrpsysFormatError, OSError, ValueError, KeyError) as exc:
         raise InputError(directory, "files", "readable motion files", str(exc)) from None
-    return MotionDirectory(path=directory, plan=plan, motion=motion_from_columns(cols, pos),
-                           times=times, pos=pos, zmp=zmp, waist=waist)
+    for name, other in ((files.zmp, zmp_times), (files.waist, waist_times),
+                        (files.timeseries, motion.times)):
+        if other.shape != times.shape or not np.allclose(other, times, rtol=0.0,
+                                                         atol=TIME_TOLERANCE):
+            raise InputError(directory / name, "", f"the {times.size} sample times of "
+                             f"{files.pos}", f"{other.size} samples")
+    return MotionDirectory(path=directory, record=record, motion=motion, times=times, pos=pos,
+                           zmp=zmp, waist=waist)

@@ -1,48 +1,56 @@
 """Writing a motion directory: <name>.pos/.zmp/.waist (hrpsys), plan.json, timeseries.csv.
 
-Every file is first written into a fresh temporary folder beside the target directory and
-moved in only when all of them are complete, so a failure never leaves a half-written motion.
+The directory is written whole: every file goes into a staging directory that then replaces
+the previous motion directory with everything in it (its verify/ and plots/ included, which
+describe the previous motion), so a failure never leaves a half-written motion and a re-plan
+leaves no stale output. A non-empty directory without plan.json is not a motion directory and
+is never replaced.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from ..atomic import replaced_directory
+from ..errors import InputError
 from ..planner.pipeline import Plan
 from ..robot import Robot
 from .hrpsys import write_pos, write_waist, write_zmp, zmp_in_root_frame
-from .plan_file import plan_document
+from .plan_file import plan_record
+from .readers import PLAN_FILE
 from .timeseries import to_csv
 
 
+def check_replaceable(directory: Path) -> None:
+    """InputError unless ``directory`` is absent, empty or a motion directory (has plan.json)."""
+    if not directory.exists():
+        return
+    if not directory.is_dir():
+        raise InputError(directory, "", "a directory to write the motion to", "a file")
+    if any(directory.iterdir()) and not (directory / PLAN_FILE).is_file():
+        raise InputError(directory, "", f"an empty directory or a motion directory (with "
+                         f"{PLAN_FILE}) to replace", "a directory of other files")
+
+
 def write_motion(plan: Plan, robot: Robot, directory: Path, basename: str,
-                 inputs: dict) -> list[Path]:
-    """Write the motion directory; returns the files written."""
+                 inputs: dict[str, str]) -> list[Path]:
+    """Write the motion directory, replacing any previous one whole; returns the files
+    written (sorted). ``inputs``: obstacle_file, robot and profile, as given to the planner."""
     directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    m = plan.motion
-    staging = Path(tempfile.mkdtemp(prefix=".stepover-", dir=directory))
-    try:
-        write_pos(staging / f"{basename}.pos", m.times, m.joints)
-        zmp_world = np.column_stack([m.zmp_ref, np.zeros(len(m.times))])
-        write_zmp(staging / f"{basename}.zmp", m.times,
+    check_replaceable(directory)
+    record = plan_record(plan, robot, directory, basename, inputs)
+    m, files = plan.motion, record.files
+    zmp_world = np.column_stack([m.zmp_ref, np.zeros(len(m.times))])
+    with replaced_directory(directory) as staging:
+        write_pos(staging / files.pos, m.times, m.joints)
+        write_zmp(staging / files.zmp, m.times,
                   zmp_in_root_frame(zmp_world, m.root_xyz, m.root_rpy))
-        write_waist(staging / f"{basename}.waist", m.times, np.column_stack([m.root_xyz,
-                                                                               m.root_rpy]))
-        (staging / "timeseries.csv").write_text(to_csv(m), encoding="utf-8")
-        document = plan_document(plan, robot, directory, basename, inputs)
-        (staging / "plan.json").write_text(json.dumps(document, indent=1, sort_keys=True) + "\n",
-                                           encoding="utf-8")
-        written = []
-        for path in sorted(staging.iterdir()):
-            os.replace(path, directory / path.name)
-            written.append(directory / path.name)
-        return written
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
+        write_waist(staging / files.waist, m.times, np.column_stack([m.root_xyz, m.root_rpy]))
+        (staging / files.timeseries).write_text(to_csv(m), encoding="utf-8")
+        (staging / PLAN_FILE).write_text(
+            json.dumps(record.to_dict(), indent=1, sort_keys=True) + "\n", encoding="utf-8")
+        names = sorted(p.name for p in staging.iterdir())
+    return [directory / name for name in names]

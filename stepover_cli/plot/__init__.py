@@ -10,8 +10,6 @@ pyplot state) inside a local rc context, and written atomically.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +17,7 @@ from pathlib import Path
 import matplotlib
 from matplotlib.figure import Figure
 
+from ..atomic import atomic_file
 from ..errors import InputError
 from ..motion.readers import read_motion
 from ..robot import load_robot
@@ -60,17 +59,10 @@ def _drawers(scene: Scene) -> dict[str, Callable[[], Figure]]:
 
 
 def save_figure(fig: Figure, path: Path, fmt: str) -> None:
-    """Write ``fig`` to ``path`` through a temporary file in the same folder (atomic), with
-    no date or software version in the file (same figure, same bytes)."""
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(handle, "wb") as stream, matplotlib.rc_context(SAVE_STYLE):
-            fig.savefig(stream, format=fmt, dpi=DPI, metadata=METADATA[fmt])
-        os.chmod(temporary, 0o644)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    """Write ``fig`` to ``path`` atomically, with no date or software version in the file
+    (same figure, same bytes)."""
+    with atomic_file(path, binary=True) as stream, matplotlib.rc_context(SAVE_STYLE):
+        fig.savefig(stream, format=fmt, dpi=DPI, metadata=METADATA[fmt])
 
 
 def plot_motion(directory: str | Path, output: str | Path | None = None,

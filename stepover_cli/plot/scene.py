@@ -1,9 +1,8 @@
-"""The motion directory as the figures need it: signals, support phases, obstacle, swings.
+"""The motion directory as the figures need it: its record, signals, robot and safety box.
 
-Support phases come from plan.json ``footsteps``: footstep k swings its foot from t_start
-(lift-off) to t_end (touch-down), the other foot is the stance foot; between two swings
-both feet are on the ground. The double support over the obstacle is the one between the
-touch-down of the footstep of kind "over1" and the lift-off of kind "over2" (Fig. 2).
+Support phases are the record's queries (`PlanRecord.single_support` and the like). The
+double support over the obstacle is the one between the touch-down of the footstep of kind
+"over1" and the lift-off of kind "over2" (Fig. 2).
 """
 
 from __future__ import annotations
@@ -15,12 +14,14 @@ import numpy as np
 
 from ..config import RobotConfig
 from ..errors import InputError
-from ..planner.motion import Motion
-from ..motion.readers import MotionDirectory
+from ..motion.readers import PLAN_FILE, MotionDirectory
+from ..motion.record import SIDES, FootstepRecord, ObstacleRecord, PlanRecord, SwingRecord
 from ..planner.collision import SafetyBox, safety_box
+from ..planner.motion import Motion
+from ..verify.planned_robot import planned_robot
 
-SIDES = ("right", "left")
 OVER = ("over1", "over2")
+__all__ = ["OVER", "SIDES", "Scene", "load_scene"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -29,19 +30,17 @@ class Scene:
 
     ``single_support[side]`` holds (K, 2) intervals (s) during which ``side`` is the only
     stance foot; ``over_double_support`` the interval (s) of the double support over the
-    obstacle; ``footsteps`` and ``swings`` are plan.json's entries, ``swings`` keyed by kind
-    for the two step-over swings; ``obstacle`` the obstacle's size (height O_h, width O_w,
-    length, m) and ``box`` its safety box.
+    obstacle; ``steps`` and ``swings`` the footsteps of the two step-over swings and their
+    splines, by kind; ``box`` the obstacle's safety box.
     """
 
     name: str
     motion: Motion
-    joint_names: tuple[str, ...]
-    footsteps: tuple[dict, ...]
-    swings: dict[str, dict]
+    record: PlanRecord
+    steps: dict[str, FootstepRecord]
+    swings: dict[str, SwingRecord]
     single_support: dict[str, np.ndarray]
     over_double_support: tuple[float, float]
-    obstacle: dict[str, float]
     box: SafetyBox
     robot: RobotConfig
 
@@ -49,48 +48,31 @@ class Scene:
     def times(self) -> np.ndarray:
         return self.motion.times
 
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        return self.record.joint_names
 
-def _field(md: MotionDirectory, key: str):
-    if key not in md.plan:
-        raise InputError(md.path / "plan.json", key, "a field written by 'stepover plan'",
-                         "nothing")
-    return md.plan[key]
-
-
-def _of_kind(md: MotionDirectory, entries: list[dict], field: str, kind: str) -> dict:
-    for entry in entries:
-        if entry.get("kind") == kind:
-            return entry
-    raise InputError(md.path / "plan.json", field, f"an entry of kind {kind!r}", "none")
-
-
-def single_support_intervals(footsteps: tuple[dict, ...]) -> dict[str, np.ndarray]:
-    """(K, 2) single-support intervals by stance side: each swing of one foot is a single
-    support on the other (footsteps with t_end = t_start, the initial stance, are none)."""
-    other = {"right": "left", "left": "right"}
-    swings = [f for f in footsteps if f["t_end"] > f["t_start"]]
-    return {side: np.array([(f["t_start"], f["t_end"]) for f in swings
-                            if other[f["side"]] == side], dtype=float).reshape(-1, 2)
-            for side in SIDES}
+    @property
+    def obstacle(self) -> ObstacleRecord:
+        return self.record.obstacle
 
 
 def load_scene(md: MotionDirectory) -> Scene:
-    """The Scene of a motion directory; InputError naming plan.json's field when one lacks."""
-    footsteps = tuple(_field(md, "footsteps"))
-    swings = _field(md, "swings")
-    over = {kind: _of_kind(md, list(footsteps), "footsteps", kind) for kind in OVER}
-    obstacle = md.plan["obstacle"]
-    margin = obstacle["safety_margin"]
-    if "config" not in md.plan["robot"]:
-        raise InputError(md.path / "plan.json", "robot.config", "the robot.yaml planned with",
-                         "nothing")
-    box = safety_box(obstacle["position"], obstacle["yaw"], obstacle["height"],
-                     obstacle["width"], obstacle["length"], margin["height"], margin["width"])
+    """The Scene of a motion directory; InputError naming plan.json's field when the plan has
+    no step-over swing."""
+    record = md.record
+    steps, swings = {}, {}
+    for kind in OVER:
+        steps[kind], swings[kind] = record.footstep(kind), record.swing(kind)
+        for field, found in (("footsteps", steps[kind]), ("swings", swings[kind])):
+            if found is None:
+                raise InputError(md.path / PLAN_FILE, field, f"an entry of kind {kind!r}",
+                                 "none")
+    ob = record.obstacle
+    box = safety_box(ob.position, ob.yaw, ob.height, ob.width, ob.length,
+                     ob.safety_margin.height, ob.safety_margin.width)
     return Scene(
-        name=Path(md.plan["files"]["pos"]).stem, motion=md.motion,
-        joint_names=tuple(md.plan["joint_names"]), footsteps=footsteps,
-        swings={kind: _of_kind(md, swings, "swings", kind) for kind in OVER},
-        single_support=single_support_intervals(footsteps),
-        over_double_support=(float(over["over1"]["t_end"]), float(over["over2"]["t_start"])),
-        obstacle={k: float(obstacle[k]) for k in ("height", "width", "length")},
-        box=box, robot=md.robot_config())
+        name=Path(record.files.pos).stem, motion=md.motion, record=record, steps=steps,
+        swings=swings, single_support={side: record.single_support(side) for side in SIDES},
+        over_double_support=(steps["over1"].t_end, steps["over2"].t_start), box=box,
+        robot=planned_robot(md))

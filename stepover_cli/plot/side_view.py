@@ -13,6 +13,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
 from ..config.robot_config import Sole
+from ..motion.record import FootstepRecord, SwingRecord
 from ..planner.collision import SafetyBox, segment_box_distance, to_obstacle_frame
 from ..planner.feasibility import shank_segments_world
 from ..robot import Robot
@@ -60,17 +61,17 @@ def shank_clearance(robot: Robot, scene: Scene, index: np.ndarray) -> tuple[np.n
 def closest_approach(robot: Robot, scene: Scene, kind: str) -> tuple[int, float, str]:
     """The sample of swing ``kind`` whose shank segments come closest to the safety box:
     its index, the distance (m) and the closest segment's name."""
-    swing = scene.swings[kind]
-    index = np.flatnonzero((scene.times >= swing["t_start"]) & (scene.times <= swing["t_end"]))
+    swing = scene.steps[kind]
+    index = np.flatnonzero((scene.times >= swing.t_start) & (scene.times <= swing.t_end))
     distance, labels = shank_clearance(robot, scene, index)
     k, s = np.unravel_index(np.argmin(distance), distance.shape)
     return int(index[k]), float(distance[k, s]), labels[s]
 
 
 def _draw_obstacle(ax: Axes, scene: Scene) -> None:
-    half_w, height = 0.5 * scene.obstacle["width"], scene.obstacle["height"]
+    half_w, height = 0.5 * scene.obstacle.width, scene.obstacle.height
     polygon(ax, np.array([[-half_w, 0], [half_w, 0], [half_w, height], [-half_w, height]]),
-            "obstacle", f"obstacle {scene.obstacle['width']:.2f} x {height:.2f} m",
+            "obstacle", f"obstacle {scene.obstacle.width:.2f} x {height:.2f} m",
             facecolor=OBSTACLE, edgecolor="black", lw=0.8, zorder=2)
     box = scene.box
     polygon(ax, np.vstack([box.corners_xz, box.corners_xz[:1]]), "safety_box",
@@ -81,43 +82,44 @@ def _draw_obstacle(ax: Axes, scene: Scene) -> None:
 
 def _swing_paths(ax: Axes, scene: Scene, faint: bool) -> None:
     for kind in OVER:
-        swing = scene.swings[kind]
-        side = swing["side"]
-        window = (scene.times >= swing["t_start"]) & (scene.times <= swing["t_end"])
+        step = scene.steps[kind]
+        side = step.side
+        window = (scene.times >= step.t_start) & (scene.times <= step.t_end)
         path = obstacle_xz(scene.motion.feet_position[side][window], scene.box)
         ax.plot(path[:, 0], path[:, 1], gid=f"{kind} path", color=SIDE_COLOUR[side],
                 lw=0.8 if faint else 1.5, alpha=0.35 if faint else 1.0, zorder=3,
                 label=f"{SWING_WORDS[kind]} swing ({side} foot)")
 
 
-def _knots(swing: dict, box: SafetyBox) -> tuple[dict[str, np.ndarray], np.ndarray]:
+def _knots(step: FootstepRecord, swing: SwingRecord,
+           box: SafetyBox) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """The control points and the extra spline knots of eq. (8) (the knots that are none of
     t0, P1, cap, P2, t3), in the obstacle's x-z plane."""
-    points = {name: obstacle_xz(np.array(swing["control_points"][name][1:4]), box)
+    marks = swing.control_points
+    points = {name: obstacle_xz(np.array(marks[name].position), box)
               for name, _, _ in CONTROL_POINTS}
-    knots = swing["knots"]
-    times = np.asarray(knots["times"], dtype=float)
-    named = [swing["t_start"], swing["t_end"]] + [swing["control_points"][n][0]
-                                                  for n, _, _ in CONTROL_POINTS]
+    knots = swing.knots
+    times = np.asarray(knots.times, dtype=float)
+    named = [step.t_start, step.t_end] + [marks[n].time for n, _, _ in CONTROL_POINTS]
     extra = ~np.isclose(times[:, None], np.array(named)[None, :], atol=1e-9).any(axis=1)
-    xyz = np.column_stack([knots["x"], knots["y"], knots["z"]])[extra]
+    xyz = np.column_stack([knots.x, knots.y, knots.z])[extra]
     return points, obstacle_xz(xyz, box)
 
 
 def _knot_soles(ax: Axes, scene: Scene, kind: str) -> None:
     """The swing sole at P1 and at P2 (eq. (6): tip on o_2, heel on o_3 for the first leg)."""
     swing = scene.swings[kind]
-    knots = swing["knots"]
-    times = np.asarray(knots["times"], dtype=float)
+    knots = swing.knots
+    times = np.asarray(knots.times, dtype=float)
     for name in ("P1", "P2"):
-        i = int(np.argmin(np.abs(times - swing["control_points"][name][0])))
-        heel, toe = sole_line(np.array([knots["x"][i], knots["y"][i], knots["z"][i]]),
-                              knots["pitch"][i], knots["yaw"][i], scene.robot.sole)
+        i = int(np.argmin(np.abs(times - swing.control_points[name].time)))
+        heel, toe = sole_line(np.array([knots.x[i], knots.y[i], knots.z[i]]),
+                              knots.pitch[i], knots.yaw[i], scene.robot.sole)
         line = obstacle_xz(np.stack([heel, toe]), scene.box)
         ax.plot(line[:, 0], line[:, 1], gid=f"{kind} sole at {name}",
-                color=SIDE_COLOUR[swing["side"]], lw=3.0, alpha=0.45, solid_capstyle="butt",
-                label="sole at P1 and P2" if (kind, name) == ("over1", "P1") else "_sole",
-                zorder=3)
+                color=SIDE_COLOUR[scene.steps[kind].side], lw=3.0, alpha=0.45,
+                solid_capstyle="butt", zorder=3,
+                label="sole at P1 and P2" if (kind, name) == ("over1", "P1") else "_sole")
 
 
 def _crossing_panel(ax: Axes, scene: Scene) -> None:
@@ -125,8 +127,8 @@ def _crossing_panel(ax: Axes, scene: Scene) -> None:
     _draw_obstacle(ax, scene)
     _swing_paths(ax, scene, faint=False)
     for kind in OVER:
-        colour = SIDE_COLOUR[scene.swings[kind]["side"]]
-        points, extra = _knots(scene.swings[kind], scene.box)
+        colour = SIDE_COLOUR[scene.steps[kind].side]
+        points, extra = _knots(scene.steps[kind], scene.swings[kind], scene.box)
         first = kind == "over1"
         for name, marker, words in CONTROL_POINTS:
             ax.plot(*points[name], marker=marker, ms=7, ls="none", gid=f"{kind} {name}",

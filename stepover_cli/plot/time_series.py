@@ -81,8 +81,8 @@ def fig4_zmp_com(scene: Scene) -> Figure:
     axes[-1].set_xlabel("t (s)")
     axes[-1].set_xlim(scene.times[0], scene.times[-1])
     fig.suptitle(f"ZMP, CoG and foot motion: {scene.name} "
-                 f"(obstacle {100 * scene.obstacle['height']:.0f} cm high, "
-                 f"{100 * scene.obstacle['width']:.0f} cm wide)")
+                 f"(obstacle {100 * scene.obstacle.height:.0f} cm high, "
+                 f"{100 * scene.obstacle.width:.0f} cm wide)")
     phase_legend(fig)
     return fig
 
@@ -93,8 +93,8 @@ def fig5_arm_cog(scene: Scene) -> Figure:
     the CoG "represented by the hip motion" (section II); with the arms going back the second
     preview stage keeps the ZMP by moving the hip forward (section IV)."""
     m, t = scene.motion, scene.times
-    start = scene.swings["over1"]["t_start"] - FIG5_MARGIN
-    end = scene.swings["over2"]["t_end"] + FIG5_MARGIN
+    start = scene.steps["over1"].t_start - FIG5_MARGIN
+    end = scene.steps["over2"].t_end + FIG5_MARGIN
     window = (t >= start) & (t <= end)
     fig = new_figure(8.5, 4.2)
     ax = fig.subplots()

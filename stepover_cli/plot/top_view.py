@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.collections import PolyCollection
 from matplotlib.figure import Figure
-from scipy.spatial import ConvexHull
 
 from ..config.robot_config import Sole
+from ..motion.record import FootstepRecord
 from ..planner.collision import SafetyBox
 from .scene import Scene
 from .style import COM, OBSTACLE, SAFETY, SIDE_COLOUR, ZMP_REF, ZMP_STAGE, new_figure, polygon
@@ -28,9 +28,9 @@ def sole_corners(position: np.ndarray, yaw: float, sole: Sole) -> np.ndarray:
     return rotate(sole.corners()[:, :2], yaw) + np.asarray(position, dtype=float)
 
 
-def sole_point(step: dict, x: float, y: float) -> np.ndarray:
+def sole_point(step: FootstepRecord, x: float, y: float) -> np.ndarray:
     """The point (x, y) of the sole frame of footstep ``step`` in the world frame."""
-    return rotate(np.array([x, y]), step["yaw"]) + np.asarray(step["position"], dtype=float)
+    return rotate(np.array([x, y]), step.yaw) + np.asarray(step.position, dtype=float)
 
 
 def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
@@ -43,20 +43,9 @@ def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
 
 def double_support_polygons(scene: Scene) -> list[np.ndarray]:
     """The support polygon (convex hull of both soles) of every double-support phase, from
-    the initial stance to the final one, in the order of the footsteps."""
-    feet: dict[str, dict] = {}
-    hulls = []
-    for step in sorted(scene.footsteps, key=lambda f: (f["t_start"], f["t_end"])):
-        if step["t_end"] > step["t_start"] and len(feet) == 2:
-            hulls.append(_hull(feet, scene.robot.sole))
-        feet[step["side"]] = step
-    hulls.append(_hull(feet, scene.robot.sole))
-    return hulls
-
-
-def _hull(feet: dict[str, dict], sole: Sole) -> np.ndarray:
-    corners = np.vstack([sole_corners(f["position"], f["yaw"], sole) for f in feet.values()])
-    return corners[ConvexHull(corners).vertices]
+    the initial stance to the final one (world frame)."""
+    return [scene.record.support_polygon(0.5 * (t0 + t1), scene.robot.sole)
+            for t0, t1 in scene.record.double_support()]
 
 
 def top_view(scene: Scene) -> Figure:
@@ -66,7 +55,7 @@ def top_view(scene: Scene) -> Figure:
     ax = fig.subplots()
     ax.set_gid("top")
     box, obstacle = scene.box, scene.obstacle
-    polygon(ax, footprint(box, 0.5 * obstacle["width"], 0.5 * obstacle["length"]), "obstacle",
+    polygon(ax, footprint(box, 0.5 * obstacle.width, 0.5 * obstacle.length), "obstacle",
             "obstacle", facecolor=OBSTACLE, edgecolor="black", lw=0.8, zorder=2)
     polygon(ax, footprint(box, box.half_width_x, box.half_length_y), "safety_box", "safety box",
             fill=False, edgecolor=SAFETY, ls="--", lw=1.0, zorder=2)
@@ -74,16 +63,16 @@ def top_view(scene: Scene) -> Figure:
                                      label="double-support polygons", facecolor="#bdbdbd",
                                      edgecolor="#7f7f7f", alpha=0.35, lw=0.6, zorder=1))
     labelled = set()
-    for i, step in enumerate(scene.footsteps):
-        side = step["side"]
+    for i, step in enumerate(scene.record.footsteps):
+        side = step.side
         label = f"{side} soles (single-support polygons)" if side not in labelled else "_"
         labelled.add(side)
-        polygon(ax, sole_corners(step["position"], step["yaw"], scene.robot.sole),
+        polygon(ax, sole_corners(step.position, step.yaw, scene.robot.sole),
                 f"footstep {i}", label, facecolor=SIDE_COLOUR[side], alpha=0.25,
                 edgecolor=SIDE_COLOUR[side], lw=1.0, zorder=3)
         outer = 0.5 * scene.robot.sole.width - LABEL_INSET
         where = sole_point(step, scene.robot.sole.centre_x, outer if side == "left" else -outer)
-        ax.text(*where, step["kind"] if step["kind"].startswith("over") else str(i),
+        ax.text(*where, step.kind if step.kind.startswith("over") else str(i),
                 ha="center", va="center", fontsize=7, color="black", zorder=6)
     m = scene.motion
     ax.plot(m.zmp_ref[:, 0], m.zmp_ref[:, 1], gid="zmp_ref", color=ZMP_REF, lw=1.0,

@@ -9,12 +9,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..config.profile import VerifySettings
-from ..config.robot_config import RobotConfig
-from .measure import Phase, slip, stance_phases, touchdown_peak
+from ..config.robot_config import LEG_ROLES, RobotConfig
+from ..motion.record import SIDES, PlanRecord
+from .measure import slip, touchdown_peak
 from .playback import CLEARANCE_CAP
 from .signals import Signals
-
-SIDES = ("right", "left")
 
 
 @dataclass(frozen=True)
@@ -46,7 +45,7 @@ def groups(config: RobotConfig) -> dict[str, tuple[str, ...]]:
             "head": config.head, "arms": config.right_arm + config.left_arm}
 
 
-def evaluate(s: Signals, footsteps: list[dict], joint_names: list[str], period: float,
+def evaluate(s: Signals, record: PlanRecord, joint_names: list[str], period: float,
              weight: float, obstacle_links: tuple[str, ...], settings: VerifySettings,
              config: RobotConfig) -> tuple[Check, ...]:
     """Every check of the run, in the order of the report: fall, obstacle, balance, feet,
@@ -54,7 +53,7 @@ def evaluate(s: Signals, footsteps: list[dict], joint_names: list[str], period: 
     ``obstacle_links`` the robot links that touched the obstacle."""
     return (fall_checks(s, settings) + obstacle_checks(s, period, obstacle_links, settings)
             + balance_checks(s, period, settings)
-            + feet_checks(s, footsteps, weight, settings)
+            + feet_checks(s, record, weight, settings)
             + joint_checks(s, joint_names, settings, config))
 
 
@@ -117,26 +116,26 @@ def balance_checks(s: Signals, period: float, settings: VerifySettings) -> tuple
     )
 
 
-def feet_checks(s: Signals, footsteps: list[dict], weight: float,
+def feet_checks(s: Signals, record: PlanRecord, weight: float,
                 settings: VerifySettings) -> tuple[Check, ...]:
     """Stance feet do not slip, end where planned, and land softly."""
-    phases = stance_phases(footsteps, float(s.times[-1]))
-    drifts = [slip(s.times, s.sole_xyz[:, SIDES.index(p.side), :2],
-                   s.contact[:, SIDES.index(p.side)], p) for p in phases]
-    worst: Phase = phases[int(np.argmax(drifts))]
-    final = {side: max((f for f in footsteps if f["side"] == side), key=lambda f: f["t_end"])
-             for side in SIDES}
-    errors = [float(np.linalg.norm(s.sole_xyz[-1, i, :2] - final[side]["position"]))
-              for i, side in enumerate(SIDES)]
-    landings = [f for f in footsteps if f["kind"] != "initial"]
-    peaks = [touchdown_peak(s.times, s.foot_force[:, SIDES.index(f["side"]), 2], f["t_end"])
+    stances = sorted(((start, end, i) for i, side in enumerate(SIDES)
+                      for start, end in record.stance_intervals(side)), key=lambda p: p[0])
+    drifts = [slip(s.times, s.sole_xyz[:, i, :2], s.contact[:, i], start, end)
+              for start, end, i in stances]
+    worst_start, _, worst_side = stances[int(np.argmax(drifts))]
+    final = [record.foothold(side, math.inf) for side in SIDES]
+    errors = [float(np.linalg.norm(s.sole_xyz[-1, i, :2] - foot.position))
+              for i, foot in enumerate(final)]
+    landings = record.moving_steps()
+    peaks = [touchdown_peak(s.times, s.foot_force[:, SIDES.index(f.side), 2], f.t_end)
              for f in landings]
-    listed = "; ".join(f"{f['side']} at {f['t_end']:.2f} s: {p:.0f} N"
+    listed = "; ".join(f"{f.side} at {f.t_end:.2f} s: {p:.0f} N"
                        for f, p in zip(landings, peaks))
     return (
         limit("stance slip", max(drifts), settings.slip_max, "m",
-              f"largest horizontal drift of a standing sole: {worst.side} foot standing from "
-              f"{worst.start:.2f} s"),
+              f"largest horizontal drift of a standing sole: {SIDES[worst_side]} foot standing "
+              f"from {worst_start:.2f} s"),
         limit("final foot error", max(errors), settings.final_foot_error_max, "m",
               ", ".join(f"{side} {e * 1000:.1f} mm" for side, e in zip(SIDES, errors))),
         limit("touch-down force", max(peaks, default=0.0) / weight, settings.touchdown_force_max,
@@ -161,7 +160,8 @@ def joint_checks(s: Signals, joint_names: list[str], settings: VerifySettings,
             k, j = np.unravel_index(np.argmax(part), part.shape)
             checks.append(limit(f"{group} {kind}", 100.0 * part[k, j], bounds[kind], "%",
                                 f"peak {names[j]} at {_at(s, k)}"))
-    knees = [joint_names.index(leg.joints[3]) for leg in (config.right_leg, config.left_leg)]
+    knee = LEG_ROLES.index("knee")
+    knees = [joint_names.index(leg.joints[knee]) for leg in (config.right_leg, config.left_leg)]
     k, j = np.unravel_index(np.argmin(s.q[:, knees]), (len(s.times), 2))
     checks.append(limit("knee angle", s.q[k, knees[j]], config.knee_min, "rad",
                         f"smallest {SIDES[j]} knee {math.degrees(s.q[k, knees[j]]):.1f} deg at "

@@ -4,10 +4,9 @@ slip, touch-down forces and joint utilisation. Pure functions on arrays; world f
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy.ndimage import maximum_filter1d, uniform_filter1d
+from scipy.spatial import ConvexHull
 
 CONTACT_FORCE_MIN = 5.0
 """N: a foot carrying less vertical force than this is not in contact (chosen: 1 % of the
@@ -76,19 +75,13 @@ def polygon_margin(points: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Signed distance (N,) from ``p`` (N, 2) to the edges of the convex hull of ``points``
     (N, M, 2): positive inside (the distance to the nearest edge), negative outside.
 
-    An ordered pair of points is a counter-clockwise hull edge when no point lies on its right;
-    the margin is the smallest distance from ``p`` to the lines of those edges (outside the
-    hull, minus the distance to the farthest violated edge line, a lower bound of the true
+    Each hull facet's equation n . x + d = 0 has a unit outward normal n, so -(n . p + d) is
+    the signed distance to its line; the margin is the smallest of them (outside the hull,
+    minus the distance to the farthest violated edge line, a lower bound of the true
     distance that is exact near the polygon).
     """
-    edge = points[:, None, :, :] - points[:, :, None, :]
-    normal = np.stack([-edge[..., 1], edge[..., 0]], axis=-1)
-    length = np.linalg.norm(normal, axis=-1)
-    offset = np.einsum("nijd,nid->nij", normal, points)
-    side = np.einsum("nijd,nkd->nijk", normal, points) - offset[..., None]
-    valid = (length > 1e-9) & (side.min(axis=-1) >= -1e-9)
-    distance = (np.einsum("nijd,nd->nij", normal, p) - offset) / np.where(valid, length, 1.0)
-    return np.where(valid, distance, np.inf).min(axis=(1, 2))
+    return np.array([-(ConvexHull(corners).equations @ (*point, 1.0)).max()
+                     for corners, point in zip(points, p)])
 
 
 def support_margin(zmp: np.ndarray, corners: np.ndarray, contact: np.ndarray) -> np.ndarray:
@@ -111,32 +104,12 @@ def support_bounds(corners: np.ndarray, contact: np.ndarray) -> np.ndarray:
     return np.stack([np.fmin.reduce(masked, axis=1), np.fmax.reduce(masked, axis=1)], axis=-1)
 
 
-@dataclass(frozen=True)
-class Phase:
-    """A planned stance of one foot: ``side``, from touch-down ``start`` to lift-off ``end``
-    (s)."""
-
-    side: str
-    start: float
-    end: float
-
-
-def stance_phases(footsteps: list[dict], end: float) -> tuple[Phase, ...]:
-    """Each foot's stance phases from plan.json's footsteps: a foot stands from a footstep's
-    touch-down (``t_end``) to the next lift-off (``t_start``) of the same side, the last one
-    until ``end``."""
-    phases = []
-    for side in ("right", "left"):
-        steps = sorted((s for s in footsteps if s["side"] == side), key=lambda s: s["t_end"])
-        lift_offs = [s["t_start"] for s in steps[1:]] + [end]
-        phases += [Phase(side, s["t_end"], lift) for s, lift in zip(steps, lift_offs)]
-    return tuple(sorted(phases, key=lambda p: p.start))
-
-
-def slip(times: np.ndarray, sole_xy: np.ndarray, contact: np.ndarray, phase: Phase) -> float:
+def slip(times: np.ndarray, sole_xy: np.ndarray, contact: np.ndarray, start: float,
+         end: float) -> float:
     """Largest horizontal drift (m) of a sole (``sole_xy`` (N, 2), ``contact`` (N,)) from where
-    it stood at the first sample in contact of its stance ``phase``; 0 if never in contact."""
-    inside = (times >= phase.start) & (times <= phase.end) & contact
+    it stood at the first sample in contact of its stance from ``start`` to ``end`` (s); 0 if
+    never in contact."""
+    inside = (times >= start) & (times <= end) & contact
     if not inside.any():
         return 0.0
     xy = sole_xy[inside]

@@ -6,14 +6,12 @@ from __future__ import annotations
 import io
 import json
 import math
-import os
-import secrets
-import shutil
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ..atomic import replaced_directory
 from .checks import Check
 from .signals import Signals
 
@@ -137,9 +135,7 @@ def write_report(directory: Path, report: VerifyReport, title: str, contents: di
     ``contents`` (name -> text) and the figures ``draw(staging)`` makes; an existing folder is
     replaced only once the new one is complete. Returns the final paths."""
     directory = Path(directory)
-    staging = directory.parent / f".verify-{secrets.token_hex(8)}"
-    staging.mkdir()
-    try:
+    with replaced_directory(directory) as staging:
         names = [p.name for p in draw(staging)]
         for name, text in contents.items():
             (staging / name).write_text(text, encoding="utf-8")
@@ -150,18 +146,4 @@ def write_report(directory: Path, report: VerifyReport, title: str, contents: di
         (staging / "report.json").write_text(json.dumps(done.to_dict(), indent=1, sort_keys=True)
                                              + "\n", encoding="utf-8")
         (staging / "report.md").write_text(markdown(done, title), encoding="utf-8")
-        _swap(staging, directory)
-        return final
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
-
-
-def _swap(staging: Path, directory: Path) -> None:
-    """Move ``staging`` to ``directory``, replacing a previous report."""
-    if directory.exists():
-        old = directory.parent / f".verify-old-{secrets.token_hex(8)}"
-        os.replace(directory, old)
-        os.replace(staging, directory)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        os.replace(staging, directory)
+    return final

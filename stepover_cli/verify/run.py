@@ -12,10 +12,12 @@ import pybullet
 
 from ..config import Profile, RobotConfig, resolve_profile
 from ..config.profile import VerifySettings
+from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
 from ..motion.readers import MotionDirectory, read_motion
 from .checks import evaluate, groups
 from .figures import figures
+from .planned_robot import planned_robot
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .progress import progress_bar
 from .report import VerifyReport, timeseries_csv, write_report
@@ -28,24 +30,24 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
                   stabilizer: bool | None = None, progress: bool | None = None) -> VerifyReport:
     """Simulate the motion of ``directory``, check it, write ``directory/verify/``.
 
-    ``profile`` None takes the one the motion was planned with (plan.json ``inputs.profile``,
-    else "paper"); ``stabilizer`` None the profile's choice; ``progress`` None shows a bar on
-    stderr only when it is a terminal, False never. Raises InputError on a missing or corrupt
-    motion directory or an unknown profile.
+    ``profile`` None takes the one the motion was planned with (plan.json ``inputs.profile``);
+    ``stabilizer`` None the profile's choice; ``progress`` None shows a bar on stderr only when
+    it is a terminal, False never. Raises InputError on a missing or corrupt motion directory,
+    a robot whose URDF is not the one planned with, or an unknown profile.
     """
     motion = read_motion(directory)
     chosen = profile if isinstance(profile, Profile) else resolve_profile(
-        profile or motion.plan.get("inputs", {}).get("profile") or "paper")
+        profile or motion.record.inputs.profile)
     settings = chosen.verify if stabilizer is None else replace(chosen.verify,
                                                                 stabilizer=bool(stabilizer))
-    config = motion.robot_config()
-    names = list(motion.plan["joint_names"])
+    config = planned_robot(motion)
+    names = list(motion.record.joint_names)
     if tuple(names) != config.joint_names or len(motion.times) < 2:
         raise InputError(motion.path, "", f"a motion of two samples or more of the joints of "
                          f"{config.name}'s robot.yaml, in its order")
     world, playback, recording = _simulate(motion, config, settings, progress)
     measured = signals(recording, world, motion)
-    checks = evaluate(measured, motion.plan["footsteps"], names, playback.stride * world.time_step,
+    checks = evaluate(measured, motion.record, names, playback.stride * world.time_step,
                       world.weight, recording.obstacle_links, settings, config)
     columns = {g: [names.index(n) for n in joints] for g, joints in groups(config).items()}
     report = VerifyReport(
@@ -63,20 +65,21 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
 def _simulate(motion: MotionDirectory, config: RobotConfig, settings: VerifySettings,
               progress: bool | None) -> tuple[World, Playback, Recording]:
     """Build the world, place the robot on its first posture and play the motion."""
-    world = build_world(config.urdf_path, config, motion.plan["obstacle"], settings.friction,
+    world = build_world(config.urdf_path, config, motion.record.obstacle, settings.friction,
                         1.0 / settings.sim_rate)
     playback = _playback(settings, float(motion.times[1] - motion.times[0]))
-    names = list(motion.plan["joint_names"])
-    ankles = np.array([[names.index(leg.joints[4]), names.index(leg.joints[5])]
+    names = list(motion.record.joint_names)
+    ankles = np.array([[names.index(leg.joints[LEG_ROLES.index(role)])
+                        for role in ("ankle_pitch", "ankle_roll")]
                        for leg in (config.right_leg, config.left_leg)])
     try:
         place_robot(world, motion.pos[0], motion.waist[0, :3], motion.waist[0, 3:])
         plan = schedule(motion.times, motion.pos, motion.motion.zmp_ref, motion.waist[:, 2],
                         world.time_step, settings.hold_time)
-        shots = snapshot_times(motion.plan["footsteps"], float(plan.times[-1]))
+        shots = snapshot_times(motion.record, float(plan.times[-1]))
         with progress_bar(progress, "verify") as update:
             recording = simulate(world, plan, playback, ankles,
-                                 side_camera(world, motion.plan["obstacle"]), shots, update)
+                                 side_camera(world, motion.record.obstacle), shots, update)
     finally:
         world.close()
     return world, playback, recording

@@ -8,6 +8,7 @@ from collections.abc import Callable
 import numpy as np
 import pybullet
 
+from ..motion.record import ObstacleRecord, PlanRecord
 from .world import World
 
 PERIOD = 0.64
@@ -22,20 +23,20 @@ TARGET_HEIGHT = 0.75
 """m above the ground the camera looks at (the robot's middle)."""
 
 
-def snapshot_times(footsteps: list[dict], end: float) -> tuple[float, ...]:
+def snapshot_times(record: PlanRecord, end: float) -> tuple[float, ...]:
     """Every ``PERIOD`` from the lift-off of the "pre" step to the touch-down of the "post"
     step (the whole motion up to ``end`` when the plan has no step-over steps)."""
-    kinds = {f["kind"]: f for f in footsteps}
-    start = kinds["pre"]["t_start"] if "pre" in kinds else 0.0
-    stop = kinds["post"]["t_end"] if "post" in kinds else end
+    pre, post = record.footstep("pre"), record.footstep("post")
+    start = pre.t_start if pre is not None else 0.0
+    stop = post.t_end if post is not None else end
     return tuple(float(t) for t in np.arange(start, min(stop, end) + 1e-9, PERIOD))
 
 
-def side_camera(world: World, obstacle: dict) -> Callable[[], np.ndarray]:
+def side_camera(world: World, obstacle: ObstacleRecord) -> Callable[[], np.ndarray]:
     """A function rendering the scene (H, W, 3 RGB, uint8) from the robot's right, looking
     at the obstacle across the walking direction (the obstacle's x axis)."""
-    x, y = obstacle["position"]
-    yaw = obstacle["yaw"]
+    x, y = obstacle.position
+    yaw = obstacle.yaw
     target = (x, y, TARGET_HEIGHT)
     eye = (x + DISTANCE * np.sin(yaw), y - DISTANCE * np.cos(yaw), TARGET_HEIGHT)
     view = pybullet.computeViewMatrix(eye, target, (0.0, 0.0, 1.0))

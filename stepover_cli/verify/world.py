@@ -36,10 +36,10 @@ from pybullet_utils.bullet_client import BulletClient
 from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
-from ..errors import InputError
 from ..constants import GRAVITY
+from ..errors import InputError
+from ..motion.record import ObstacleRecord
 
-"""m/s^2."""
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
 ROBOT_LINK_FRICTION = 1.0
@@ -92,11 +92,11 @@ class World:
         self.client.disconnect()
 
 
-def build_world(urdf_path, config: RobotConfig, obstacle: dict, friction: float,
+def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, friction: float,
                 time_step: float) -> World:
     """Connect a DIRECT PyBullet server and load the ground, the obstacle and the robot.
 
-    ``obstacle`` is plan.json's: footprint centre ``position`` [x, y] and ``yaw`` in the
+    ``obstacle`` is plan.json's: footprint centre ``position`` (x, y) and ``yaw`` in the
     world frame, ``height``, ``width`` (along the walking direction) and ``length`` (m): the
     box of its real size, not of its safety margins.
     """
@@ -168,15 +168,15 @@ def _ground(client: BulletClient, friction: float) -> int:
     return ground
 
 
-def _obstacle(client: BulletClient, obstacle: dict, friction: float) -> int:
+def _obstacle(client: BulletClient, obstacle: ObstacleRecord, friction: float) -> int:
     """The obstacle: a static box standing on the ground at its world pose."""
-    half = (obstacle["width"] / 2, obstacle["length"] / 2, obstacle["height"] / 2)
-    x, y = obstacle["position"]
+    half = (obstacle.width / 2, obstacle.length / 2, obstacle.height / 2)
+    x, y = obstacle.position
     box = client.createMultiBody(
         0.0, client.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half),
         client.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=OBSTACLE_RGBA),
         basePosition=(x, y, half[2]),
-        baseOrientation=client.getQuaternionFromEuler((0.0, 0.0, obstacle["yaw"])))
+        baseOrientation=client.getQuaternionFromEuler((0.0, 0.0, obstacle.yaw)))
     client.changeDynamics(box, -1, lateralFriction=friction, restitution=0.0)
     return box
 

@@ -1,0 +1,24 @@
+"""The robot a motion directory was planned with, checked against plan.json's fingerprint."""
+
+from __future__ import annotations
+
+from ..config import RobotConfig, load_robot_config, resolve_robot
+from ..errors import InputError
+from ..motion.plan_file import urdf_fingerprint
+from ..motion.readers import PLAN_FILE, MotionDirectory
+
+
+def planned_robot(motion: MotionDirectory) -> RobotConfig:
+    """The robot.yaml where plan.json points or, when the motion directory has moved since,
+    the robot of that name; InputError when its URDF is not the one planned with (another
+    sha256 than ``robot_fingerprint``)."""
+    path = motion.robot_config_path
+    config = (load_robot_config(path) if path.is_file()
+              else resolve_robot(motion.record.robot.name))
+    planned = motion.record.robot.fingerprint
+    found = urdf_fingerprint(config.urdf_path)
+    if found != planned:
+        raise InputError(motion.path / PLAN_FILE, "robot_fingerprint",
+                         f"the sha256 of {config.urdf_path} ({found}): the motion was planned "
+                         "for another URDF", planned)
+    return config
