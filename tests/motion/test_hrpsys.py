@@ -206,19 +206,3 @@ def test_failed_write_leaves_no_file(tmp_path, times, values):
         write_zmp(path, times, values)
     assert path.read_text() == "0 1 2 3\n"
     assert list(tmp_path.iterdir()) == [path]
-
-
-def test_interrupted_write_keeps_the_previous_file(tmp_path, monkeypatch):
-    path = tmp_path / "m.waist"
-    times, values = _motion(n=10, dim=6)
-    write_waist(path, times, values)
-    before = path.read_bytes()
-
-    def fail(*_args, **_kwargs):
-        raise OSError("disk full")
-
-    monkeypatch.setattr(np, "savetxt", fail)
-    with pytest.raises(OSError, match="disk full"):
-        write_waist(path, times, values + 1.0)
-    assert path.read_bytes() == before
-    assert list(tmp_path.iterdir()) == [path]

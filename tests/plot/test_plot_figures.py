@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import re
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ from matplotlib import image
 
 from stepover_cli import InputError, plan, read_motion
 from stepover_cli.config import load_robot_config
+from stepover_cli.motion.readers import read_record
 from stepover_cli.motion.timeseries import read_timeseries
 from stepover_cli.planner.collision import segments_intersect_2d, to_obstacle_frame
 from stepover_cli.plot import plot_motion, save_figure
@@ -53,15 +55,15 @@ def yawed(tmp_path_factory):
     return read_motion(out), plot_motion(out)
 
 
-def _footstep(md, kind: str) -> dict:
-    return next(f for f in md.plan["footsteps"] if f["kind"] == kind)
+def _footstep(md, kind: str):
+    return md.record.footstep(kind)
 
 
 def _box(md) -> tuple[float, float]:
     """Half width (across) and height of the safety box (m) from plan.json's obstacle."""
-    obstacle = md.plan["obstacle"]
-    margin = obstacle["safety_margin"]
-    return 0.5 * obstacle["width"] + margin["width"], obstacle["height"] + margin["height"]
+    obstacle = md.record.obstacle
+    margin = obstacle.safety_margin
+    return 0.5 * obstacle.width + margin.width, obstacle.height + margin.height
 
 
 def _config(md):
@@ -124,7 +126,7 @@ def test_an_unknown_format_is_an_input_error(motion_dir, tmp_path):
 
 def test_fig4_zmp_and_cog_cover_every_sample_and_stay_over_the_footholds(plotted, motion):
     fig = plotted.figures["fig4_zmp_com"]
-    footholds = np.array([f["position"] for f in motion.plan["footsteps"]])
+    footholds = np.array([f.position for f in motion.record.footsteps])
     sole = _config(motion).sole
     n = len(motion.times)
     for axis, name in enumerate(("zmp_com_x", "zmp_com_y")):
@@ -150,15 +152,15 @@ def test_fig4_zmp_and_cog_cover_every_sample_and_stay_over_the_footholds(plotted
 def test_fig4_marks_the_support_phases_and_the_double_support_over_the_obstacle(plotted,
                                                                                 motion):
     fig = plotted.figures["fig4_zmp_com"]
-    t0, t1 = _footstep(motion, "over1")["t_end"], _footstep(motion, "over2")["t_start"]
-    swings = [f for f in motion.plan["footsteps"] if f["t_end"] > f["t_start"]]
+    t0, t1 = _footstep(motion, "over1").t_end, _footstep(motion, "over2").t_start
+    swings = [f for f in motion.record.footsteps if f.t_end > f.t_start]
     assert len(fig.panels) == 4
     for panel in fig.panels.values():
         band = panel.artist("double support over the obstacle").points
         assert band[:, 0].min() == pytest.approx(t0) and band[:, 0].max() == pytest.approx(t1)
         for side, other in (("right", "left"), ("left", "right")):
             single = panel.artist(f"{side} single support")
-            assert len(single.paths) == sum(f["side"] == other for f in swings)
+            assert len(single.paths) == sum(f.side == other for f in swings)
     assert "double support over the obstacle" in fig.legend
 
 
@@ -166,13 +168,13 @@ def test_fig4_swing_feet_rise_above_the_safety_box_only_in_their_step_over(plott
     panel = plotted.figures["fig4_zmp_com"].panel("feet_z")
     _, top = _box(motion)
     assert panel.artist("safety_box_top").points[0, 1] == pytest.approx(top)
-    t0, t1 = _footstep(motion, "over1")["t_end"], _footstep(motion, "over2")["t_start"]
+    t0, t1 = _footstep(motion, "over1").t_end, _footstep(motion, "over2").t_start
     for side, kind in (("right", "over1"), ("left", "over2")):
         t, z = panel.artist(f"{side}_foot").points.T
         step = _footstep(motion, kind)
         high = z > top
         assert high.any()
-        assert np.all((t[high] > step["t_start"]) & (t[high] < step["t_end"]))
+        assert np.all((t[high] > step.t_start) & (t[high] < step.t_end))
         during_ds = (t >= t0) & (t <= t1)
         np.testing.assert_allclose(z[during_ds], 0.0, atol=1e-9)
 
@@ -191,10 +193,10 @@ def test_fig5_without_the_no_arm_hip_says_so(plotted):
 def test_fig5_with_the_no_arm_hip_draws_both_hips(motion_dir, tmp_path):
     copy = tmp_path / "motion"
     shutil.copytree(motion_dir, copy, ignore=shutil.ignore_patterns("plots"))
-    plan_json = json.loads((copy / "plan.json").read_text())
-    for key in ("urdf", "config"):
-        plan_json["robot"][key] = str((motion_dir / plan_json["robot"][key]).resolve())
-    (copy / "plan.json").write_text(json.dumps(plan_json))
+    record = read_record(copy)
+    robot = replace(record.robot, urdf=str((motion_dir / record.robot.urdf).resolve()),
+                    config=str((motion_dir / record.robot.config).resolve()))
+    (copy / "plan.json").write_text(json.dumps(replace(record, robot=robot).to_dict()))
     csv = copy / "timeseries.csv"
     cols = read_timeseries(csv)
     t = cols["t"]
@@ -219,8 +221,8 @@ def test_fig5_with_the_no_arm_hip_draws_both_hips(motion_dir, tmp_path):
 def test_fig5_shows_the_step_over_window(plotted, motion):
     panel = plotted.figures["fig5_arm_cog"].panel("x")
     t = panel.artist("zmp_ref").points[:, 0]
-    assert t[0] < _footstep(motion, "over1")["t_start"]
-    assert t[-1] > _footstep(motion, "over2")["t_end"]
+    assert t[0] < _footstep(motion, "over1").t_start
+    assert t[-1] > _footstep(motion, "over2").t_end
     assert t[-1] - t[0] < motion.times[-1]
 
 
@@ -262,9 +264,9 @@ def test_side_view_control_points_and_extra_knots_lie_on_the_swing_path(request,
     _, top = _box(motion)
     for kind in ("over1", "over2"):
         path = panel.artist(f"{kind} path").points
-        swing = next(s for s in motion.plan["swings"] if s["kind"] == kind)
+        swing = motion.record.swing(kind)
         knots = panel.artist(f"{kind} knots").points
-        assert len(knots) == len(swing["knots"]["times"]) - 5 > 0
+        assert len(knots) == len(swing.knots.times) - 5 > 0
         for point in np.vstack([knots] + [panel.artist(f"{kind} {n}").points
                                           for n in ("P1", "cap", "P2")]):
             assert np.linalg.norm(path - point, axis=1).min() < 0.005
@@ -292,8 +294,8 @@ def test_side_view_leg_layouts_stay_outside_the_safety_box(request, sample):
             inside = (np.abs(segments[..., 0]) < half_width) & (segments[..., 1] < top)
             assert not inside.any()
     soles = fig.panel("double_support")
-    rear = soles.artist(f"{_footstep(motion, 'pre')['side']} sole").points
-    front = soles.artist(f"{_footstep(motion, 'over1')['side']} sole").points
+    rear = soles.artist(f"{_footstep(motion, 'pre').side} sole").points
+    front = soles.artist(f"{_footstep(motion, 'over1').side} sole").points
     np.testing.assert_allclose(np.r_[rear[:, 1], front[:, 1]], 0.0, atol=1e-9)
     assert rear[:, 0].max() <= -half_width + 1e-9
     assert front[:, 0].min() == pytest.approx(half_width, abs=1e-6)
@@ -303,7 +305,7 @@ def test_side_view_leg_layouts_stay_outside_the_safety_box(request, sample):
 
 def test_joint_panels_show_each_leg_joint_and_the_knee_bound(plotted, motion):
     fig = plotted.figures["joints_legs"]
-    names = motion.plan["joint_names"]
+    names = motion.record.joint_names
     legs = [f"{leg}LEG_JOINT{i}" for leg in "RL" for i in range(6)]
     assert set(fig.panels) == set(legs)
     knee_min = _config(motion).knee_min
@@ -327,12 +329,12 @@ def test_zmp_error_shrinks_in_the_second_stage_and_reports_the_planner_figures(p
     before, after = panel.artist("stage1").points, panel.artist("stage2").points
     assert len(before) == len(after) == len(motion.times)
     assert after[:, 1].max() < before[:, 1].max()
-    summary = motion.plan["summary"]
-    for stage, line in ((1, "stage1"), (2, "stage2")):
+    summary = motion.record.summary
+    for line, planned in (("stage1", summary.zmp_error_max_stage1),
+                          ("stage2", summary.zmp_error_max_stage2)):
         label = panel.artist(line).label
         millimetres = float(re.search(r"max ([0-9.]+) mm", label).group(1))
-        assert millimetres == pytest.approx(1000 * summary[f"zmp_error_max_stage{stage}"],
-                                            abs=0.06)
+        assert millimetres == pytest.approx(1000 * planned, abs=0.06)
 
 
 # --- top view --------------------------------------------------------------------------------
@@ -341,22 +343,22 @@ def test_zmp_error_shrinks_in_the_second_stage_and_reports_the_planner_figures(p
 def test_top_view_footsteps_stay_off_the_safety_box(request, sample):
     md, result = request.getfixturevalue(sample)
     panel = result.figures["top_view"].panel("top")
-    obstacle = md.plan["obstacle"]
+    obstacle = md.record.obstacle
     sole = _config(md).sole
     assert panel.equal_aspect
     footprint = panel.artist("obstacle").points[:-1]
-    assert _shoelace(footprint) == pytest.approx(obstacle["width"] * obstacle["length"])
+    assert _shoelace(footprint) == pytest.approx(obstacle.width * obstacle.length)
     edge = footprint[1] - footprint[0]
-    assert np.arctan2(edge[1], edge[0]) == pytest.approx(obstacle["yaw"])
+    assert np.arctan2(edge[1], edge[0]) == pytest.approx(obstacle.yaw)
     half_width, _ = _box(md)
     box = load_scene(md).box
-    for i, step in enumerate(md.plan["footsteps"]):
+    for i, step in enumerate(md.record.footsteps):
         corners = panel.artist(f"footstep {i}").points[:-1]
         assert _shoelace(corners) == pytest.approx(sole.length * sole.width)
         across = to_obstacle_frame(np.column_stack([corners, np.zeros(4)]), box)[:, 0]
         assert np.all(across >= half_width - 1e-9) or np.all(across <= -half_width + 1e-9), \
-            f"footstep {i} ({step['kind']}) overlaps the safety box"
+            f"footstep {i} ({step.kind}) overlaps the safety box"
     assert len(panel.artist("zmp_ref").points) == len(md.times)
     assert len(panel.artist("double_support").paths) == sum(
-        f["t_end"] > f["t_start"] for f in md.plan["footsteps"]) + 1
+        f.t_end > f.t_start for f in md.record.footsteps) + 1
 

@@ -3,6 +3,7 @@ copies of it broken on purpose."""
 
 import json
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +11,8 @@ import pytest
 
 from stepover_cli import plan
 from stepover_cli.motion.hrpsys import read_sequence, write_sequence
+from stepover_cli.motion.readers import read_record
+from stepover_cli.motion.record import PlanRecord
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
@@ -30,17 +33,13 @@ def copy_motion(directory: Path, name: str) -> Path:
     return copy
 
 
-def read_plan(directory: Path) -> dict:
-    return json.loads((directory / "plan.json").read_text())
-
-
-def write_plan(directory: Path, document: dict) -> None:
-    (directory / "plan.json").write_text(json.dumps(document))
+def write_record(directory: Path, record: PlanRecord) -> None:
+    (directory / "plan.json").write_text(json.dumps(record.to_dict()))
 
 
 def hrpsys_files(directory: Path) -> list[Path]:
-    files = read_plan(directory)["files"]
-    return [directory / files[key] for key in ("pos", "zmp", "waist")]
+    files = read_record(directory).files
+    return [directory / name for name in (files.pos, files.zmp, files.waist)]
 
 
 def speed_up(directory: Path, factor: float) -> None:
@@ -53,20 +52,19 @@ def speed_up(directory: Path, factor: float) -> None:
     table = np.loadtxt(rows, delimiter=",", ndmin=2)
     table[:, 0] /= factor
     np.savetxt(series, table, fmt="%.10g", delimiter=",", header=header, comments="")
-    document = read_plan(directory)
-    document["dt"] /= factor
-    document["duration"] /= factor
-    for step in document["footsteps"]:
-        step["t_start"] /= factor
-        step["t_end"] /= factor
-    write_plan(directory, document)
+    record = read_record(directory)
+    write_record(directory, replace(
+        record, dt=record.dt / factor, duration=record.duration / factor,
+        footsteps=tuple(replace(f, t_start=f.t_start / factor, t_end=f.t_end / factor)
+                        for f in record.footsteps)))
 
 
 def move_obstacle(directory: Path, dx: float) -> None:
     """Move the obstacle by ``dx`` along x in plan.json (the simulation's obstacle)."""
-    document = read_plan(directory)
-    document["obstacle"]["position"][0] += dx
-    write_plan(directory, document)
+    record = read_record(directory)
+    x, y = record.obstacle.position
+    write_record(directory, replace(record, obstacle=replace(record.obstacle,
+                                                             position=(x + dx, y))))
 
 
 def swing_joints(directory: Path, joints: list[str], amplitude: float, frequency: float,
@@ -74,7 +72,7 @@ def swing_joints(directory: Path, joints: list[str], amplitude: float, frequency
     """Add a sine (rad, Hz) to the named joints of the .pos file between ``start`` and ``end``
     (s), zero at both ends; returns its peak velocity (rad/s)."""
     path = hrpsys_files(directory)[0]
-    names = read_plan(directory)["joint_names"]
+    names = read_record(directory).joint_names
     times, q = read_sequence(path)
     inside = (times >= start) & (times <= end)
     periods = np.floor((end - start) * frequency)
@@ -88,16 +86,16 @@ def swing_joints(directory: Path, joints: list[str], amplitude: float, frequency
 
 def stand_still(directory: Path, duration: float) -> None:
     """Turn the motion into ``duration`` s of standing in its first posture."""
-    document = read_plan(directory)
+    record = read_record(directory)
+    count = int(round(duration / record.dt)) + 1
     for path in hrpsys_files(directory):
         times, values = read_sequence(path)
-        count = int(round(duration / document["dt"])) + 1
-        write_sequence(path, document["dt"] * np.arange(count), values[[0] * count])
+        write_sequence(path, record.dt * np.arange(count), values[[0] * count])
     series = directory / "timeseries.csv"
     header, first, *_ = series.read_text().splitlines()
     table = np.tile(np.array(first.split(","), dtype=float), (count, 1))
-    table[:, 0] = document["dt"] * np.arange(count)
+    table[:, 0] = record.dt * np.arange(count)
     np.savetxt(series, table, fmt="%.10g", delimiter=",", header=header, comments="")
-    document["duration"] = duration
-    document["footsteps"] = [s for s in document["footsteps"] if s["kind"] == "initial"]
-    write_plan(directory, document)
+    write_record(directory, replace(
+        record, duration=duration, swings=(),
+        footsteps=tuple(f for f in record.footsteps if not f.swings)))

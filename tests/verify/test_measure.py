@@ -11,7 +11,6 @@ from stepover_cli.verify.measure import (
     moving_average,
     polygon_margin,
     slip,
-    stance_phases,
     support_margin,
     utilisation,
     window_any,
@@ -111,22 +110,13 @@ def test_moving_average_keeps_constants_and_spreads_an_impulse():
     assert flags.tolist() == [False, False, True, True, True, True, True, False, False]
 
 
-def test_stance_phases_run_from_touch_down_to_the_next_lift_off():
-    steps = [{"side": "right", "t_start": 0.0, "t_end": 0.0, "position": [0.0, -0.1]},
-             {"side": "left", "t_start": 0.0, "t_end": 0.0, "position": [0.0, 0.1]},
-             {"side": "right", "t_start": 1.0, "t_end": 1.8, "position": [0.2, -0.1]}]
-    phases = stance_phases(steps, 5.0)
-    spans = sorted((p.side, p.start, p.end) for p in phases)
-    assert spans == [("left", 0.0, 5.0), ("right", 0.0, 1.0), ("right", 1.8, 5.0)]
-
-
 def test_slip_counts_only_drift_while_in_contact():
     times = np.linspace(0.0, 1.0, 11)
     xy = np.column_stack([np.linspace(0.0, 0.05, 11), np.zeros(11)])
     in_contact = times <= 0.4
-    phase = stance_phases([{"side": "right", "t_start": 0.0, "t_end": 0.0,
-                            "position": [0.0, 0.0]}], 1.0)[0]
-    assert slip(times, xy, in_contact, phase) == pytest.approx(0.02)
+    assert slip(times, xy, in_contact, 0.0, np.inf) == pytest.approx(0.02)
+    assert slip(times, xy, in_contact, 0.2, 1.0) == pytest.approx(0.01)
+    assert slip(times, xy, in_contact, 0.5, 1.0) == 0.0
 
 
 def test_utilisation_is_zero_in_the_middle_and_one_at_the_limits():

@@ -2,15 +2,17 @@
 the report and the physics of the measured signals."""
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from stepover_cli.errors import InputError
+from stepover_cli.motion.readers import read_record
 from stepover_cli.motion.timeseries import read_timeseries
 from stepover_cli.verify import verify_motion
 
-from .conftest import copy_motion, stand_still
+from .conftest import copy_motion, stand_still, write_record
 
 STANDING = 1.5
 """s of standing still simulated."""
@@ -73,12 +75,11 @@ def test_report_files_are_written_and_linked(sample_motion, sample_report):
 
 
 def test_snapshots_are_taken_every_064_s_over_the_step_over(sample_motion, sample_report):
-    steps = {s["kind"]: s for s in json.loads((sample_motion / "plan.json").read_text())
-             ["footsteps"]}
+    record = read_record(sample_motion)
     times = np.array(sample_report.run["snapshots"])
-    assert times[0] == pytest.approx(steps["pre"]["t_start"])
+    assert times[0] == pytest.approx(record.footstep("pre").t_start)
     np.testing.assert_allclose(np.diff(times), 0.64)
-    assert times[-1] <= steps["post"]["t_end"] < times[-1] + 0.64
+    assert times[-1] <= record.footstep("post").t_end < times[-1] + 0.64
 
 
 def test_contact_forces_move_the_centre_of_mass(sample_motion, sample_report):
@@ -125,3 +126,13 @@ def test_bad_inputs_are_input_errors(sample_motion, tmp_path):
     (broken / "plan.json").write_text("{not json")
     with pytest.raises(InputError):
         verify_motion(broken, progress=False)
+
+
+def test_a_motion_planned_for_another_urdf_is_refused(sample_motion):
+    """The robot found is not the one planned with: its URDF's sha256 differs from
+    plan.json's robot_fingerprint, so the simulation would play the motion on another body."""
+    other = copy_motion(sample_motion, "other-urdf")
+    record = read_record(other)
+    write_record(other, replace(record, robot=replace(record.robot, fingerprint="0" * 64)))
+    with pytest.raises(InputError, match="robot_fingerprint"):
+        verify_motion(other, progress=False)
