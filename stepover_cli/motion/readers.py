@@ -37,11 +37,6 @@ class MotionDirectory:
     waist: np.ndarray
 
     @property
-    def urdf_path(self) -> Path:
-        """The robot's URDF as plan.json names it, resolved against the motion directory."""
-        return (self.path / self.record.robot.urdf).resolve()
-
-    @property
     def robot_config_path(self) -> Path:
         """The robot.yaml as plan.json names it, resolved against the motion directory."""
         return (self.path / self.record.robot.config).resolve()

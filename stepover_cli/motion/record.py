@@ -241,11 +241,13 @@ class PlanRecord:
         if fields.get("format") != FORMAT:
             raise InputError(source, "format", f"{FORMAT!r} (plan the obstacle again)",
                              fields.get("format"))
-        robot = fields.get("robot")
-        if isinstance(robot, Mapping) and "robot_fingerprint" in fields:
-            fields["robot"] = {**robot, "fingerprint": fields.pop("robot_fingerprint")}
+        if "robot_fingerprint" not in fields:
+            raise InputError(source, "robot_fingerprint", "a string (missing field)")
+        fingerprint = _decode(str, fields.pop("robot_fingerprint"), "robot_fingerprint", source)
+        if isinstance(fields.get("robot"), Mapping):
+            fields["robot"] = {**fields["robot"], "fingerprint": fingerprint}
         record = _decode(cls, fields, "", source)
-        record._check_swings(source)
+        record._check_footsteps(source)
         return record
 
     def to_dict(self) -> dict:
@@ -254,7 +256,9 @@ class PlanRecord:
         data["robot_fingerprint"] = data["robot"].pop("fingerprint")
         return data
 
-    def _check_swings(self, source: object) -> None:
+    def _check_footsteps(self, source: object) -> None:
+        """InputError on a footstep of no side or ending before it starts, or a swing of a
+        footstep that does not move."""
         for i, swing in enumerate(self.swings):
             if not (0 <= swing.footstep < len(self.footsteps)
                     and self.footsteps[swing.footstep].swings):
@@ -338,23 +342,18 @@ def _sole_corners(step: FootstepRecord, sole: Sole) -> np.ndarray:
 
 # --- typed decoding and encoding ------------------------------------------------------------
 
-def _describe(kind: object) -> str:
-    if kind is float:
-        return "a number"
-    if kind is int:
-        return "an integer"
-    if kind is str:
-        return "a string"
-    if kind is bool:
-        return "true or false"
-    if dataclasses.is_dataclass(kind):
-        return "an object"
+KIND_WORDS = {float: "a number", int: "an integer", str: "a string", bool: "true or false"}
+
+
+def _describe(kind) -> str:
+    """What a field of type ``kind`` holds, in the words of an error message."""
+    if kind in KIND_WORDS:
+        return KIND_WORDS[kind]
     origin = typing.get_origin(kind)
-    if origin is tuple:
-        return "a list"
-    if origin is Mapping:
-        return "an object"
-    return str(kind)
+    if origin in (typing.Union, types.UnionType):
+        return " or ".join(_describe(a) if a is not type(None) else "null"
+                           for a in typing.get_args(kind))
+    return "a list" if origin is tuple else "an object"
 
 
 def _decode(kind, value, path: str, source):

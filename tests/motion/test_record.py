@@ -49,7 +49,8 @@ def test_record_to_dict_and_back_is_the_same_record(motion):
 
 
 def test_plan_json_names_the_urdf_by_its_sha256(document, motion):
-    digest = hashlib.sha256(motion.urdf_path.read_bytes()).hexdigest()
+    urdf = motion.path / motion.record.robot.urdf
+    digest = hashlib.sha256(urdf.read_bytes()).hexdigest()
     assert document["format"] == "stepover-plan/2"
     assert document["robot_fingerprint"] == digest
     assert set(document["robot"]) == {"name", "urdf", "config"}

@@ -35,7 +35,8 @@ def test_the_written_directory_reads_back_as_the_planned_motion(planned, tmp_pat
     np.testing.assert_allclose(motion.pos, m.joints, atol=1e-9)
     np.testing.assert_allclose(motion.motion.com, m.com, atol=1e-9)
     assert motion.record.joint_names == planned.robot.joint_names
-    assert motion.urdf_path == planned.robot.config.urdf_path.resolve()
+    urdf = (directory / motion.record.robot.urdf).resolve()
+    assert urdf == planned.robot.config.urdf_path.resolve()
 
 
 def test_a_re_plan_replaces_the_directory_as_a_whole(planned, tmp_path):
