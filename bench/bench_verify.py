@@ -11,7 +11,7 @@ from pathlib import Path
 
 from stepover_cli import plan
 from stepover_cli.config import resolve_profile
-from stepover_cli.verify import verify_motion
+from stepover_cli.verification import verify_motion
 
 SAMPLE = Path(__file__).resolve().parents[1] / "samples" / "paper-15x5.yaml"
 

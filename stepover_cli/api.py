@@ -97,7 +97,7 @@ def _beside(obstacle_file: str | Path, reference: str | None) -> str | None:
 def verify(motion_dir: str | Path, profile: str | None = None, stabilizer: bool | None = None,
            progress: bool | None = None):
     """Simulate and check a motion directory (``stepover verify``); returns the VerifyReport."""
-    from .verify.run import verify_motion
+    from .verification.run import verify_motion
 
     return verify_motion(motion_dir, profile=profile, stabilizer=stabilizer, progress=progress)
 

@@ -17,8 +17,8 @@ import numpy as np
 import pinocchio as pin
 from scipy.spatial.transform import Rotation
 
-from ..robot.model import Robot
 from ..constants import GRAVITY
+from ..robot.model import Robot
 
 
 def velocities(q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:

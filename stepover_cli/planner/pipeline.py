@@ -14,7 +14,6 @@ import numpy as np
 
 from ..config import Obstacle, Profile
 from ..errors import InfeasibleError
-from .motion import Motion
 from ..robot import IKError, Robot
 from ..robot.posture import com_positions, frame_placements, half_sitting_joints, stand
 from .collision import SafetyBox, safety_box, segment_box_distance, segments_hit_box
@@ -30,6 +29,7 @@ from .feasibility import (
     search,
 )
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
+from .motion import Motion
 from .multibody_zmp import multibody_zmp
 from .preview_control import PreviewGains, correct, preview_gains, track
 from .trajectories import BodyMotion, FeetMotion, SwingSettings, body_motion, feet_motion

@@ -35,7 +35,6 @@ from numpy.lib.stride_tricks import sliding_window_view
 from ..constants import GRAVITY
 
 
-
 @dataclass(frozen=True, eq=False)
 class PreviewGains:
     """Cart-table model and preview-control gains of one sampling period (read-only arrays).

@@ -14,11 +14,11 @@ import numpy as np
 
 from ..config import RobotConfig
 from ..errors import InputError
+from ..motion.planned_robot import planned_robot
 from ..motion.readers import PLAN_FILE, MotionDirectory
 from ..motion.record import SIDES, FootstepRecord, ObstacleRecord, PlanRecord, SwingRecord
 from ..planner.collision import SafetyBox, safety_box
 from ..planner.motion import Motion
-from ..verify.planned_robot import planned_robot
 
 OVER = ("over1", "over2")
 __all__ = ["OVER", "SIDES", "Scene", "load_scene"]

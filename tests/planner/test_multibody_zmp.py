@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from stepover_cli.planner.multibody_zmp import multibody_zmp, velocities
 from stepover_cli.constants import GRAVITY
+from stepover_cli.planner.multibody_zmp import multibody_zmp, velocities
 from stepover_cli.robot.posture import com_positions, half_sitting_joints, stand
 
 DT = 0.005

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from ..config import RobotConfig, load_robot_config, resolve_robot
 from ..errors import InputError
-from ..motion.plan_file import urdf_fingerprint
-from ..motion.readers import PLAN_FILE, MotionDirectory
+from .plan_file import urdf_fingerprint
+from .readers import PLAN_FILE, MotionDirectory
 
 
 def planned_robot(motion: MotionDirectory) -> RobotConfig:

@@ -1,7 +1,7 @@
 """``stepover verify``: the planned motion played in a PyBullet dynamic simulation and judged
 by measured figures (fall, obstacle, balance, feet, joints); the report in MOTION_DIR/verify/.
 
-    from stepover_cli.verify import verify_motion
+    from stepover_cli.verification import verify_motion
     report = verify_motion("motion/")
     report.passed, report.failed()
 

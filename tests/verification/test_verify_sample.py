@@ -10,7 +10,7 @@ import pytest
 from stepover_cli.errors import InputError
 from stepover_cli.motion.readers import read_record
 from stepover_cli.motion.timeseries import read_timeseries
-from stepover_cli.verify import verify_motion
+from stepover_cli.verification import verify_motion
 
 from .conftest import copy_motion, stand_still, write_record
 

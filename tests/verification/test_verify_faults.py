@@ -2,7 +2,7 @@
 
 import pytest
 
-from stepover_cli.verify import verify_motion
+from stepover_cli.verification import verify_motion
 
 from .conftest import copy_motion, move_obstacle, speed_up, swing_joints
 

@@ -14,10 +14,10 @@ from ..config import Profile, RobotConfig, resolve_profile
 from ..config.profile import VerifySettings
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
+from ..motion.planned_robot import planned_robot
 from ..motion.readers import MotionDirectory, read_motion
 from .checks import evaluate, groups
 from .figures import figures
-from .planned_robot import planned_robot
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .progress import progress_bar
 from .report import VerifyReport, timeseries_csv, write_report

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from stepover_cli.verify.measure import (
+from stepover_cli.verification.measure import (
     contact_rows,
     contact_wrenches,
     moving_average,
@@ -16,7 +16,7 @@ from stepover_cli.verify.measure import (
     window_any,
     zmp_from_wrench,
 )
-from stepover_cli.verify.playback import Stabilizer, interpolate
+from stepover_cli.verification.playback import Stabilizer, interpolate
 
 RIGHT, LEFT, KNEE = 5, 12, 3
 
