@@ -25,16 +25,20 @@ walking:                      # section IV
   end_duration: 2.0           # s standing after the last step, the CoM coming to rest (chosen)
   recovery_steps: 2           # steps after the step-over before stopping (chosen)
   first_leg: right            # the leg that steps over first (chosen)
+  zmp_shift: 0.6              # s for the ZMP to go from between the feet onto the first
+                              # stance foot, and back after the last step (chosen)
 step_over:                    # sections III-B and IV
   single_support: 1.5         # s, step-over steps and the steps just before and after
   double_support: 0.04        # s
-  time_factors: [2.0, 3.7, 1.0, 3.0]  # first leg: lift-off-P1, P1-cap, cap-P2, P2-touch-down
-  trailing_time_factors: [3.0, 2.7, 1.0, 3.0]  # second leg (chosen: with the first leg's
-                              # factors its knee folds at 5.5 rad/s, past the 4.5 rad/s limit)
-  omega1_deg: 20.0            # first leg's foot rotation at P1, toe up positive (chosen)
-  omega2_deg: 10.0            # first leg's foot rotation at P2 (chosen)
-  trailing_omega1_deg: -20.0  # second leg at P1: toe down, heel up behind the obstacle (chosen)
-  trailing_omega2_deg: 0.0    # second leg at P2 (chosen)
+  leading:                    # the first leg over the obstacle
+    time_factors: [2.0, 3.7, 1.0, 3.0]  # lift-off-P1, P1-cap, cap-P2, P2-touch-down
+    omega1_deg: 20.0          # foot rotation at P1, toe up positive (chosen)
+    omega2_deg: 10.0          # foot rotation at P2 (chosen)
+  trailing:                   # the second leg
+    time_factors: [3.0, 2.7, 1.0, 3.0]  # (chosen: with the first leg's factors its knee
+                              # folds at 5.5 rad/s, past the 4.5 rad/s limit)
+    omega1_deg: -20.0         # at P1: toe down, heel up behind the obstacle (chosen)
+    omega2_deg: 0.0           # at P2 (chosen)
   swing_cap_above_box: 0.04   # m, cap of the swing above the box top and P1, P2 (chosen)
   touchdown_points: 5         # extra points of eq. (8) on [t2, t3], >= 4 (chosen)
   cap_points: 4               # extra points of eq. (8) on each side of the cap (chosen)
@@ -47,8 +51,8 @@ step_over:                    # sections III-B and IV
 feasibility:                  # section III-A
   step_length_max: 0.60       # m
   step_length_increments: 10
-  hip_height_span: 0.095      # m below the walking hip height
-  hip_height_increments: 10
+  root_height_span: 0.095     # m of root (waist) height below the walking one
+  root_height_increments: 10
   delta_ds_fallback: 0.5      # delta_DS of eq. (5) when the look-up table is off
   delta_ds_table: true        # build the delta_DS look-up table with the preview controller
   motion_attempts: 12         # feasible double supports tried until the motion keeps every

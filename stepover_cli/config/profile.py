@@ -6,6 +6,7 @@ Defaults are the paper's values (Verrelst et al. 2006) or those of HRP-2's patte
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -51,6 +52,26 @@ class WalkingSettings:
     end_duration: float = spec(2.0, check="positive", doc=TIME)
     recovery_steps: int = spec(2, doc="0, or a number of steps >= 2")
     first_leg: Literal["right", "left"] = spec("right")
+    zmp_shift: float = spec(0.6, check="positive", doc=TIME)
+
+
+@dataclass(frozen=True)
+class LegSwingSettings:
+    """One leg's step-over swing (section III-B): the foot rotations omega_1 at P1 and
+    omega_2 at P2 of eq. (6) (the paper's sign: toe up positive) and the relative durations
+    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down. A profile gives all of a
+    leg's fields or none (then the paper's values for that leg)."""
+
+    time_factors: tuple[float, float, float, float] = spec(check="positive",
+                                                           doc="four positive numbers")
+    omega1: float = spec(deg=True, doc="an angle in degrees")
+    omega2: float = spec(deg=True, doc="an angle in degrees")
+
+
+def _leg_swing(time_factors: tuple[float, float, float, float], omega1_deg: float,
+               omega2_deg: float):
+    values = LegSwingSettings(time_factors, math.radians(omega1_deg), math.radians(omega2_deg))
+    return field(default_factory=lambda: values)
 
 
 @dataclass(frozen=True)
@@ -59,14 +80,8 @@ class StepOverSettings:
 
     single_support: float = spec(1.5, check="positive", doc=TIME)
     double_support: float = spec(0.04, check="positive", doc=TIME)
-    time_factors: tuple[float, float, float, float] = spec(
-        (2.0, 3.7, 1.0, 3.0), check="positive", doc="four positive numbers")
-    trailing_time_factors: tuple[float, float, float, float] = spec(
-        (3.0, 2.7, 1.0, 3.0), check="positive", doc="four positive numbers")
-    omega1: float = spec(20.0, deg=True, doc="an angle in degrees")
-    omega2: float = spec(10.0, deg=True, doc="an angle in degrees")
-    trailing_omega1: float = spec(-20.0, deg=True, doc="an angle in degrees")
-    trailing_omega2: float = spec(0.0, deg=True, doc="an angle in degrees")
+    leading: LegSwingSettings = _leg_swing((2.0, 3.7, 1.0, 3.0), 20.0, 10.0)
+    trailing: LegSwingSettings = _leg_swing((3.0, 2.7, 1.0, 3.0), -20.0, 0.0)
     swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
     touchdown_points: int = spec(5, minimum=4, doc="a number of points >= 4")
     cap_points: int = spec(4, minimum=1, doc="a number of points >= 1")
@@ -84,8 +99,8 @@ class FeasibilitySettings:
 
     step_length_max: float = spec(0.60, check="positive", doc=LENGTH)
     step_length_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
-    hip_height_span: float = spec(0.095, check="positive", doc=LENGTH)
-    hip_height_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
+    root_height_span: float = spec(0.095, check="positive", doc=LENGTH)
+    root_height_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
     motion_attempts: int = spec(12, minimum=1, doc="a number of attempts >= 1")

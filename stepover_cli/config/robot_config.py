@@ -12,6 +12,11 @@ from ..errors import InputError
 from .schema import from_mapping, read_yaml, spec
 
 LEG_ROLES = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
+"""The roles of a leg's six joints, in the order of ``Leg.joints`` and of the IK's angles."""
+CHEST_ROLES = ("yaw", "pitch")
+"""The roles of the chest joints, in the order of ``RobotConfig.chest``."""
+SOLE_LENGTH_TOLERANCE = 1e-9
+"""m: sole.length and heel_to_ankle + ankle_to_tip agree to this."""
 
 
 @dataclass(frozen=True)
@@ -22,6 +27,10 @@ class Leg:
         doc="six joint names: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll")
     shank_link: str = spec(doc="the URDF link whose frame has its origin on the knee axis")
     sole_frame: str = spec(doc="the URDF frame on the sole right beneath the ankle")
+
+    def joint(self, role: str) -> str:
+        """The name of the leg's joint of ``role`` (one of ``LEG_ROLES``)."""
+        return self.joints[LEG_ROLES.index(role)]
 
 
 @dataclass(frozen=True)
@@ -93,6 +102,15 @@ class RobotConfig:
         """The URDF's path: ``urdf`` resolved against the folder of robot.yaml."""
         return (Path(self.path).parent / self.urdf).resolve()
 
+    def chest_joint(self, role: str) -> str:
+        """The name of the chest joint of ``role`` (one of ``CHEST_ROLES``)."""
+        return self.chest[CHEST_ROLES.index(role)]
+
+    @property
+    def shoulder_pitch_joints(self) -> tuple[str, str]:
+        """The shoulder-pitch joints, right then left (each arm lists it first)."""
+        return self.right_arm[0], self.left_arm[0]
+
     def half_sitting(self) -> dict[str, float]:
         """Half-sitting joint angles (rad) by joint name."""
         hs = self.half_sitting_deg
@@ -124,7 +142,7 @@ def load_robot_config(path: str | Path) -> RobotConfig:
         if len(names) != len(angles):
             raise InputError(path, f"half_sitting_deg.{field}", f"{len(names)} angles", len(angles))
     sole = robot.sole
-    if abs(sole.heel_to_ankle + sole.ankle_to_tip - sole.length) > 1e-9:
+    if abs(sole.heel_to_ankle + sole.ankle_to_tip - sole.length) > SOLE_LENGTH_TOLERANCE:
         raise InputError(path, "sole.length", "heel_to_ankle + ankle_to_tip",
                          sole.length)
     robot = replace(robot, path=str(path.resolve()))

@@ -34,7 +34,7 @@ def summary(plan: Plan) -> dict:
     return {
         "feasible": True,
         "step_length": _r(ds.step_length),
-        "hip_height": _r(ds.hip_height),
+        "hip_height": _r(ds.root_height),
         "duration": _r(m.duration),
         "zmp_error_max_stage1": _r(e1.max()), "zmp_error_max_stage2": _r(e2.max()),
         "zmp_error_rms_stage1": _r(np.sqrt(np.mean(e1**2))),
@@ -82,7 +82,7 @@ def plan_document(plan: Plan, robot: Robot, directory: Path, basename: str, inpu
                        "half_length_y": _r(box.half_length_y), "height": _r(box.height_z),
                        "crossing_lateral": _r(plan.crossing.lateral)},
         "feasibility": {
-            "step_length": _r(ds.step_length), "hip_height": _r(ds.hip_height),
+            "step_length": _r(ds.step_length), "hip_height": _r(ds.root_height),
             "delta_ds": _r(ds.delta_ds), "rear": _foothold(ds.rear), "front": _foothold(ds.front),
             "waist_position": [_r(v) for v in ds.waist_xy], "waist_yaw": _r(ds.waist_yaw),
             "knee_rear_deg": _r(math.degrees(ds.knee_rear), 6),

@@ -31,7 +31,7 @@ def columns(motion: Motion) -> dict[str, np.ndarray]:
             out[f"{name}_{axis}"] = series[:, i]
     for i, axis in enumerate(("roll", "pitch", "yaw")):
         out[f"root_{axis}"] = motion.root_rpy[:, i]
-    out["hip_height"] = motion.hip_height
+    out["hip_height"] = motion.root_height
     out["waist_rotation"] = motion.waist_rotation
     for side in SIDES:
         for i, axis in enumerate("xyz"):
@@ -78,7 +78,7 @@ def motion_from_columns(cols: dict[str, np.ndarray], joints: np.ndarray) -> Moti
         feet_position={s: stack(f"{s}_foot_x", f"{s}_foot_y", f"{s}_foot_z") for s in SIDES},
         feet_pitch={s: cols[f"{s}_foot_pitch"] for s in SIDES},
         feet_yaw={s: cols[f"{s}_foot_yaw"] for s in SIDES},
-        hip_height=cols["hip_height"], waist_rotation=cols["waist_rotation"],
+        root_height=cols["hip_height"], waist_rotation=cols["waist_rotation"],
         knee={s: cols[f"{s}_knee"] for s in SIDES},
         root_no_arms=(stack("root_no_arms_x", "root_no_arms_y") if "root_no_arms_x" in cols
                       else None))

@@ -19,6 +19,13 @@ import coal
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..errors import InputError
+
+GJK_TOLERANCE = 1e-10
+"""m: convergence tolerance of coal's GJK in the segment-to-box distances."""
+OBSTACLE = "the obstacle"
+"""The source named by an InputError on the obstacle's size or margins."""
+
 _HELPER_AXIS_SWITCH = 0.9
 """|d_x| above which a segment's frame is built from the obstacle y axis instead of x."""
 
@@ -145,14 +152,14 @@ def safety_box(
         margin_height, margin_width: S_h, S_w (m), non-negative.
 
     Raises:
-        ValueError: a size is not positive or a margin is negative.
+        InputError: a size is not positive or a margin is negative.
     """
     if min(height, width, length) <= 0.0:
-        raise ValueError(f"obstacle size must be positive, got {height=}, {width=}, {length=}")
+        raise InputError(OBSTACLE, "height, width, length", "positive sizes",
+                         (height, width, length))
     if min(margin_height, margin_width) < 0.0:
-        raise ValueError(
-            f"safety margins must be non-negative, got {margin_height=}, {margin_width=}"
-        )
+        raise InputError(OBSTACLE, "margins", "safety margins >= 0",
+                         (margin_height, margin_width))
     x, y = (float(v) for v in obstacle_position_xy)
     return SafetyBox(
         half_width_x=width / 2.0 + margin_width,
@@ -273,9 +280,7 @@ def _frames_along(directions: np.ndarray) -> np.ndarray:
     return np.stack([x_axis, y_axis, directions], axis=-1)
 
 
-def segment_box_distance(
-    a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox, gjk_tolerance: float = 1e-10
-) -> np.ndarray:
+def segment_box_distance(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox) -> np.ndarray:
     """Clearance between each segment (a, b) and the safety box, computed with coal.
 
     Each segment is a zero-radius `coal.Capsule` (a line segment) and the safety box a
@@ -286,7 +291,6 @@ def segment_box_distance(
     Args:
         a_world, b_world: end points (M, 3) of M segments in the world frame (m).
         box: the safety box.
-        gjk_tolerance: convergence tolerance of coal's GJK (m).
 
     Returns:
         Array (M,) of distances (m), >= 0.
@@ -303,7 +307,7 @@ def segment_box_distance(
     shape = coal.Box(2.0 * box.half_width_x, 2.0 * box.half_length_y, box.height_z)
     shape_pose = coal.Transform3s(np.eye(3), np.array([0.0, 0.0, 0.5 * box.height_z]))
     request = coal.DistanceRequest()
-    request.gjk_tolerance = gjk_tolerance
+    request.gjk_tolerance = GJK_TOLERANCE
     distances = np.array(
         [
             coal.distance(

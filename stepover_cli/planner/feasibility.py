@@ -1,13 +1,14 @@
 """Feasibility of the double support over the obstacle (paper section III-A, Fig. 2).
 
-The search starts at the minimal step length and the normal walking hip height, lengthens the
-step and lowers the hip piecewise, and keeps the first configuration in which both legs reach
+The search starts at the minimal step length and the normal walking root height, lengthens the
+step and lowers the root piecewise, and keeps the first configuration in which both legs reach
 their footholds, both knees stay at or above q_min, the leg joints stay in range and no
 leg-layout segment of either shank meets the obstacle's safety box (eqs. (2)-(4)).
 
 Frames: the obstacle frame has its origin at the centre of the obstacle's footprint, x across
 the obstacle (the crossing direction), y along its length, z up. Footholds are sole points
-right beneath the ankles; the "hip" is the root (waist) link origin.
+right beneath the ankles; the paper's "hip" height Z_hDS is the root (waist) link origin's
+height, here ``root_height``.
 """
 
 from __future__ import annotations
@@ -17,9 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..config.profile import FeasibilitySettings, WalkingSettings
+from ..config.robot_config import Sole
+from ..errors import InfeasibleError
 from ..robot import Robot, solve_leg
-from ..robot.leg_ik import rot_z
-from ..robot.posture import configuration, frame_placements, half_sitting_joints, root_rotation
+from ..robot.geometry import leg_segments, rotate_xy, rotation_about
+from ..robot.leg_ik import BOUND_TOLERANCE
+from ..robot.posture import configuration, half_sitting_joints
 from .collision import SafetyBox, segment_box_distance, segments_hit_box
 
 
@@ -56,17 +61,15 @@ class CrossingFrame:
     box: SafetyBox
     lateral: float
 
-    def to_world(self, xy_obstacle: np.ndarray) -> np.ndarray:
+    def transform_obstacle_to_world(self, xy_in_obstacle: np.ndarray) -> np.ndarray:
         """Points (..., 2) of the obstacle frame's ground plane to the world frame."""
-        c, s = np.cos(self.box.yaw), np.sin(self.box.yaw)
-        xy = np.asarray(xy_obstacle, dtype=float)
-        return np.stack([c * xy[..., 0] - s * xy[..., 1], s * xy[..., 0] + c * xy[..., 1]],
-                        axis=-1) + np.asarray(self.box.position_xy)
+        return rotate_xy(xy_in_obstacle, self.box.yaw) + np.asarray(self.box.position_xy)
 
 
 @dataclass(frozen=True)
 class DoubleSupport:
-    """The chosen configuration of Fig. 2: step length X_aDS, hip height Z_hDS and the rest.
+    """The chosen configuration of Fig. 2: step length X_aDS, root height Z_hDS (the paper's
+    hip height: the root link origin above the ground) and the rest.
 
     ``rear`` stands before the obstacle, ``front`` beyond it with its heel on the safety
     boundary (point o_4). ``waist_xy`` and ``waist_yaw`` are in the world frame; knee angles
@@ -74,7 +77,7 @@ class DoubleSupport:
     """
 
     step_length: float
-    hip_height: float
+    root_height: float
     delta_ds: float
     rear: Foothold
     front: Foothold
@@ -87,119 +90,79 @@ class DoubleSupport:
 
 @dataclass(frozen=True)
 class FeasibilityProblem:
-    """The numbers the search needs (all lengths in m, angles in rad)."""
+    """What the search needs: the crossing, the robot's sole and knee bound, the walking
+    settings (step width, first leg), the waist yaw of the double support (rad), the root
+    height of normal walking (m), the search settings and the delta_DS table."""
 
     crossing: CrossingFrame
-    heel_to_ankle: float
-    ankle_to_tip: float
-    step_width: float
-    walking_hip_height: float
-    hip_height_span: float
-    step_length_max: float
-    step_length_increments: int
-    hip_height_increments: int
+    sole: Sole
     knee_min: float
+    walking: WalkingSettings
     waist_yaw: float
-    front_side: str
+    walking_root_height: float
+    settings: FeasibilitySettings
     delta_ds: DeltaTable
+
+    @property
+    def front_side(self) -> str:
+        """The leg that stands beyond the obstacle in the double support (the first over)."""
+        return self.walking.first_leg
 
     @property
     def minimal_step_length(self) -> float:
         """O_w + 2 S_w + d_ah + d_at: both feet just outside the safety box."""
-        return minimal_step_length(self.crossing.box, self.heel_to_ankle, self.ankle_to_tip)
+        return minimal_step_length(self.crossing.box, self.sole)
 
 
-def minimal_step_length(box: SafetyBox, heel_to_ankle: float, ankle_to_tip: float) -> float:
+def minimal_step_length(box: SafetyBox, sole: Sole) -> float:
     """O_w + 2 S_w + d_ah + d_at (m): the shortest step with both feet outside the box."""
-    return 2 * box.half_width_x + heel_to_ankle + ankle_to_tip
-
-
-def leg_segments(robot: Robot) -> tuple[np.ndarray, np.ndarray, list[str]]:
-    """Leg-layout segments in the shank frame: start points (S, 3), end points (S, 3), names."""
-    layout = robot.config.leg_layout
-    starts, ends, names = [], [], []
-    for part, points in (("shin", layout.shin), ("calf", layout.calf)):
-        for i in range(len(points) - 1):
-            (xa, za), (xb, zb) = points[i], points[i + 1]
-            starts.append((xa, 0.0, za))
-            ends.append((xb, 0.0, zb))
-            names.append(f"{part} {i + 1}")
-    return np.array(starts), np.array(ends), names
-
-
-def shank_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
-    """The leg-layout segments of both shanks in the world frame for every sample of q.
-
-    Eq. (4) up to its last factor: Pinocchio's forward kinematics gives R_{b->w} R_{l->b} l^leg.
-    Returns start points (N, 2S, 3), end points (N, 2S, 3) and names ("right shin 1", ...).
-    """
-    frames = [robot.legs[side].shank_frame for side in ("right", "left")]
-    return layout_in_world(robot, *frame_placements(robot, q, frames))
-
-
-def layout_in_world(robot: Robot, xyz: np.ndarray, rot: np.ndarray):
-    """The leg layout of both shanks placed by the shank frames' world positions (N, 2, 3) and
-    rotations (N, 2, 3, 3): start points (N, 2S, 3), end points (N, 2S, 3), names."""
-    local_a, local_b, names = leg_segments(robot)
-    a = np.einsum("nfij,sj->nfsi", rot, local_a) + xyz[:, :, None, :]
-    b = np.einsum("nfij,sj->nfsi", rot, local_b) + xyz[:, :, None, :]
-    n = len(xyz)
-    labels = [f"{side} {name}" for side in ("right", "left") for name in names]
-    return a.reshape(n, -1, 3), b.reshape(n, -1, 3), labels
-
-
-def leg_segments_world(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[str]]:
-    """The shanks' leg-layout segments and the thighs (hip centre to knee axis), world frame:
-    (N, S, 3) twice and the names; the thighs keep the body over the obstacle, the shanks
-    are the paper's leg layout."""
-    xyz, rot = frame_placements(robot, q, [robot.legs[s].shank_frame for s in ("right", "left")])
-    a, b, labels = layout_in_world(robot, xyz, rot)
-    root = root_rotation(q)
-    hips = np.stack([q[:, :3] + root @ robot.legs[s].hip_offset for s in ("right", "left")], 1)
-    return (np.concatenate([a, hips], 1), np.concatenate([b, xyz], 1),
-            labels + ["right thigh", "left thigh"])
+    return 2 * box.half_width_x + sole.heel_to_ankle + sole.ankle_to_tip
 
 
 def _grid(problem: FeasibilityProblem) -> tuple[np.ndarray, np.ndarray]:
-    lengths = np.linspace(problem.minimal_step_length, problem.step_length_max,
-                          problem.step_length_increments + 1)
-    heights = problem.walking_hip_height - np.linspace(0.0, problem.hip_height_span,
-                                                       problem.hip_height_increments + 1)
+    settings = problem.settings
+    lengths = np.linspace(problem.minimal_step_length, settings.step_length_max,
+                          settings.step_length_increments + 1)
+    heights = problem.walking_root_height - np.linspace(0.0, settings.root_height_span,
+                                                        settings.root_height_increments + 1)
     return lengths, heights
 
 
 def footholds(problem: FeasibilityProblem, step_length: float) -> tuple[Foothold, Foothold]:
     """Rear and front footholds for a step length: the front heel on o_4 (world frame)."""
     box, crossing = problem.crossing.box, problem.crossing
-    front_x = box.half_width_x + problem.heel_to_ankle
+    front_x = box.half_width_x + problem.sole.heel_to_ankle
     sign = 1.0 if problem.front_side == "left" else -1.0
-    half = 0.5 * problem.step_width
-    front = crossing.to_world(np.array([front_x, crossing.lateral + sign * half]))
-    rear = crossing.to_world(np.array([front_x - step_length, crossing.lateral - sign * half]))
+    half = 0.5 * problem.walking.step_width
+    front = crossing.transform_obstacle_to_world(
+        np.array([front_x, crossing.lateral + sign * half]))
+    rear = crossing.transform_obstacle_to_world(
+        np.array([front_x - step_length, crossing.lateral - sign * half]))
     rear_side = "right" if problem.front_side == "left" else "left"
     return (Foothold(rear_side, *rear, box.yaw), Foothold(problem.front_side, *front, box.yaw))
 
 
 def _configurations(robot: Robot, problem: FeasibilityProblem, lengths: np.ndarray,
                     heights: np.ndarray):
-    """Whole-body q (N, nq) of every (step length, hip height) pair and its leg IK solutions.
+    """Whole-body q (N, nq) of every (step length, root height) pair and its leg IK solutions.
 
-    The hip is at X_hDS = delta_DS X_aDS from the rear ankle (eq. 5) and Y_hDS = 0 (midway
-    between the feet laterally), yawed by the waist rotation that brings the front hip forward.
+    The root ("hip") is at X_hDS = delta_DS X_aDS from the rear ankle (eq. 5) and Y_hDS = 0
+    (midway between the feet laterally), yawed by the waist rotation that brings the front
+    hip forward.
     """
     n = len(lengths)
     crossing = problem.crossing
-    front_x = crossing.box.half_width_x + problem.heel_to_ankle
+    front_x = crossing.box.half_width_x + problem.sole.heel_to_ankle
     deltas = np.array([problem.delta_ds(length) for length in lengths])
-    waist_obstacle = np.column_stack([front_x - lengths + deltas * lengths,
-                                      np.full(n, crossing.lateral)])
+    waist_in_obstacle = np.column_stack([front_x - lengths + deltas * lengths,
+                                         np.full(n, crossing.lateral)])
     yaw = crossing.box.yaw
     sign = 1.0 if problem.front_side == "left" else -1.0
     waist_yaw = yaw - sign * problem.waist_yaw
-    root = np.column_stack([crossing.to_world(waist_obstacle), heights])
-    q = configuration(robot, root, rot_z(np.full(n, waist_yaw)),
+    root = np.column_stack([crossing.transform_obstacle_to_world(waist_in_obstacle), heights])
+    q = configuration(robot, root, rotation_about("z", np.full(n, waist_yaw)),
                       np.tile(half_sitting_joints(robot), (n, 1)))
-    sole_rot = rot_z(np.full(n, yaw))
+    sole_rot = rotation_about("z", np.full(n, yaw))
     unique, inverse = np.unique(lengths, return_inverse=True)
     pairs = [footholds(problem, length) for length in unique]
     solutions = {}
@@ -219,7 +182,8 @@ def _failures(robot: Robot, problem: FeasibilityProblem, q: np.ndarray, solution
     out: list[list[str]] = [[] for _ in range(n)]
     for role, sol in solutions.items():
         leg = robot.legs[_side_of(problem, role)]
-        in_range = ((sol.angles >= leg.lower - 1e-9) & (sol.angles <= leg.upper + 1e-9)).all(1)
+        in_range = ((sol.angles >= leg.lower - BOUND_TOLERANCE)
+                    & (sol.angles <= leg.upper + BOUND_TOLERANCE)).all(1)
         for k in range(n):
             if not sol.reachable[k]:
                 out[k].append(f"the {role} leg cannot reach its foothold")
@@ -228,14 +192,13 @@ def _failures(robot: Robot, problem: FeasibilityProblem, q: np.ndarray, solution
                               f"({np.degrees(sol.knee[k]):.1f} deg)")
             elif not in_range[k]:
                 out[k].append(f"a {role} leg joint leaves its range")
-    a, b, labels = leg_segments_world(robot, q)
-    hits = segments_hit_box(a.reshape(-1, 3), b.reshape(-1, 3), problem.crossing.box)
-    hits = hits.reshape(n, -1)
+    segments = leg_segments(robot, q)
+    hits = segments_hit_box(*segments.flat(), problem.crossing.box).reshape(n, -1)
     for k in range(n):
         for j in np.flatnonzero(hits[k]):
-            role = "front" if labels[j].startswith(problem.front_side) else "rear"
-            out[k].append(f"the {role} {labels[j].split(' ', 1)[1].rstrip(' 0123456789')} "
-                          "collides with the obstacle")
+            segment = segments.ids[j]
+            role = "front" if segment.side == problem.front_side else "rear"
+            out[k].append(f"the {role} {segment.part} collides with the obstacle")
     return [sorted(set(f)) for f in out]
 
 
@@ -244,37 +207,38 @@ def _side_of(problem: FeasibilityProblem, role: str) -> str:
     return problem.front_side if role == "front" else other
 
 
-class Infeasible(Exception):
+class Infeasible(InfeasibleError):
     """No configuration of the search passes; the message is the binding reason."""
 
 
 def search(robot: Robot, problem: FeasibilityProblem, limit: int) -> list[DoubleSupport]:
-    """Search step lengths (increasing) and hip heights (decreasing) for feasible double
+    """Search step lengths (increasing) and root heights (decreasing) for feasible double
     supports, section III-A; the first ``limit`` of them in search order. Raises Infeasible
     with the binding reason when there is none."""
     lengths, heights = _grid(problem)
-    if problem.minimal_step_length > problem.step_length_max:
+    if problem.minimal_step_length > problem.settings.step_length_max:
         raise Infeasible(f"the obstacle with its margins needs a step of at least "
                          f"{problem.minimal_step_length:.3f} m, longer than the "
-                         f"{problem.step_length_max:.2f} m allowed")
+                         f"{problem.settings.step_length_max:.2f} m allowed")
     ll, hh = (g.ravel() for g in np.meshgrid(lengths, heights, indexing="ij"))
     q, solutions, deltas, waist_yaw = _configurations(robot, problem, ll, hh)
     failures = _failures(robot, problem, q, solutions)
     feasible = [k for k, f in enumerate(failures) if not f][:limit]
     if not feasible:
         raise Infeasible(_reason(failures, ll, hh))
-    a, b, labels = leg_segments_world(robot, q[feasible])
-    distances = segment_box_distance(a.reshape(-1, 3), b.reshape(-1, 3), problem.crossing.box)
+    segments = leg_segments(robot, q[feasible])
+    distances = segment_box_distance(*segments.flat(), problem.crossing.box)
     distances = distances.reshape(len(feasible), -1)
     out = []
     for row, k in enumerate(feasible):
         rear, front = footholds(problem, ll[k])
         out.append(DoubleSupport(
-            step_length=float(ll[k]), hip_height=float(hh[k]), delta_ds=float(deltas[k]),
+            step_length=float(ll[k]), root_height=float(hh[k]), delta_ds=float(deltas[k]),
             rear=rear, front=front, waist_xy=tuple(float(v) for v in q[k, :2]),
             waist_yaw=float(waist_yaw), knee_rear=float(solutions["rear"].knee[k]),
             knee_front=float(solutions["front"].knee[k]),
-            clearance={label: float(d) for label, d in zip(labels, distances[row])}))
+            clearance={segment.label: float(d)
+                       for segment, d in zip(segments.ids, distances[row])}))
     return out
 
 
@@ -286,7 +250,7 @@ def _reason(failures: list[list[str]], lengths: np.ndarray, heights: np.ndarray)
     longest = [f for f, length in zip(failures, lengths) if length == lengths.max()]
     everywhere = set.intersection(*(set(f) for f in longest))
     binding = (f"; at the longest step {lengths.max():.3f} m "
-               + " and ".join(sorted(everywhere)) + " at every hip height") if everywhere else ""
+               + " and ".join(sorted(everywhere)) + " at every root height") if everywhere else ""
     return (f"no double support over the obstacle for step lengths {lengths.min():.3f}-"
-            f"{lengths.max():.3f} m and hip heights {heights.max():.3f}-{heights.min():.3f} m: "
+            f"{lengths.max():.3f} m and root heights {heights.max():.3f}-{heights.min():.3f} m: "
             f"{top} configurations{binding}")

@@ -3,7 +3,9 @@
 Step frame. Every swing is planned in the frame of its stance foot: x along the crossing
 direction (normal to the obstacle, pointing forward), y lateral (left), z up, origin on the
 ground at the sole point beneath the stance ankle. The tracked point of the swing foot is
-the sole point right beneath its ankle. The caller maps the results to the world frame.
+the sole point right beneath its ankle. The step-over knots are made in the step frame and
+the caller maps them to the world frame (trajectories.swing_knots_in_world); a normal step's
+knots are made directly in the frame its end points are given in (the world frame there).
 
 Foot pitch. The paper's foot rotation omega is counter-clockwise positive when seen with the
 walking direction to the right, so omega > 0 lifts the toe. A toe-up rotation about the +y
@@ -25,20 +27,23 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
 
-from stepover_cli.planner.polynomials import cubic_transition
+from ..config.profile import LegSwingSettings
+from ..errors import InfeasibleError, InputError
+from .polynomials import cubic_transition
 
 Point2 = tuple[float, float]
 
-HRP2_TIME_FACTORS = (2.0, 3.7, 1.0, 3.0)
-"""Time-distribution factors of the step-over swing in HRP-2's walking pattern generator
-(jrl-walkgen), read here as the relative durations of lift-off -> P1,
-P1 -> cap point, cap point -> P2 and P2 -> touch-down."""
+SETTINGS = "the profile"
+"""The source named by an InputError on a swing setting."""
 
 _SAME_HEIGHT = 1e-12
 """m; two consecutive knots closer than this are one knot (eq. (8) with a zero end speed)."""
 
 _MIN_TOUCHDOWN_POINTS = 4
 """Smallest n of eq. (8) on [t2, t3] for which the spline stays above the ground."""
+
+_ON_FAR_FACE = 1e-9
+"""m: a touch-down x this close to x_far + d_ah puts the heel on the far face."""
 
 
 @dataclass(frozen=True)
@@ -65,9 +70,11 @@ class StepOverGeometry:
 
     def __post_init__(self) -> None:
         if not self.x_far > self.x_near:
-            raise ValueError(f"x_far ({self.x_far} m) must exceed x_near ({self.x_near} m)")
+            raise InfeasibleError(f"the safety box's far face (x = {self.x_far} m) is not "
+                                  f"beyond its near face (x = {self.x_near} m)")
         if min(self.top, self.heel_to_ankle, self.ankle_to_tip) <= 0.0:
-            raise ValueError("top, heel_to_ankle and ankle_to_tip must be positive lengths")
+            raise InputError(SETTINGS, "sole", "positive top, heel_to_ankle and ankle_to_tip",
+                             (self.top, self.heel_to_ankle, self.ankle_to_tip))
 
 
 def control_points(
@@ -112,10 +119,11 @@ def speed_weights(v_start: float, v_end: float, n: int) -> np.ndarray:
         V_w, array (n,), summing to one.
     """
     if n < 1:
-        raise ValueError(f"eq. (8) needs n >= 1 points, got {n}")
+        raise InputError(SETTINGS, "step_over.cap_points", "eq. (8)'s n >= 1", n)
     v_d = (v_end - v_start) * (np.arange(1, n + 1) / n) + v_start
     if not (np.all(v_d >= 0.0) or np.all(v_d <= 0.0)) or not np.any(v_d):
-        raise ValueError(f"speeds v_s={v_start}, v_e={v_end} give no one-signed weights")
+        raise InfeasibleError(f"the swing speeds v_s = {v_start}, v_e = {v_end} m/s of eq. (8) "
+                              "give no one-signed weights")
     return v_d / v_d.sum()
 
 
@@ -154,7 +162,11 @@ def touchdown_speeds(z_p2: float, t2: float, t3: float) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class SwingKnots:
-    """Knots of one swing, data sets (7a)-(7c) expanded with extra points, step frame.
+    """Knots of one swing, data sets (7a)-(7c) expanded with extra points.
+
+    Frame: the one its maker works in. ``step_over_knots`` returns them in the step frame,
+    ``normal_step_knots`` in the frame of its end points; the knots of a planned motion
+    (``FeetMotion.knots``, plan.json) are in the world frame.
 
     All coordinates share the knot times. A coordinate's values at times where it has no
     knot of its own are read from its own clamped spline, which such points leave unchanged
@@ -162,7 +174,7 @@ class SwingKnots:
 
     Attributes:
         times: (K,) strictly increasing, s; times[0] is lift-off t0, times[-1] touch-down t3.
-        x, y, z: (K,) tracked sole point beneath the swing ankle, step frame, m.
+        x, y, z: (K,) tracked sole point beneath the swing ankle, m.
         pitch: (K,) foot pitch about +y (= -omega), rad.
         yaw: (K,) foot yaw about +z, rad.
     """
@@ -179,9 +191,10 @@ class SwingKnots:
             np.shape(getattr(self, name)) for name in ("times", "x", "y", "z", "pitch", "yaw")
         }
         if len(shapes) != 1 or len(shapes.pop()) != 1 or len(self.times) < 2:
-            raise ValueError("SwingKnots needs (K,) arrays of one length K >= 2")
+            raise InputError(SETTINGS, "swing knots", "(K,) arrays of one length K >= 2")
         if np.any(np.diff(self.times) <= 0.0):
-            raise ValueError("SwingKnots times must be strictly increasing")
+            raise InputError(SETTINGS, "swing knots", "strictly increasing knot times",
+                             self.times)
 
 
 def _clamped(times: ArrayLike, values: ArrayLike) -> CubicSpline:
@@ -192,9 +205,10 @@ def split_times(t0: float, t3: float, time_factors: Sequence[float]) -> tuple[fl
     """t1, tc, t2 splitting [t0, t3] into four intervals proportional to time_factors."""
     factors = np.asarray(time_factors, float)
     if factors.shape != (4,) or np.any(factors <= 0.0):
-        raise ValueError(f"time_factors must be four positive numbers, got {time_factors}")
+        raise InputError(SETTINGS, "step_over.time_factors", "four positive numbers",
+                         time_factors)
     if not t3 > t0:
-        raise ValueError(f"a swing needs t3 > t0, got [{t0}, {t3}] s")
+        raise InputError(SETTINGS, "single_support", "a swing of positive duration", (t0, t3))
     t1, tc, t2, _ = t0 + (t3 - t0) * np.cumsum(factors) / factors.sum()
     return float(t1), float(tc), float(t2)
 
@@ -231,10 +245,10 @@ def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: C
     x_end = x[-1]
     if not heel_on_far_face:
         return _clamped(t, x)(times)
-    if not np.isclose(x_end, geometry.x_far + geometry.heel_to_ankle, atol=1e-9):
-        raise ValueError(f"a foot landing with its heel on the far face has its ankle at "
-                         f"x_far + d_ah = {geometry.x_far + geometry.heel_to_ankle} m, not "
-                         f"{x_end} m")
+    if not np.isclose(x_end, geometry.x_far + geometry.heel_to_ankle, atol=_ON_FAR_FACE):
+        raise InfeasibleError(f"a foot landing with its heel on the far face has its ankle at "
+                              f"x_far + d_ah = {geometry.x_far + geometry.heel_to_ankle} m, "
+                              f"not {x_end} m")
     d = geometry.heel_to_ankle
     speed = -d * np.sin(pitch(t2)) * pitch(t2, 1)
     approach = CubicSpline(np.asarray(t[:4], float), np.asarray(x[:4], float),
@@ -249,22 +263,20 @@ def step_over_knots(
     start_xy: Point2,
     end_xy: Point2,
     geometry: StepOverGeometry,
-    omega1: float,
-    omega2: float,
+    leg: LegSwingSettings,
     *,
     swing_height_cap: float,
-    n_touchdown: int = 6,
-    n_cap: int = 4,
-    time_factors: Sequence[float] = HRP2_TIME_FACTORS,
+    n_touchdown: int,
+    n_cap: int,
     yaw_start: float = 0.0,
     yaw_end: float = 0.0,
     heel_on_far_face: bool = False,
 ) -> SwingKnots:
     """Knots of a step-over swing, data sets (7a)-(7c) with the extra points of eqs. (8)-(9).
 
-    Timing: [t0, t3] is cut into four consecutive intervals in the ratio of time_factors
-    (HRP-2's 2.0 : 3.7 : 1.0 : 3.0 by default): lift-off -> P1 at t1, P1 -> cap point at tc,
-    cap point -> P2 at t2, P2 -> touch-down at t3.
+    Timing: [t0, t3] is cut into four consecutive intervals in the ratio of the leg's
+    time_factors (HRP-2's generator uses 2.0 : 3.7 : 1.0 : 3.0): lift-off -> P1 at t1,
+    P1 -> cap point at tc, cap point -> P2 at t2, P2 -> touch-down at t3.
 
     - x, eq. (7a): (t0, x_start), (t1, X_P1), (tc, x_c), (t2, X_P2), (t3, x_end), x_c on
       the line from P1 to P2 in proportion to time.
@@ -291,28 +303,29 @@ def step_over_knots(
         start_xy, end_xy: (x, y) of the tracked sole point at lift-off and touch-down,
             step frame, m; z is 0 (on the ground) at both.
         geometry: safety box and foot, step frame.
-        omega1, omega2: the paper's foot rotations at P1 and P2 (toe up positive), rad.
+        leg: the swinging leg's settings: omega1, omega2 (the paper's foot rotations at P1
+            and P2, toe up positive, rad) and the time factors.
         swing_height_cap: z of the cap point at tc, m, at least max(Z_P1, Z_P2).
         n_touchdown: eq. (8)'s n on [t2, t3], at least 4 (with 3, the merged last step
             leaves a gap over which the spline dips below the ground).
         n_cap: eq. (8)'s n on each of [t1, tc] and [tc, t2].
-        time_factors: relative durations of the four intervals.
         yaw_start, yaw_end: foot yaw about +z at lift-off and touch-down, rad.
         heel_on_far_face: the foot lands with its heel on the far face (x_end = x_far + d_ah).
 
     Returns:
         The knots, step frame.
     """
+    omega1, omega2 = leg.omega1, leg.omega2
     (x_p1, z_p1), (x_p2, z_p2) = control_points(geometry, omega1, omega2)
     cap = swing_height_cap
     if cap < max(z_p1, z_p2):
-        raise ValueError(
-            f"swing_height_cap {cap} m is below the control points (Z_P1={z_p1:.4f} m, "
-            f"Z_P2={z_p2:.4f} m)"
-        )
+        raise InputError(SETTINGS, "step_over.swing_cap_above_box",
+                         f"a swing_height_cap above the control points (Z_P1={z_p1:.4f} m, "
+                         f"Z_P2={z_p2:.4f} m)", cap)
     if n_touchdown < _MIN_TOUCHDOWN_POINTS:
-        raise ValueError(f"n_touchdown must be at least {_MIN_TOUCHDOWN_POINTS}, got {n_touchdown}")
-    t1, tc, t2 = split_times(t0, t3, time_factors)
+        raise InputError(SETTINGS, "step_over.touchdown_points",
+                         f"n_touchdown >= {_MIN_TOUCHDOWN_POINTS}", n_touchdown)
+    t1, tc, t2 = split_times(t0, t3, leg.time_factors)
     rise = _spaced_knots(t1, tc, z_p1, cap, (cap - z_p1) / (tc - t1), 0.0, n_cap)
     fall = _spaced_knots(tc, t2, cap, z_p2, 0.0, (z_p2 - cap) / (t2 - tc), n_cap)
     land = _spaced_knots(t2, t3, z_p2, 0.0, *touchdown_speeds(z_p2, t2, t3), n_touchdown)
@@ -347,17 +360,19 @@ def normal_step_knots(
 
     Args:
         t0, t3: lift-off and touch-down times, s.
-        start_xy, end_xy: (x, y) of the tracked sole point, step frame, m; z = 0 at both.
+        start_xy, end_xy: (x, y) of the tracked sole point, m, in any horizontal frame (the
+            world frame in the planner); z = 0 at both.
         step_height: z of the mid point, m, positive.
         yaw_start, yaw_end: foot yaw about +z, rad.
 
     Returns:
-        The knots, step frame.
+        The knots, in the frame of start_xy and end_xy.
     """
     if not t3 > t0:
-        raise ValueError(f"a swing needs t3 > t0, got [{t0}, {t3}] s")
+        raise InputError(SETTINGS, "single_support", "a swing of positive duration", (t0, t3))
     if not step_height > 0.0:
-        raise ValueError(f"step_height must be positive, got {step_height} m")
+        raise InputError(SETTINGS, "walking.step_height", "a positive swing height",
+                         step_height)
 
     def through_middle(start: float, end: float) -> np.ndarray:
         return np.array([start, 0.5 * (start + end), end], float)
@@ -374,7 +389,7 @@ def normal_step_knots(
 
 @dataclass(frozen=True)
 class SwingTrajectory:
-    """Clamped cubic splines of one swing, step frame.
+    """Clamped cubic splines of one swing, in the frame of its knots.
 
     Attributes:
         position: spline of the tracked sole point (x, y, z), m, values (3,) per time.
@@ -400,36 +415,20 @@ class SwingTrajectory:
         """Pose at times t (N,), s, held at the end values outside [t0, t3].
 
         Returns:
-            positions (N, 3) in m, pitch (N,) and yaw (N,) in rad, step frame.
+            positions (N, 3) in m, pitch (N,) and yaw (N,) in rad, frame of the knots.
         """
         clamped = np.clip(np.asarray(t, float), self.t_start, self.t_end)
         return self.position(clamped), self.pitch(clamped), self.yaw(clamped)
-
-    def velocity(self, t: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Rates at times t (N,), s, zero outside [t0, t3].
-
-        Returns:
-            linear velocity (N, 3) in m/s, pitch rate (N,) and yaw rate (N,) in rad/s,
-            step frame.
-        """
-        t = np.asarray(t, float)
-        clamped = np.clip(t, self.t_start, self.t_end)
-        inside = ((t >= self.t_start) & (t <= self.t_end)).astype(float)
-        return (
-            self.position(clamped, 1) * inside[..., np.newaxis],
-            self.pitch(clamped, 1) * inside,
-            self.yaw(clamped, 1) * inside,
-        )
 
 
 def swing_trajectory(knots: SwingKnots) -> SwingTrajectory:
     """Clamped cubic splines through the knots, zero velocity at lift-off and touch-down.
 
     Args:
-        knots: knots of the swing, step frame.
+        knots: knots of the swing.
 
     Returns:
-        The swing's splines, step frame.
+        The swing's splines, in the frame of the knots.
     """
     return SwingTrajectory(
         position=_clamped(knots.times, np.column_stack((knots.x, knots.y, knots.z))),

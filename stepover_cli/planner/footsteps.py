@@ -17,12 +17,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InfeasibleError
+from ..robot.geometry import heading, rotate_xy
 from .feasibility import DoubleSupport, Foothold
 
 STEP_OVER_KINDS = ("pre", "over1", "over2", "post")
-ZMP_SHIFT = 0.6
-"""s: time taken by the ZMP to go from between the feet to the first stance foot (and back at
-the end); chosen."""
+"""The steps that take the step-over timing."""
+WHOLE_STRIDE = 1e-9
+"""A distance within this fraction of a whole number of normal steps takes that number."""
 
 
 @dataclass(frozen=True)
@@ -84,14 +85,14 @@ def _lateral(side: str) -> float:
 def _beside(foot: Foothold, side: str, step_width: float) -> Foothold:
     """The foothold of ``side`` side by side with ``foot`` (same yaw), ``step_width`` apart."""
     offset = (_lateral(side) - _lateral(foot.side)) * 0.5 * step_width
-    return Foothold(side, foot.x - math.sin(foot.yaw) * offset,
-                    foot.y + math.cos(foot.yaw) * offset, foot.yaw)
+    x, y = foot.xy + rotate_xy(np.array([0.0, offset]), foot.yaw)
+    return Foothold(side, float(x), float(y), foot.yaw)
 
 
 def _placement(centre: np.ndarray, yaw: float, side: str, step_width: float) -> Foothold:
-    half = _lateral(side) * 0.5 * step_width
-    return Foothold(side, float(centre[0] - math.sin(yaw) * half),
-                    float(centre[1] + math.cos(yaw) * half), float(yaw))
+    """The foothold of ``side`` beside the point ``centre`` between the feet (world frame)."""
+    x, y = centre + rotate_xy(np.array([0.0, _lateral(side) * 0.5 * step_width]), yaw)
+    return Foothold(side, float(x), float(y), float(yaw))
 
 
 def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width: float,
@@ -105,10 +106,10 @@ def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width
     pre_first = _beside(rear, first, step_width)
     goal = 0.5 * (rear.xy + pre_first.xy)
     distance = float(np.hypot(*goal))
-    if goal @ np.array([math.cos(rear.yaw), math.sin(rear.yaw)]) <= 0.0:
+    if goal @ heading(rear.yaw) <= 0.0:
         raise InfeasibleError("the obstacle is too close to the start pose to step over it: "
                               "the rear foot would have to stand behind the start")
-    strides = max(1, math.ceil(distance / step_length - 1e-9))
+    strides = max(1, math.ceil(distance / step_length - WHOLE_STRIDE))
     initial = {s: _placement(np.zeros(2), 0.0, s, step_width) for s in ("right", "left")}
     # Approach: leading feet at fractions k / strides of the way, the last two side by side.
     fractions = [min(k, strides) / strides for k in range(1, strides + 2)]
@@ -118,7 +119,7 @@ def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width
     kinds = ["approach"] * strides + ["pre"]
     moves = list(zip(kinds, targets))
     moves += [("over1", front), ("over2", _beside(front, rear.side, step_width))]
-    direction = np.array([math.cos(front.yaw), math.sin(front.yaw)])
+    direction = heading(front.yaw)
     centre = 0.5 * (front.xy + moves[-1][1].xy)
     for i in range(1, recovery_steps + 1):
         side = first if i % 2 else rear.side
@@ -149,15 +150,16 @@ def _timed(initial: dict[str, Foothold], moves, walking: Timing, step_over: Timi
 
 def zmp_point(foot: Foothold, offset_x: float) -> np.ndarray:
     """The ZMP target on a foot: ``offset_x`` ahead of the ankle along the sole (world frame)."""
-    return foot.xy + offset_x * np.array([math.cos(foot.yaw), math.sin(foot.yaw)])
+    return foot.xy + offset_x * heading(foot.yaw)
 
 
 def zmp_reference(plan: FootstepPlan, times: np.ndarray, sole_centre_x: float,
-                  centre_on_step_over: bool) -> np.ndarray:
+                  centre_on_step_over: bool, zmp_shift: float) -> np.ndarray:
     """Desired ZMP (N, 2), world frame: on the stance foot during single support, moving
     linearly between feet during double support; from and back to midway between the feet at
-    the start and the end, shifting over ZMP_SHIFT s (the standing time before it should be at
-    least the preview window, so that the robot starts from rest)."""
+    the start and the end, shifting over ``zmp_shift`` s (at most half the standing time; the
+    standing time before it should be at least the preview window, so that the robot starts
+    from rest)."""
     offset = {s.kind: (sole_centre_x if centre_on_step_over and s.kind in STEP_OVER_KINDS
                        else 0.0) for s in plan.steps}
     points = [zmp_point(s.stance, offset[s.kind]) for s in plan.steps]
@@ -165,12 +167,12 @@ def zmp_reference(plan: FootstepPlan, times: np.ndarray, sole_centre_x: float,
     final = plan.final
     end_mid = 0.5 * (final["right"].xy + final["left"].xy)
     last = plan.steps[-1]
-    knots_t = [0.0, plan.start_duration - min(ZMP_SHIFT, 0.5 * plan.start_duration)]
+    knots_t = [0.0, plan.start_duration - min(zmp_shift, 0.5 * plan.start_duration)]
     knots_p = [start_mid, start_mid]
     for step, point in zip(plan.steps, points):
         knots_t += [step.t_start, step.t_end]
         knots_p += [point, point]
-    knots_t += [last.t_end + min(ZMP_SHIFT, 0.5 * plan.end_duration), plan.duration]
+    knots_t += [last.t_end + min(zmp_shift, 0.5 * plan.end_duration), plan.duration]
     knots_p += [end_mid, end_mid]
     knots_t = np.array(knots_t)
     knots_p = np.array(knots_p)

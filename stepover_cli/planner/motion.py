@@ -18,9 +18,10 @@ class Motion:
     ``joints`` are in .pos column order; ``root_xyz``/``root_rpy`` the waist link pose;
     ``zmp_ref`` the desired ZMP; ``zmp_multibody_stage1``/``_stage2`` the multibody ZMP
     before and after the second preview stage; ``com_stage1`` the cart-table CoM of stage 1
-    and ``com`` the whole-body CoM of the final motion; ``root_no_arms`` (optional, (N, 2))
-    the hip (root) position planned without the backward arm motion (Fig. 5: the second
-    stage keeps the ZMP by moving the hip forward when the arms go back).
+    and ``com`` the whole-body CoM of the final motion; ``root_height`` the root (waist)
+    height above the ground, the paper's "hip height"; ``root_no_arms`` (optional, (N, 2))
+    the root position planned without the backward arm motion (Fig. 5: the second stage
+    keeps the ZMP by moving the hip forward when the arms go back).
     """
 
     times: np.ndarray
@@ -35,7 +36,7 @@ class Motion:
     feet_position: dict[str, np.ndarray]
     feet_pitch: dict[str, np.ndarray]
     feet_yaw: dict[str, np.ndarray]
-    hip_height: np.ndarray
+    root_height: np.ndarray
     waist_rotation: np.ndarray
     knee: dict[str, np.ndarray]
     root_no_arms: np.ndarray | None = None

@@ -9,6 +9,10 @@ the horizontal moment of the contact wrench vanishes:
 
 For the cart-table model (dL = 0, f_z = m g) this is eq. (1): p = c - z_c c'' / g.
 Velocities and accelerations come from central differences of the configuration series.
+The root is differenced on R^3 x SO(3) (position and rotation apart), not with
+``pin.difference``, whose free-flyer difference is the SE(3) logarithm: it couples the root's
+translation with its rotation, another finite difference, which moves the multibody ZMP of
+the bundled samples by 1e-7 m.
 """
 
 from __future__ import annotations
@@ -17,8 +21,8 @@ import numpy as np
 import pinocchio as pin
 from scipy.spatial.transform import Rotation
 
-from ..robot.model import Robot
 from ..constants import GRAVITY
+from ..robot.model import Robot
 
 
 def velocities(q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -46,7 +50,8 @@ def velocities(q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
 def multibody_zmp(robot: Robot, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
     """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame."""
     v, a = velocities(q, dt)
-    model, data = robot.model, robot.data
+    model = robot.model
+    data = model.createData()
     mass = robot.mass
     out = np.empty((len(q), 6))
     com = np.empty((len(q), 3))

@@ -19,6 +19,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicHermiteSpline
 
+from ..errors import InputError
+
+SETTINGS = "the profile"
+"""The source named by an InputError on a transition's timing (its durations come from the
+profile)."""
+
 
 def _hermite(
     t_start: float,
@@ -29,7 +35,8 @@ def _hermite(
     velocity_end: ArrayLike,
 ) -> CubicHermiteSpline:
     if not t_end > t_start:
-        raise ValueError(f"a transition needs t_end > t_start, got [{t_start}, {t_end}] s")
+        raise InputError(SETTINGS, "single_support", "a transition with t_end > t_start",
+                         (t_start, t_end))
     p0, p1, v0, v1 = np.broadcast_arrays(value_start, value_end, velocity_start, velocity_end)
     return CubicHermiteSpline(
         [t_start, t_end], np.stack((p0, p1)).astype(float), np.stack((v0, v1)).astype(float)
@@ -64,27 +71,6 @@ def cubic_transition(
     return spline(np.clip(np.asarray(t, float), t_start, t_end))
 
 
-def cubic_transition_rate(
-    t: ArrayLike,
-    t_start: float,
-    t_end: float,
-    value_start: ArrayLike,
-    value_end: ArrayLike,
-    velocity_start: ArrayLike = 0.0,
-    velocity_end: ArrayLike = 0.0,
-) -> np.ndarray:
-    """Time derivative of :func:`cubic_transition`: p'(t) inside the interval, zero outside.
-
-    Returns:
-        p'(t), array (N,) or (N, J), unit of the values per second.
-    """
-    t = np.asarray(t, float)
-    spline = _hermite(t_start, t_end, value_start, value_end, velocity_start, velocity_end)
-    rate = spline(np.clip(t, t_start, t_end), 1)
-    inside = (t >= t_start) & (t <= t_end)
-    return rate * inside.reshape(inside.shape + (1,) * (rate.ndim - inside.ndim))
-
-
 def piecewise_profile(
     t: ArrayLike,
     segments: Sequence[tuple[float, float, ArrayLike]],
@@ -112,7 +98,8 @@ def piecewise_profile(
     initial = np.asarray(initial_value, float)
     bounds = np.array([(start, end) for start, end, _ in segments], float).reshape(-1, 2)
     if np.any(bounds[1:, 0] < bounds[:-1, 1]):
-        raise ValueError("piecewise_profile segments must be in time order without overlap")
+        raise InputError(SETTINGS, "step_over", "transitions in time order without overlap",
+                         bounds.tolist())
     levels = np.stack(np.broadcast_arrays(initial, *(end for _, _, end in segments)))
     steps = np.diff(levels.astype(float), axis=0)
     profile = np.zeros(t.shape + initial.shape) + initial

@@ -33,7 +33,10 @@ import scipy.linalg
 from numpy.lib.stride_tricks import sliding_window_view
 
 from ..constants import GRAVITY
+from ..errors import InputError
 
+SETTINGS = "the profile"
+"""The source named by an InputError on a preview setting."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,8 +155,8 @@ def preview_gains(
     com_height: float,
     dt: float,
     preview_time: float,
-    q_error: float = 1.0,
-    r_input: float = 1e-6,
+    q_error: float,
+    r_input: float,
 ) -> PreviewGains:
     """Preview-control gains of Kajita 2003 for the cart-table model (paper section II).
 
@@ -163,17 +166,18 @@ def preview_gains(
         [G_i, G_x] = lambda B~' P A~,
         G_p(j) = -lambda B~' (A~c')^(j-1) P I~,   A~c = A~ - B~ [G_i, G_x],  I~ = (1, 0, 0, 0),
 
-    for j = 1..NL, NL = round(preview_time / dt); G_p(1) = -G_i. The defaults Qe = 1 and
-    R = 1e-6 are Kajita's and those of the HRP-2 pattern generator (z_c = 0.814 m,
-    T = 0.005 s, 1.6 s preview). Results are cached per argument set.
+    for j = 1..NL, NL = round(preview_time / dt); G_p(1) = -G_i. Kajita's and the HRP-2
+    pattern generator's weights are Qe = 1 and R = 1e-6 (z_c = 0.814 m, T = 0.005 s, 1.6 s
+    preview). Results are cached per argument set. InputError names the preview setting
+    that is out of range.
     """
-    if com_height <= 0.0 or dt <= 0.0 or q_error <= 0.0 or r_input <= 0.0:
-        raise ValueError(
-            "preview control needs com_height, dt, q_error and r_input > 0, got "
-            f"{com_height}, {dt}, {q_error}, {r_input}"
-        )
+    values = {"com_height": com_height, "dt": dt, "q_error": q_error, "r_input": r_input}
+    for name, value in values.items():
+        if not value > 0.0:
+            raise InputError(SETTINGS, f"preview.{name}", "a positive number", value)
     if round(preview_time / dt) < 1:
-        raise ValueError(f"preview_time {preview_time} s is shorter than one period {dt} s")
+        raise InputError(SETTINGS, "preview.preview_time", f"at least one period ({dt} s)",
+                         preview_time)
     return _cached_gains(
         float(com_height), float(dt), float(preview_time), float(q_error), float(r_input)
     )

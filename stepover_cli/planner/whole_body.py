@@ -10,36 +10,49 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..robot import IKError, LegSolution, Robot, check_solution, solve_leg
-from ..robot.leg_ik import rot_z
+from ..errors import SolverError
+from ..robot import LegSolution, Robot, check_solution, solve_leg
+from ..robot.geometry import rotation_about
 from ..robot.posture import com_positions, configuration
 from .trajectories import FeetMotion
 
+ITERATIONS = 12
+"""Secant steps on the CoM error at most."""
+TOLERANCE = 1e-8
+"""m: the CoM fit stops here. The multibody ZMP differentiates the CoM twice, so a loose fit
+would show as ZMP noise (1e-8 m of CoM noise is 0.1 mm of ZMP at 5 ms)."""
 CONVERGED = 1e-6
-"""m: a CoM fit worse than this after all iterations is an error, not a motion."""
+"""m: a CoM fit worse than this after all iterations is a solver failure, not a motion."""
+INITIAL_SLOPE = 0.85
+"""d(CoM)/d(root), per horizontal axis, of the first secant step: the CoM moves by about
+0.85 of a root shift with the feet held (the legs, some 15 % of the mass, stay behind)."""
+SLOPE_RANGE = (0.3, 1.5)
+"""The secant slope is clipped to this range: outside it a step is dominated by the legs'
+IK noise rather than by the body's shift, and would overshoot or stall."""
+MOVED = 1e-12
+"""m: a root that moved less than this gives no secant slope (the previous one is kept)."""
 
 
-def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
+def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
-                     root_guess: np.ndarray | None = None, iterations: int = 12,
-                     tolerance: float = 1e-8) -> tuple[np.ndarray, dict[str, LegSolution]]:
+                     root_guess: np.ndarray | None) -> tuple[np.ndarray, dict[str, LegSolution]]:
     """q (N, nq) whose CoM is above ``com_xy`` (N, 2), world frame, and the leg solutions.
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
-    error, to ``tolerance`` (m): the multibody ZMP differentiates the CoM twice, so a loose
-    fit would show as ZMP noise (1e-8 m of CoM noise is 0.1 mm of ZMP at 5 ms). A
-    ``root_guess`` (N, 2), e.g. the root of a previous pass, saves iterations.
+    error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
+    than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
+    iterations; without one the root starts above the CoM target.
     """
-    root_rot = rot_z(root_yaw)
+    root_rot = rotation_about("z", root_yaw)
     root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
-    slope = np.full_like(com_xy, 0.85)
-    q = configuration(robot, np.column_stack([root_xy, hip_height]), root_rot, joints)
+    slope = np.full_like(com_xy, INITIAL_SLOPE)
+    q = configuration(robot, np.column_stack([root_xy, root_height]), root_rot, joints)
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
     sole_rot = {side: feet.rotation(side) for side in robot.legs}
-    for _ in range(iterations):
+    for _ in range(ITERATIONS):
         q[active, :2] = root_xy[active]
         for side, leg in robot.legs.items():
             solution = solve_leg(robot, side, q[active], feet.position[side][active],
@@ -50,11 +63,11 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
         error = com_xy[active] - com
         if previous is not None:
             moved = root_xy[active] - previous[0]
-            ok = np.abs(moved) > 1e-12
+            ok = np.abs(moved) > MOVED
             rates = slope[active]
-            rates[ok] = np.clip((com - previous[1])[ok] / moved[ok], 0.3, 1.5)
+            rates[ok] = np.clip((com - previous[1])[ok] / moved[ok], *SLOPE_RANGE)
             slope[active] = rates
-        keep = np.abs(error).max(axis=1) >= tolerance
+        keep = np.abs(error).max(axis=1) >= TOLERANCE
         if not keep.any():
             break
         previous = (root_xy[active][keep], com[keep])
@@ -63,8 +76,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, hip_height: np.ndarray,
     else:
         worst = float(np.abs(error).max())
         if worst > CONVERGED:
-            raise IKError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
-                          f"after {iterations} iterations")
+            raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
+                              f"after {ITERATIONS} iterations")
     return q, legs
 
 
@@ -82,5 +95,3 @@ def check_legs(robot: Robot, legs: dict[str, LegSolution], times: np.ndarray) ->
     for side, solution in legs.items():
         check_solution(robot.legs[side], solution, robot.config.knee_min, times)
 
-
-__all__ = ["IKError", "check_legs", "solve_whole_body"]

@@ -14,9 +14,13 @@ from matplotlib.figure import Figure
 
 from ..config.robot_config import Sole
 from ..planner.collision import SafetyBox, segment_box_distance, to_obstacle_frame
-from ..planner.feasibility import shank_segments_world
 from ..robot import Robot
-from ..robot.leg_ik import rpy_matrix
+from ..robot.geometry import (
+    rpy_to_matrix,
+    shank_segments,
+    sole_heel_and_toe,
+    sole_rotation,
+)
 from ..robot.posture import configuration, frame_placements
 from .scene import OVER, SIDES, Scene
 from .style import OBSTACLE, SAFETY, SIDE_COLOUR, new_figure, polygon
@@ -34,27 +38,28 @@ def obstacle_xz(points_world: np.ndarray, box: SafetyBox) -> np.ndarray:
 def sole_line(position: np.ndarray, pitch: np.ndarray, yaw: np.ndarray,
               sole: Sole) -> tuple[np.ndarray, np.ndarray]:
     """Heel and toe (n, 3) of soles whose point beneath the ankle is ``position`` (n, 3),
-    world frame; the sole's forward axis is R_z(yaw) R_y(pitch) e_x (pitch > 0 is toe down)."""
-    pitch, yaw = np.asarray(pitch, dtype=float), np.asarray(yaw, dtype=float)
-    forward = np.stack([np.cos(pitch) * np.cos(yaw), np.cos(pitch) * np.sin(yaw),
-                        -np.sin(pitch)], axis=-1)
-    position = np.asarray(position, dtype=float)
-    return position - sole.heel_to_ankle * forward, position + sole.ankle_to_tip * forward
+    world frame, rotated by Rz(yaw) Ry(pitch) (pitch > 0 is toe down)."""
+    return sole_heel_and_toe(sole, position, sole_rotation(pitch, yaw))
 
 
 def configurations(robot: Robot, scene: Scene, index: np.ndarray) -> np.ndarray:
     """Pinocchio q (n, nq) of the motion's samples ``index``."""
     m = scene.motion
-    return configuration(robot, m.root_xyz[index], rpy_matrix(m.root_rpy[index]),
+    return configuration(robot, m.root_xyz[index], rpy_to_matrix(m.root_rpy[index]),
                          m.joints[index])
 
 
 def shank_clearance(robot: Robot, scene: Scene, index: np.ndarray) -> tuple[np.ndarray, list]:
     """Distances (n, S) of the leg-layout segments of both shanks to the safety box at the
     samples ``index`` (coal, section III-A), and the segments' names."""
-    a, b, labels = shank_segments_world(robot, configurations(robot, scene, index))
-    distance = segment_box_distance(a.reshape(-1, 3), b.reshape(-1, 3), scene.box)
-    return distance.reshape(len(index), -1), labels
+    segments = _shanks(robot, configurations(robot, scene, index))
+    distance = segment_box_distance(*segments.flat(), scene.box)
+    return distance.reshape(len(index), -1), [i.label for i in segments.ids]
+
+
+def _shanks(robot: Robot, q: np.ndarray):
+    xyz, rot = frame_placements(robot, q, [robot.legs[s].shank_frame for s in SIDES])
+    return shank_segments(robot, xyz, rot)
 
 
 def closest_approach(robot: Robot, scene: Scene, kind: str) -> tuple[int, float, str]:
@@ -150,18 +155,19 @@ def _legs(ax: Axes, robot: Robot, scene: Scene, k: int) -> None:
     """Fig. 2 at sample k: thigh and shank sticks, leg-layout segments and soles."""
     m, box = scene.motion, scene.box
     q = configurations(robot, scene, np.array([k]))
-    a, b, labels = shank_segments_world(robot, q)
-    root_rot = rpy_matrix(m.root_rpy[k:k + 1])[0]
+    shanks = _shanks(robot, q)
+    root_rot = rpy_to_matrix(m.root_rpy[k:k + 1])[0]
     for side in SIDES:
         leg = robot.legs[side]
-        mine = np.array([label.startswith(side) for label in labels])
-        segments = np.stack([obstacle_xz(a[0, mine], box), obstacle_xz(b[0, mine], box)], axis=1)
+        mine = shanks.of_side(side)
+        segments = np.stack([obstacle_xz(shanks.start[0, mine], box),
+                             obstacle_xz(shanks.end[0, mine], box)], axis=1)
         colour = SIDE_COLOUR[side]
         ax.add_collection(LineCollection(segments, colors=colour, lw=1.8, zorder=5,
                                          gid=f"{side} leg layout",
                                          label=f"{side} leg layout"))
         xyz, rot = frame_placements(robot, q, [leg.shank_frame, leg.sole_frame])
-        hip = m.root_xyz[k] + root_rot @ leg.hip_offset
+        hip = m.root_xyz[k] + root_rot @ leg.hip_joint_offset
         ankle = xyz[0, 1] + rot[0, 1] @ np.array([0.0, 0.0, leg.ankle_height])
         stick = obstacle_xz(np.stack([hip, xyz[0, 0], ankle]), box)
         ax.plot(stick[:, 0], stick[:, 1], gid=f"{side} leg", color=colour, lw=0.8,

@@ -9,6 +9,7 @@ from scipy.spatial import ConvexHull
 
 from ..config.robot_config import Sole
 from ..planner.collision import SafetyBox
+from ..robot.geometry import rotate_xy, sole_corners_xy
 from .scene import Scene
 from .style import COM, OBSTACLE, SAFETY, SIDE_COLOUR, ZMP_REF, ZMP_STAGE, new_figure, polygon
 
@@ -16,21 +17,15 @@ LABEL_INSET = 0.02
 """m from the sole's outer edge to the footstep's label."""
 
 
-def rotate(xy: np.ndarray, yaw: float) -> np.ndarray:
-    """Points (..., 2) rotated by ``yaw`` (rad) about the origin."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.asarray(xy, dtype=float) @ np.array([[c, s], [-s, c]])
-
-
 def sole_corners(position: np.ndarray, yaw: float, sole: Sole) -> np.ndarray:
     """The sole rectangle (4, 2) in the world frame: the foothold ``position`` is the point
     beneath the ankle, d_ah^X behind it to the heel and d_at^X ahead to the tip."""
-    return rotate(sole.corners()[:, :2], yaw) + np.asarray(position, dtype=float)
+    return sole_corners_xy(sole, position, yaw)
 
 
 def sole_point(step: dict, x: float, y: float) -> np.ndarray:
     """The point (x, y) of the sole frame of footstep ``step`` in the world frame."""
-    return rotate(np.array([x, y]), step["yaw"]) + np.asarray(step["position"], dtype=float)
+    return rotate_xy(np.array([x, y]), step["yaw"]) + np.asarray(step["position"], dtype=float)
 
 
 def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
@@ -38,7 +33,7 @@ def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
     the obstacle's position and turned by its yaw, world frame."""
     local = np.array([[-half_x, -half_y], [half_x, -half_y], [half_x, half_y],
                       [-half_x, half_y]])
-    return rotate(local, box.yaw) + np.asarray(box.position_xy)
+    return rotate_xy(local, box.yaw) + np.asarray(box.position_xy)
 
 
 def double_support_polygons(scene: Scene) -> list[np.ndarray]:

@@ -14,11 +14,38 @@ import numpy as np
 import pinocchio as pin
 from scipy.spatial.transform import Rotation
 
+from ..config.robot_config import LEG_ROLES
+from ..errors import InfeasibleError
+from .geometry import rotation_about
 from .model import LegGeometry, Robot
 
+REACH_TOLERANCE = 1e-12
+"""m: a hip-to-ankle distance this much over the straight leg still counts as reachable."""
+FOLDED_TOLERANCE = 1e-9
+"""m: the hip-to-ankle distance must exceed |thigh - shank| by this (a fully folded knee has
+no unique solution)."""
+SINE_RULE_GUARD = 1e-12
+"""m: smallest hip-to-ankle distance divided by in the knee's sine rule (no 0/0)."""
+BOUND_TOLERANCE = 1e-9
+"""rad: a joint this close outside its range or below q_min still counts as inside."""
+NUMERICAL_ITERATIONS = 100
+"""Damped least-squares iterations per sample at most."""
+NUMERICAL_DAMPING = 1e-6
+"""lambda of the damped least squares (m^2, rad^2)."""
+NUMERICAL_TOLERANCE = 1e-10
+"""Norm of the sole-pose error (log6, m and rad) at which the iterations stop."""
+NUMERICAL_REACHED = 1e-6
+"""Norm of the remaining sole-pose error under which a sample counts as reached."""
+KNEE = LEG_ROLES.index("knee")
+"""Column of the knee in the leg's angles."""
 
-class IKError(ValueError):
-    """A sole pose the leg cannot reach, or that breaks a joint bound; says which and when."""
+
+class IKError(InfeasibleError):
+    """A sole pose the leg cannot reach, or that breaks a joint bound; says which and when.
+
+    An InfeasibleError (exit code 3): the planned feet, which the obstacle dictates, ask
+    for more than the leg can do; it is not a solver failure.
+    """
 
 
 @dataclass(frozen=True)
@@ -35,31 +62,12 @@ class LegSolution:
     @property
     def knee(self) -> np.ndarray:
         """The knee angle q_k (rad), 0 when the leg is straight."""
-        return self.angles[:, 3]
+        return self.angles[:, KNEE]
 
-
-def rot_x(a: np.ndarray) -> np.ndarray:
-    """Rotations about x, shape (N, 3, 3)."""
-    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
-    return np.stack([o, z, z, z, c, -s, z, s, c], axis=-1).reshape(*np.shape(a), 3, 3)
-
-
-def rot_y(a: np.ndarray) -> np.ndarray:
-    """Rotations about y, shape (N, 3, 3)."""
-    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
-    return np.stack([c, z, s, z, o, z, -s, z, c], axis=-1).reshape(*np.shape(a), 3, 3)
-
-
-def rot_z(a: np.ndarray) -> np.ndarray:
-    """Rotations about z, shape (N, 3, 3)."""
-    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
-    return np.stack([c, -s, z, s, c, z, z, z, o], axis=-1).reshape(*np.shape(a), 3, 3)
-
-
-def rpy_matrix(rpy: np.ndarray) -> np.ndarray:
-    """R = Rz(yaw) Ry(pitch) Rx(roll) for rows (roll, pitch, yaw), shape (N, 3, 3)."""
-    rpy = np.atleast_2d(rpy)
-    return rot_z(rpy[:, 2]) @ rot_y(rpy[:, 1]) @ rot_x(rpy[:, 0])
+    def cropped(self, keep) -> LegSolution:
+        """The solution at the samples ``keep`` (a slice or an index array)."""
+        return LegSolution(angles=self.angles[keep], reachable=self.reachable[keep],
+                           reach=self.reach[keep])
 
 
 def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -74,19 +82,19 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
     """
     a, b = leg.thigh, leg.shank
     ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
-    hip = root_xyz + root_rot @ leg.hip_offset
+    hip = root_xyz + root_rot @ leg.hip_joint_offset
     r = np.einsum("nji,nj->ni", sole_rot, hip - ankle)
     c = np.linalg.norm(r, axis=1)
     reach = c / (a + b)
-    reachable = (c <= a + b + 1e-12) & (c >= abs(a - b) + 1e-9)
+    reachable = (c <= a + b + REACH_TOLERANCE) & (c >= abs(a - b) + FOLDED_TOLERANCE)
     cos_knee = np.clip((c**2 - a**2 - b**2) / (2 * a * b), -1.0, 1.0)
     knee = np.arccos(cos_knee)
-    alpha = np.arcsin(np.clip(a * np.sin(knee) / np.maximum(c, 1e-12), -1.0, 1.0))
+    alpha = np.arcsin(np.clip(a * np.sin(knee) / np.maximum(c, SINE_RULE_GUARD), -1.0, 1.0))
     up = np.where(r[:, 2] < 0.0, -1.0, 1.0)
     ankle_roll = np.arctan2(up * r[:, 1], up * r[:, 2])
     ankle_pitch = -np.arctan2(r[:, 0], up * np.hypot(r[:, 1], r[:, 2])) - alpha
-    hip_rot = (np.swapaxes(root_rot, 1, 2) @ sole_rot @ rot_x(-ankle_roll)
-               @ rot_y(-(knee + ankle_pitch)))
+    hip_rot = (np.swapaxes(root_rot, 1, 2) @ sole_rot @ rotation_about("x", -ankle_roll)
+               @ rotation_about("y", -(knee + ankle_pitch)))
     hip_yaw = np.arctan2(-hip_rot[:, 0, 1], hip_rot[:, 1, 1])
     hip_roll = np.arctan2(hip_rot[:, 2, 1], -hip_rot[:, 0, 1] * np.sin(hip_yaw)
                           + hip_rot[:, 1, 1] * np.cos(hip_yaw))
@@ -96,14 +104,15 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
 
 
 def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.ndarray,
-                    sole_rot: np.ndarray, iterations: int = 100, damping: float = 1e-6,
-                    tolerance: float = 1e-10) -> LegSolution:
+                    sole_rot: np.ndarray) -> LegSolution:
     """Damped least squares on the leg's sole-frame Jacobian (any leg layout).
 
     ``q`` (N, nq) holds the root pose and the initial guess of the leg; the root stays fixed.
-    Each sample iterates dq = J^T (J J^T + lambda I)^-1 e with e = log6(oMsole^-1 oMtarget).
+    Each sample iterates dq = J^T (J J^T + lambda I)^-1 e with e = log6(oMsole^-1 oMtarget)
+    (NUMERICAL_ITERATIONS at most, NUMERICAL_DAMPING, NUMERICAL_TOLERANCE).
     """
-    model, data = robot.model, robot.data
+    model = robot.model
+    data = model.createData()
     cols = list(leg.joint_v)
     rows = list(leg.joint_q)
     out = np.empty((len(q), 6))
@@ -111,19 +120,19 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
     for k in range(len(q)):
         qk = q[k].copy()
         target = pin.SE3(sole_rot[k], sole_xyz[k])
-        for _ in range(iterations):
+        for _ in range(NUMERICAL_ITERATIONS):
             pin.framesForwardKinematics(model, data, qk)
             err = pin.log6(data.oMf[leg.sole_frame].actInv(target)).vector
-            if np.linalg.norm(err) < tolerance:
+            if np.linalg.norm(err) < NUMERICAL_TOLERANCE:
                 break
             jac = pin.computeFrameJacobian(model, data, qk, leg.sole_frame, pin.LOCAL)[:, cols]
-            step = jac.T @ np.linalg.solve(jac @ jac.T + damping * np.eye(6), err)
+            step = jac.T @ np.linalg.solve(jac @ jac.T + NUMERICAL_DAMPING * np.eye(6), err)
             qk[rows] = qk[rows] + step
-        ok[k] = np.linalg.norm(err) < 1e-6
+        ok[k] = np.linalg.norm(err) < NUMERICAL_REACHED
         out[k] = qk[rows]
     straight = leg.thigh + leg.shank
     hip = q[:, :3] + np.einsum("nij,j->ni", Rotation.from_quat(q[:, 3:7]).as_matrix(),
-                               leg.hip_offset)
+                               leg.hip_joint_offset)
     ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
     return LegSolution(angles=out, reachable=ok,
                        reach=np.linalg.norm(hip - ankle, axis=1) / straight)
@@ -139,17 +148,18 @@ def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,
         k = bad[0]
         raise IKError(f"{leg.side} sole out of reach at {unit} {t[k]:.3f} "
                       f"(hip-ankle distance {solution.reach[k]:.3f} of the straight leg)")
-    bad = np.flatnonzero(solution.knee < knee_min - 1e-9)
+    bad = np.flatnonzero(solution.knee < knee_min - BOUND_TOLERANCE)
     if bad.size:
         k = bad[np.argmin(solution.knee[bad])]
         raise IKError(f"{leg.side} knee straightens to {np.degrees(solution.knee[k]):.1f} deg "
                       f"(below q_min {np.degrees(knee_min):.1f} deg) at {unit} {t[k]:.3f}")
-    low = solution.angles < leg.lower - 1e-9
-    high = solution.angles > leg.upper + 1e-9
+    low = solution.angles < leg.lower - BOUND_TOLERANCE
+    high = solution.angles > leg.upper + BOUND_TOLERANCE
     bad = np.flatnonzero((low | high).any(axis=1))
     if bad.size:
         k = bad[0]
         j = int(np.flatnonzero(low[k] | high[k])[0])
-        raise IKError(f"{leg.side} leg joint {j} at {np.degrees(solution.angles[k, j]):.1f} deg "
+        raise IKError(f"{leg.side} {LEG_ROLES[j].replace('_', ' ')} at "
+                      f"{np.degrees(solution.angles[k, j]):.1f} deg "
                       f"is outside its range [{np.degrees(leg.lower[j]):.1f}, "
                       f"{np.degrees(leg.upper[j]):.1f}] at {unit} {t[k]:.3f}")

@@ -7,20 +7,26 @@ maps the .pos column order of robot.yaml onto q.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from ..config.robot_config import RobotConfig
+from ..config.robot_config import LEG_ROLES, RobotConfig
 from ..errors import InputError
+
+ANKLE_HEIGHT_TOLERANCE = 1e-6
+"""m: robot.yaml's ankle_height and the URDF's ankle-to-sole distance agree to this."""
+COINCIDENT = 1e-9
+"""m: joint centres this close count as one point (the closed-form IK's layout test)."""
 
 
 @dataclass(frozen=True)
 class LegGeometry:
     """The dimensions of one leg, measured on the model at zero joint angles.
 
-    ``hip_offset`` is the hip centre in the root (waist) frame; ``thigh`` and ``shank`` the
+    ``hip_joint_offset`` is the hip joints' centre in the root (waist) frame; ``thigh`` and
+    ``shank`` the
     hip-pitch-axis-to-knee and knee-to-ankle lengths; ``ankle_height`` the ankle axes above the
     sole. ``closed_form`` says whether the hip axes and the ankle axes intersect with the links
     straight along z, as the closed-form inverse kinematics assumes.
@@ -29,7 +35,7 @@ class LegGeometry:
     side: str
     joint_q: tuple[int, ...]
     joint_v: tuple[int, ...]
-    hip_offset: np.ndarray
+    hip_joint_offset: np.ndarray
     thigh: float
     shank: float
     ankle_height: float
@@ -42,14 +48,15 @@ class LegGeometry:
 
 @dataclass(frozen=True, eq=False)
 class Robot:
-    """A loaded robot: its configuration, Pinocchio model, and the indices the planner uses."""
+    """A loaded robot: its configuration, Pinocchio model, and the indices the planner uses.
+
+    Immutable and shareable: every kinematics call makes its own ``pin.Data``."""
 
     config: RobotConfig
     model: pin.Model
     pos_index: np.ndarray
     legs: dict[str, LegGeometry]
     mass: float
-    data: pin.Data = field(repr=False)
 
     @property
     def v_index(self) -> np.ndarray:
@@ -61,10 +68,6 @@ class Robot:
     def joint_names(self) -> tuple[str, ...]:
         """The joint names in .pos column order."""
         return self.config.joint_names
-
-    def q_indices(self, names) -> np.ndarray:
-        """Indices in q of the named (one-degree-of-freedom) joints."""
-        return np.array([self.model.joints[self.model.getJointId(n)].idx_q for n in names])
 
 
 def load_robot(config: RobotConfig) -> Robot:
@@ -79,12 +82,12 @@ def load_robot(config: RobotConfig) -> Robot:
     pos_index = np.array([model.joints[model.getJointId(n)].idx_q for n in config.joint_names])
     legs = {side: _leg_geometry(model, config, side) for side in ("right", "left")}
     for side, leg in legs.items():
-        if abs(leg.ankle_height - config.ankle_height) > 1e-6:
+        if abs(leg.ankle_height - config.ankle_height) > ANKLE_HEIGHT_TOLERANCE:
             raise InputError(config.path, "ankle_height",
                              f"the URDF's ankle-to-sole height ({leg.ankle_height:.4f} m, "
                              f"{side} leg)", config.ankle_height)
     return Robot(config=config, model=model, pos_index=pos_index, legs=legs,
-                 mass=float(pin.computeTotalMass(model)), data=model.createData())
+                 mass=float(pin.computeTotalMass(model)))
 
 
 def _frame(model: pin.Model, name: str, source: str, field_name: str) -> int:
@@ -99,27 +102,32 @@ def _leg_geometry(model: pin.Model, config: RobotConfig, side: str) -> LegGeomet
     q0 = pin.neutral(model)
     pin.framesForwardKinematics(model, data, q0)
     ids = [model.getJointId(n) for n in leg.joints]
-    centres = np.array([data.oMi[i].translation for i in ids])
+    centre = {role: data.oMi[i].translation for role, i in zip(LEG_ROLES, ids)}
     sole = _frame(model, leg.sole_frame, config.path, f"{side}_leg.sole_frame")
     shank = _frame(model, leg.shank_link, config.path, f"{side}_leg.shank_link")
     sole_xyz = data.oMf[sole].translation
     root = data.oMi[1].translation
     axes = [model.joints[i].shortname() for i in ids]
-    straight = (np.allclose(centres[0:3, :2], centres[0, :2], atol=1e-9)
-                and np.allclose(centres[1:3], centres[1], atol=1e-9)
-                and np.allclose(centres[3:, :2], centres[0, :2], atol=1e-9)
-                and np.allclose(centres[4], centres[5], atol=1e-9)
-                and np.allclose(sole_xyz[:2], centres[0, :2], atol=1e-9))
+
+    def same(roles, point, dims=slice(None)) -> bool:
+        return all(np.allclose(centre[r][dims], point[dims], atol=COINCIDENT) for r in roles)
+
+    hip = centre["hip_yaw"]
+    straight = (same(("hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"), hip,
+                     slice(0, 2))
+                and same(("hip_pitch",), centre["hip_roll"])
+                and same(("ankle_roll",), centre["ankle_pitch"])
+                and np.allclose(sole_xyz[:2], hip[:2], atol=COINCIDENT))
     closed_form = straight and axes == ["JointModelRZ", "JointModelRX", "JointModelRY",
                                         "JointModelRY", "JointModelRY", "JointModelRX"]
     return LegGeometry(
         side=side,
         joint_q=tuple(model.joints[i].idx_q for i in ids),
         joint_v=tuple(model.joints[i].idx_v for i in ids),
-        hip_offset=centres[1] - root,
-        thigh=float(np.linalg.norm(centres[3] - centres[2])),
-        shank=float(np.linalg.norm(centres[4] - centres[3])),
-        ankle_height=float(np.linalg.norm(centres[5] - sole_xyz)),
+        hip_joint_offset=centre["hip_roll"] - root,
+        thigh=float(np.linalg.norm(centre["knee"] - centre["hip_pitch"])),
+        shank=float(np.linalg.norm(centre["ankle_pitch"] - centre["knee"])),
+        ankle_height=float(np.linalg.norm(centre["ankle_roll"] - sole_xyz)),
         sole_frame=sole,
         shank_frame=shank,
         closed_form=closed_form,

@@ -40,7 +40,8 @@ def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
                      ) -> tuple[np.ndarray, np.ndarray]:
     """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames."""
     q = np.atleast_2d(q)
-    model, data = robot.model, robot.data
+    model = robot.model
+    data = model.createData()
     xyz = np.empty((len(q), len(frames), 3))
     rot = np.empty((len(q), len(frames), 3, 3))
     for k, qk in enumerate(q):
@@ -55,15 +56,15 @@ def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
 def com_positions(robot: Robot, q: np.ndarray) -> np.ndarray:
     """Whole-body centre of mass (N, 3) in the world frame."""
     q = np.atleast_2d(q)
-    model, data = robot.model, robot.data
+    model = robot.model
+    data = model.createData()
     return np.array([pin.centerOfMass(model, data, qk, False) for qk in q])
 
 
 def stand(robot: Robot, joints: np.ndarray, yaw: float = 0.0) -> np.ndarray:
     """q of the robot standing with ``joints`` (.pos order): root yawed by ``yaw``, placed so the
     soles' mean is at the world origin's (x, y) and the lower sole is on the ground (z = 0)."""
-    rot = Rotation.from_euler("z", yaw).as_matrix()
-    q = configuration(robot, np.zeros(3), rot, joints)[0]
+    q = configuration(robot, np.zeros(3), Rotation.from_euler("z", yaw).as_matrix(), joints)[0]
     soles = [leg.sole_frame for leg in robot.legs.values()]
     xyz, _ = frame_placements(robot, q, soles)
     q[:2] -= xyz[0, :, :2].mean(axis=0)

@@ -36,8 +36,9 @@ from pybullet_utils.bullet_client import BulletClient
 from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
-from ..errors import InputError
 from ..constants import GRAVITY
+from ..errors import InputError
+from ..robot.geometry import sole_corners_in_world
 
 """m/s^2."""
 CONSTRAINT_FORCE_MIXING = 1e-6
@@ -196,14 +197,9 @@ def root_from_inertial(world: World, base_xyz: np.ndarray, base_quat: np.ndarray
 
 
 def sole_corners(sole: Sole, sole_xyz: np.ndarray, sole_rotation: Rotation) -> np.ndarray:
-    """The four corners (N, 4, 3) of the sole rectangle in the world frame.
-
-    The rectangle lies in the sole frame's x-y plane: from ``heel_to_ankle`` behind to
-    ``ankle_to_tip`` in front of the ankle, ``width`` wide.
-    """
-    local = sole.corners()
-    matrices = sole_rotation.as_matrix().reshape(-1, 3, 3)
-    return np.asarray(sole_xyz).reshape(-1, 1, 3) + np.einsum("nij,kj->nki", matrices, local)
+    """The four corners (N, 4, 3) of the sole rectangle in the world frame (robot.geometry)."""
+    return sole_corners_in_world(sole, np.asarray(sole_xyz).reshape(-1, 3),
+                                 sole_rotation.as_matrix().reshape(-1, 3, 3))
 
 
 def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.ndarray) -> float:
