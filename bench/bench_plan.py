@@ -12,8 +12,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLES = ("paper-15x5", "yawed-15x5", "paper-20x5")
 
@@ -41,42 +39,36 @@ def wall_times() -> None:
 def stages() -> None:
     from stepover_cli.config import load_obstacle, resolve_profile, resolve_robot
     from stepover_cli.planner import pipeline as P
-    from stepover_cli.planner.footsteps import Timing, plan_footsteps, zmp_reference
-    from stepover_cli.planner.preview_control import preview_gains, track
-    from stepover_cli.planner.trajectories import body_motion, feet_motion
+    from stepover_cli.planner.preview_control import track
     from stepover_cli.robot import load_robot
 
     spec = load_obstacle(ROOT / "samples" / "paper-15x5.yaml")
     t_load, robot = best(lambda: load_robot(resolve_robot(spec.robot)), 1)
     profile = resolve_profile(spec.profile)
     t_total, plan = best(lambda: P.plan_motion(robot, spec.obstacle, profile))
-    pre, over, walk, sole = profile.preview, profile.step_over, profile.walking, robot.config.sole
-    gains = preview_gains(pre.com_height, pre.dt, pre.preview_time, pre.q_error, pre.r_input)
     ds, crossing = plan.double_support, plan.crossing
-    problem = P.feasibility_problem(robot, profile, crossing, float(plan.motion.hip_height[0]),
+    walking_root_height = P.standing(robot).root_height
+    gains = P.gains(profile.preview)
+    problem = P.feasibility_problem(robot, profile, crossing, walking_root_height,
                                     plan.delta_table)
     t_feas, _ = best(lambda: P.search(robot, problem, 1))
-    t_steps, steps = best(lambda: plan_footsteps(
-        ds, walk.step_length, walk.step_width,
-        Timing(walk.single_support, walk.double_support),
-        Timing(over.single_support, over.double_support), walk.start_duration,
-        walk.end_duration, walk.recovery_steps))
-    times = np.arange(int(round(steps.duration / pre.dt)) + 1) * pre.dt
-    settings = P.swing_settings(robot, profile)
-    t_zmp, zmp = best(lambda: zmp_reference(steps, times, sole.centre_x, True))
-    t_feet, feet = best(lambda: feet_motion(steps, times, crossing.box, settings))
-    body = body_motion(steps, times, feet, float(plan.motion.hip_height[0]), ds.hip_height,
-                       ds.waist_yaw - crossing.box.yaw, over.chest_pitch, over.arm_pitch_back)
-    t_stage1, stage1 = best(lambda: track(gains, zmp))
-    joints = P.upper_body_joints(robot, body, len(times))
-    t_stages, _ = best(lambda: P.preview_stages(robot, gains, pre, zmp, stage1, body, feet,
-                                                joints), 1)
+    t_steps, steps = best(lambda: P.footsteps(ds, profile))
+    pad = P.padding(profile.preview, gains)
+    t_ref, ref = best(lambda: P.reference(robot, profile, crossing.box, ds, steps,
+                                          walking_root_height, pad))
+    t_stage1, stage1 = best(lambda: track(gains, ref.zmp))
+    t_stages, result = best(lambda: P.preview_stages(robot, gains, profile.preview, ref, stage1,
+                                                     ref.body), 1)
+    keep = slice(pad, None)
+    t_guards, _ = best(lambda: P.guards(robot, spec.obstacle, crossing.box, result.q[keep],
+                                        ref.times[keep], steps), 1)
     print(f"in-process plan of paper-15x5 ({plan.motion.duration:.1f} s of motion): "
           f"{t_total:.3f} s (robot load {t_load:.3f} s, not included)")
     for label, value in (("feasibility search", t_feas), ("footsteps", t_steps),
-                         ("ZMP reference", t_zmp), ("foot splines", t_feet),
+                         ("reference: ZMP, foot splines, body", t_ref),
                          ("preview stage 1", t_stage1),
-                         ("IK + multibody ZMP + stage 2 passes", t_stages)):
+                         ("IK + multibody ZMP + stage 2 passes", t_stages),
+                         ("guards: joint limits, clearance", t_guards)):
         print(f"  {label:38s} {value * 1000:8.1f} ms")
 
 

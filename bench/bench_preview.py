@@ -10,6 +10,7 @@ import numpy as np
 from stepover_cli.planner.preview_control import preview_gains, track
 
 COM_HEIGHT, DT, PREVIEW_TIME = 0.814, 0.005, 1.6  # HRP-2
+Q_ERROR, R_INPUT = 1.0, 1e-9  # the paper profile's LQ weights
 REPEATS = 20
 
 
@@ -33,7 +34,7 @@ def best_time(function, repeats: int = REPEATS) -> float:
 
 def main() -> None:
     start = time.perf_counter()
-    gains = preview_gains(COM_HEIGHT, DT, PREVIEW_TIME)
+    gains = preview_gains(COM_HEIGHT, DT, PREVIEW_TIME, Q_ERROR, R_INPUT)
     gains_time = time.perf_counter() - start
     reference = walking_reference(10.0)
     track_time = best_time(lambda: track(gains, reference))

@@ -37,8 +37,8 @@ def yaw_rotation(yaw) -> np.ndarray:
 
 def rotate_xy(xy, yaw) -> np.ndarray:
     """R(yaw) xy: points or vectors (..., 2) of the ground plane turned by ``yaw`` (rad)
-    about the vertical axis. Written out per component (it equals ``yaw_rotation(yaw) @ xy``
-    bit for bit, which a matrix product over many points does not guarantee)."""
+    about the vertical axis, written out per component (``yaw_rotation(yaw) @ xy`` to the
+    last bit or two: a matrix product may round differently)."""
     xy = np.asarray(xy, dtype=float)
     c, s = np.cos(yaw), np.sin(yaw)
     return np.stack([c * xy[..., 0] - s * xy[..., 1], s * xy[..., 0] + c * xy[..., 1]], -1)

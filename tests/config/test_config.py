@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 
 from stepover_cli.config import Profile, load_obstacle, load_profile, resolve_profile, resolve_robot
+from stepover_cli.config.profile import LegSwingSettings
 from stepover_cli.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -76,6 +77,19 @@ def test_paper_profile_holds_the_papers_values():
     assert Profile() == profile
 
 
+def test_each_legs_swing_is_one_section(tmp_path):
+    """A leg's swing settings are given whole; the other leg keeps the paper's."""
+    path = tmp_path / "p.yaml"
+    path.write_text("step_over:\n  trailing:\n    time_factors: [1, 1, 1, 1]\n"
+                    "    omega1_deg: -10\n    omega2_deg: 5\n")
+    over = load_profile(path).step_over
+    assert over.trailing == LegSwingSettings((1.0, 1.0, 1.0, 1.0), math.radians(-10),
+                                             math.radians(5))
+    assert over.leading == Profile().step_over.leading
+    assert over.leading.omega1 == pytest.approx(math.radians(20))
+    assert over.leading.time_factors == (2.0, 3.7, 1.0, 3.0)
+
+
 def test_profile_rejects_wrong_types(tmp_path):
     path = tmp_path / "p.yaml"
     path.write_text("walking:\n  first_leg: middle\n")
@@ -96,6 +110,15 @@ def test_robot_config_groups_and_half_sitting():
     assert hs["LARM_JOINT1"] == pytest.approx(math.radians(10))
 
 
+def test_joints_by_role():
+    robot = resolve_robot("hrp2")
+    assert robot.right_leg.joint("knee") == "RLEG_JOINT3"
+    assert robot.left_leg.joint("ankle_roll") == "LLEG_JOINT5"
+    assert robot.chest_joint("yaw") == robot.chest[0]
+    assert robot.chest_joint("pitch") == robot.chest[1]
+    assert robot.shoulder_pitch_joints == ("RARM_JOINT0", "LARM_JOINT0")
+
+
 def test_robot_config_unknown_joint(tmp_path):
     text = (ROOT / "robots" / "hrp2" / "robot.yaml").read_text()
     path = tmp_path / "robot.yaml"
@@ -114,7 +137,9 @@ def test_unknown_robot_and_profile_names():
 
 @pytest.mark.parametrize("text, field", [
     ("step_over:\n  touchdown_points: 3\n", "step_over.touchdown_points: expected an integer >= 4"),
-    ("step_over:\n  time_factors: [2.0, -1.0, 1.0, 3.0]\n", "step_over.time_factors[1]"),
+    ("step_over:\n  leading:\n    time_factors: [2.0, -1.0, 1.0, 3.0]\n    omega1_deg: 20.0\n"
+     "    omega2_deg: 10.0\n", "step_over.leading.time_factors[1]"),
+    ("step_over:\n  trailing:\n    omega1_deg: -20.0\n", "step_over.trailing.time_factors"),
     ("feasibility:\n  motion_attempts: 0\n", "feasibility.motion_attempts"),
     ("walking:\n  recovery_steps: 1\n", "walking.recovery_steps"),
 ])

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from stepover_cli.errors import InputError
 from stepover_cli.planner.collision import (
     oriented_area,
     safety_box,
@@ -85,7 +86,7 @@ def test_safety_box_grows_the_obstacle_by_the_margins():
     ("size", "margins"), [((0.0, 0.05, 1.0), (0.03, 0.03)), ((0.15, 0.05, 1.0), (-0.01, 0.03))]
 )
 def test_safety_box_rejects_bad_sizes(size, margins):
-    with pytest.raises(ValueError, match="obstacle size|margins"):
+    with pytest.raises(InputError, match="positive sizes|margins"):
         safety_box((0.0, 0.0), 0.0, *size, *margins)
 
 

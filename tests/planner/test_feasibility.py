@@ -12,12 +12,11 @@ from stepover_cli.planner.feasibility import (
     DeltaTable,
     Infeasible,
     footholds,
-    leg_segments_world,
     search,
 )
 from stepover_cli.planner.pipeline import crossing_frame, feasibility_problem
 from stepover_cli.robot import solve_leg
-from stepover_cli.robot.leg_ik import rot_z
+from stepover_cli.robot.geometry import leg_segments, rotation_about
 from stepover_cli.robot.posture import configuration, half_sitting_joints, stand
 
 
@@ -44,8 +43,8 @@ def test_front_heel_on_o4_and_rear_toe_outside(hrp2, yaw_deg, position):
     rear, front = footholds(p, 0.45)
     box = p.crossing.box
     local = to_obstacle_frame(np.array([[rear.x, rear.y, 0.0], [front.x, front.y, 0.0]]), box)
-    heel = local[1, 0] - p.heel_to_ankle
-    toe = local[0, 0] + p.ankle_to_tip
+    heel = local[1, 0] - p.sole.heel_to_ankle
+    toe = local[0, 0] + p.sole.ankle_to_tip
     assert heel == pytest.approx(box.half_width_x, abs=1e-12)
     assert toe <= -box.half_width_x + 1e-12
     assert local[1, 0] - local[0, 0] == pytest.approx(0.45, abs=1e-12)
@@ -59,21 +58,22 @@ def test_chosen_double_support_is_collision_free_and_knees_bent(hrp2, yaw_deg):
     assert min(ds.clearance.values()) > 0.0
     assert min(ds.knee_rear, ds.knee_front) >= hrp2.config.knee_min
     # Rebuild the configuration independently and check it with the 3D test of eq. (4).
-    q = configuration(hrp2, np.array([[*ds.waist_xy, ds.hip_height]]),
-                      rot_z(np.array([ds.waist_yaw])), half_sitting_joints(hrp2)[None])
+    q = configuration(hrp2, np.array([[*ds.waist_xy, ds.root_height]]),
+                      rotation_about("z", np.array([ds.waist_yaw])),
+                      half_sitting_joints(hrp2)[None])
     for foot in (ds.rear, ds.front):
         sol = solve_leg(hrp2, foot.side, q, np.array([[foot.x, foot.y, 0.0]]),
-                        rot_z(np.array([foot.yaw])))
+                        rotation_about("z", np.array([foot.yaw])))
         assert sol.reachable.all()
         q[:, list(hrp2.legs[foot.side].joint_q)] = sol.angles
-    a, b, _ = leg_segments_world(hrp2, q)
-    assert not segments_hit_box(a[0], b[0], p.crossing.box).any()
+    segments = leg_segments(hrp2, q)
+    assert not segments_hit_box(segments.start[0], segments.end[0], p.crossing.box).any()
 
 
 def test_tall_obstacle_is_infeasible_with_the_binding_reason(hrp2):
     with pytest.raises(Infeasible, match="collides with the obstacle") as err:
         search(hrp2, problem(hrp2, height=0.60), limit=1)
-    assert "at every hip height" in str(err.value)
+    assert "at every root height" in str(err.value)
 
 
 def test_knee_bound_binds_when_q_min_is_large(hrp2):
@@ -86,7 +86,7 @@ def test_too_wide_obstacle_is_infeasible(hrp2):
         search(hrp2, problem(hrp2, width=0.40), limit=1)
 
 
-def test_search_order_shortest_step_then_highest_hip(hrp2):
+def test_search_order_shortest_step_then_highest_root(hrp2):
     found = search(hrp2, problem(hrp2), limit=50)
-    keys = [(round(d.step_length, 9), -round(d.hip_height, 9)) for d in found]
+    keys = [(round(d.step_length, 9), -round(d.root_height, 9)) for d in found]
     assert keys == sorted(keys)

@@ -6,6 +6,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import CubicSpline
 
+from stepover_cli.config.profile import LegSwingSettings
+from stepover_cli.errors import StepoverError
 from stepover_cli.planner.foot_splines import (
     StepOverGeometry,
     control_points,
@@ -21,6 +23,9 @@ from stepover_cli.planner.foot_splines import (
 X_ADS, D_AH, D_AT = 0.48, 0.10, 0.14
 O_W, S_W, O_H, S_H = 0.05, 0.03, 0.15, 0.03
 OMEGA1, OMEGA2 = np.radians(20.0), np.radians(10.0)
+HRP2_TIME_FACTORS = (2.0, 3.7, 1.0, 3.0)  # HRP-2's generator: lift-off-P1-cap-P2-touch-down
+LEADING = LegSwingSettings(HRP2_TIME_FACTORS, OMEGA1, OMEGA2)
+N_TOUCHDOWN, N_CAP = 6, 4  # eq. (8)'s points on [t2, t3] and on each side of the cap
 SWING = 1.5  # s, the paper's step-over single support
 CAP = 0.25  # m
 LATERAL = 0.19  # m, HRP-2's step width
@@ -47,9 +52,10 @@ SAMPLES = np.arange(0.0, SWING + 0.5e-3, 1e-3)  # 1 ms
 
 
 def first_leg_knots(**overrides):
-    arguments = {"swing_height_cap": CAP, "heel_on_far_face": True} | overrides
+    arguments = {"swing_height_cap": CAP, "heel_on_far_face": True,
+                 "n_touchdown": N_TOUCHDOWN, "n_cap": N_CAP} | overrides
     return step_over_knots(
-        0.0, SWING, (0.0, LATERAL), (X_ADS, LATERAL), FIRST_LEG, OMEGA1, OMEGA2, **arguments
+        0.0, SWING, (0.0, LATERAL), (X_ADS, LATERAL), FIRST_LEG, LEADING, **arguments
     )
 
 
@@ -121,7 +127,7 @@ def test_speed_weights_sum_to_one_and_are_linear(v_start, v_end, n, sign):
     "v_start, v_end, n", [(1.0, -1.0, 4), (0.0, 0.0, 3), (-0.5, 0.0, 1), (1.0, 1.0, 0)]
 )
 def test_speed_weights_refuse_speeds_changing_sign_or_vanishing(v_start, v_end, n):
-    with pytest.raises(ValueError):
+    with pytest.raises(StepoverError):
         speed_weights(v_start, v_end, n)
 
 
@@ -204,10 +210,9 @@ def test_splines_pass_through_knots_and_start_and_stop_at_rest(knots):
     np.testing.assert_allclose(pitch, knots.pitch, atol=1e-12)
     np.testing.assert_allclose(yaw, knots.yaw, atol=1e-12)
     ends = knots.times[[0, -1]]
-    linear, pitch_rate, yaw_rate = trajectory.velocity(ends)
-    np.testing.assert_allclose(linear, 0.0, atol=1e-12)
-    np.testing.assert_allclose(pitch_rate, 0.0, atol=1e-12)
-    np.testing.assert_allclose(yaw_rate, 0.0, atol=1e-12)
+    np.testing.assert_allclose(trajectory.position(ends, 1), 0.0, atol=1e-12)
+    np.testing.assert_allclose(trajectory.pitch(ends, 1), 0.0, atol=1e-12)
+    np.testing.assert_allclose(trajectory.yaw(ends, 1), 0.0, atol=1e-12)
 
 
 def test_extra_points_keep_pitch_on_7c_and_x_through_its_control_points():
@@ -231,9 +236,9 @@ def test_extra_points_keep_pitch_on_7c_and_x_through_its_control_points():
 @pytest.mark.parametrize("omegas_deg", [(20.0, 10.0), (0.0, 0.0), (30.0, 20.0)])
 def test_step_over_swing_clears_the_safety_box(leg, omegas_deg):
     geometry, start, end = LEGS[leg]
-    omega1, omega2 = np.radians(omegas_deg)
-    knots = step_over_knots(0.0, SWING, start, end, geometry, omega1, omega2, swing_height_cap=CAP,
-                            heel_on_far_face=True)
+    leg_settings = LegSwingSettings(HRP2_TIME_FACTORS, *np.radians(omegas_deg))
+    knots = step_over_knots(0.0, SWING, start, end, geometry, leg_settings, swing_height_cap=CAP,
+                            n_touchdown=N_TOUCHDOWN, n_cap=N_CAP, heel_on_far_face=True)
     positions, pitch, _ = swing_trajectory(knots).evaluate(SAMPLES)
     x, z = sole_points(positions, pitch, geometry)
     # The clamped spline through the descent knots ripples by a fraction of a millimetre where
@@ -254,7 +259,7 @@ def test_swing_stays_above_ground_and_lands_descending(n_touchdown):
     t2 = SWING * 6.7 / 9.7
     landing = positions[SAMPLES >= t2, 2]
     assert np.all(np.diff(landing) <= 1e-12)
-    assert trajectory.velocity(np.array([SWING]))[0][0, 2] == pytest.approx(0.0, abs=1e-12)
+    assert trajectory.position(SWING, 1)[2] == pytest.approx(0.0, abs=1e-12)
 
 
 def test_touchdown_points_soften_the_landing():
@@ -276,9 +281,10 @@ def test_touchdown_points_soften_the_landing():
             (0.0, 0.1),
             (X_ADS, 0.25),
             FIRST_LEG,
-            OMEGA1,
-            OMEGA2,
+            LEADING,
             swing_height_cap=CAP,
+            n_touchdown=N_TOUCHDOWN,
+            n_cap=N_CAP,
             yaw_start=-0.2,
             yaw_end=0.4,
         ),
@@ -317,9 +323,11 @@ def test_outside_the_swing_the_foot_rests_at_its_ends():
     np.testing.assert_allclose(positions[:2], [[0.0, LATERAL, 0.0]] * 2, atol=1e-15)
     np.testing.assert_allclose(positions[2:], [[X_ADS, LATERAL, 0.0]] * 2, atol=1e-15)
     np.testing.assert_allclose(pitch, 0.0, atol=1e-15)
-    linear, pitch_rate, _ = trajectory.velocity(np.array([-1.0, SWING + 1e-3]))
-    np.testing.assert_array_equal(linear, 0.0)
-    np.testing.assert_array_equal(pitch_rate, 0.0)
+    # At rest: the pose does not change over a millisecond before lift-off or after landing.
+    for t in (-1.0, SWING + 1e-3):
+        before, after = trajectory.evaluate(np.array([t, t + 1e-3]))[:2]
+        np.testing.assert_array_equal(np.diff(before, axis=0), 0.0)
+        np.testing.assert_array_equal(np.diff(after), 0.0)
 
 
 def test_cap_below_the_control_points_is_refused():

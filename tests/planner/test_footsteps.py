@@ -10,6 +10,7 @@ from stepover_cli.planner.feasibility import DoubleSupport, Foothold
 from stepover_cli.planner.footsteps import STEP_OVER_KINDS, Timing, plan_footsteps, zmp_reference
 
 WALK, OVER = Timing(0.78, 0.02), Timing(1.5, 0.04)
+ZMP_SHIFT = 0.6  # s, the paper profile's
 
 
 def double_support(yaw=0.0, rear_x=0.5, length=0.45, lateral=0.0):
@@ -20,7 +21,7 @@ def double_support(yaw=0.0, rear_x=0.5, length=0.45, lateral=0.0):
 
     rear = Foothold("left", *at(rear_x, lateral + 0.095), yaw)
     front = Foothold("right", *at(rear_x + length, lateral - 0.095), yaw)
-    return DoubleSupport(step_length=length, hip_height=0.65, delta_ds=0.5, rear=rear,
+    return DoubleSupport(step_length=length, root_height=0.65, delta_ds=0.5, rear=rear,
                          front=front, waist_xy=(0.0, 0.0), waist_yaw=yaw, knee_rear=0.5,
                          knee_front=0.5, clearance={})
 
@@ -58,7 +59,7 @@ def test_sequence_timing_and_lengths(yaw):
 def test_zmp_reference_is_continuous_and_starts_and_ends_between_the_feet():
     plan = footsteps(double_support())
     t = np.arange(0.0, plan.duration + 1e-9, 0.005)
-    zmp = zmp_reference(plan, t, 0.02, True)
+    zmp = zmp_reference(plan, t, 0.02, True, ZMP_SHIFT)
     # Piecewise linear: no jump faster than crossing 0.35 m within a 20 ms double support.
     assert np.abs(np.diff(zmp, axis=0)).max() <= 0.35 * 0.005 / 0.02
     assert zmp[0] == pytest.approx([0.0, 0.0])

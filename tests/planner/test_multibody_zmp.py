@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from stepover_cli.planner.multibody_zmp import multibody_zmp, velocities
 from stepover_cli.constants import GRAVITY
+from stepover_cli.planner.multibody_zmp import multibody_zmp, velocities
 from stepover_cli.robot.posture import com_positions, half_sitting_joints, stand
 
 DT = 0.005
@@ -35,7 +35,8 @@ def test_swinging_arm_moves_zmp_against_its_acceleration(hrp2):
     """An arm swung forward with the body still pushes the ZMP backwards at the start."""
     t = np.arange(120) * DT
     q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (len(t), 1))
-    shoulder = hrp2.q_indices(["RARM_JOINT0", "LARM_JOINT0"])
+    names = list(hrp2.joint_names)
+    shoulder = hrp2.pos_index[[names.index(j) for j in hrp2.config.shoulder_pitch_joints]]
     q[:, shoulder] -= (0.6 * (1 - np.cos(np.pi * t / t[-1])))[:, None]
     zmp, com = multibody_zmp(hrp2, q, DT)
     early = slice(3, 20)

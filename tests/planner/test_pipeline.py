@@ -8,10 +8,8 @@ import pytest
 
 from stepover_cli.motion.hrpsys import read_pos, read_waist, read_zmp
 from stepover_cli.planner.collision import safety_box, to_obstacle_frame
-from stepover_cli.planner.feasibility import shank_segments_world
 from stepover_cli.planner.footsteps import STEP_OVER_KINDS
-from stepover_cli.planner.pipeline import sole_segments_world
-from stepover_cli.robot.leg_ik import rpy_matrix
+from stepover_cli.robot.geometry import rpy_to_matrix, shank_and_sole_segments
 from stepover_cli.robot.posture import configuration
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -25,7 +23,7 @@ def planned(paper_plan):
 
 def motion_q(result):
     m = result.motion
-    return configuration(result.robot, m.root_xyz, rpy_matrix(m.root_rpy), m.joints)
+    return configuration(result.robot, m.root_xyz, rpy_to_matrix(m.root_rpy), m.joints)
 
 
 def test_feasible_with_the_papers_step_length(planned):
@@ -39,16 +37,15 @@ def test_no_shank_or_sole_point_enters_the_safety_box(planned):
     q = motion_q(result)
     ob = result.plan.obstacle
     box = safety_box(ob.position, ob.yaw, ob.height, ob.width, ob.length, 0.03, 0.03)
-    segments = [shank_segments_world(result.robot, q), sole_segments_world(result.robot, q)]
+    segments = shank_and_sole_segments(result.robot, q)
+    a, b = segments.start, segments.end
     s = np.linspace(0.0, 1.0, 25)[None, None, :, None]
-    worst = np.inf
-    for a, b, _ in segments:
-        points = a[:, :, None, :] + s * (b - a)[:, :, None, :]
-        local = to_obstacle_frame(points, box)
-        depth = np.minimum.reduce([box.half_width_x - np.abs(local[..., 0]),
-                                   box.half_length_y - np.abs(local[..., 1]),
-                                   box.height_z - local[..., 2]])
-        worst = min(worst, depth.max())
+    points = a[:, :, None, :] + s * (b - a)[:, :, None, :]
+    local = to_obstacle_frame(points, box)
+    depth = np.minimum.reduce([box.half_width_x - np.abs(local[..., 0]),
+                               box.half_length_y - np.abs(local[..., 1]),
+                               box.height_z - local[..., 2]])
+    worst = depth.max()
     # Positive depth means inside; touching the boundary (the front heel on o_4) is allowed.
     assert worst <= 1e-3
 
@@ -56,7 +53,9 @@ def test_no_shank_or_sole_point_enters_the_safety_box(planned):
 def test_knee_never_below_q_min(planned):
     result, _ = planned
     names = list(result.robot.joint_names)
-    knees = result.motion.joints[:, [names.index("RLEG_JOINT3"), names.index("LLEG_JOINT3")]]
+    config = result.robot.config
+    knees = result.motion.joints[:, [names.index(leg.joint("knee"))
+                                     for leg in (config.right_leg, config.left_leg)]]
     assert knees.min() >= result.robot.config.knee_min - 1e-9
 
 

@@ -1,15 +1,11 @@
-"""Third-order transitions for hip height, waist and arms (paper section IV)."""
+"""Third-order transitions for the root (hip) height, waist and arms (paper section IV)."""
 
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from stepover_cli.planner.polynomials import (
-    cubic_transition,
-    cubic_transition_rate,
-    piecewise_profile,
-)
+from stepover_cli.planner.polynomials import cubic_transition, piecewise_profile
 
 Z_WALK, Z_HDS = 0.814, 0.70  # m: HRP-2's walking CoM height and a lowered double support one
 
@@ -29,9 +25,10 @@ def test_transition_meets_its_boundary_conditions(
     args = (t_start, t_end, value_start, value_end, velocity_start, velocity_end)
     ends = np.array([t_start, t_end])
     np.testing.assert_allclose(cubic_transition(ends, *args), [value_start, value_end], atol=1e-9)
-    np.testing.assert_allclose(
-        cubic_transition_rate(ends, *args), [velocity_start, velocity_end], atol=1e-9
-    )
+    # The values inside are a cubic: the cubic through four of them has the end velocities.
+    inside = np.linspace(t_start, t_end, 4)
+    fitted = np.polynomial.Polynomial.fit(inside, cubic_transition(inside, *args), 3)
+    np.testing.assert_allclose(fitted.deriv()(ends), [velocity_start, velocity_end], atol=1e-7)
 
 
 def test_transition_is_a_cubic():
@@ -41,13 +38,6 @@ def test_transition_is_a_cubic():
     third = np.diff(values, 3)
     np.testing.assert_allclose(third, third[0], atol=1e-12)
     assert abs(third[0]) > 1e-8
-
-
-def test_rate_is_the_derivative_of_the_value():
-    t = np.linspace(0.0, 1.0, 20001)
-    values = cubic_transition(t, 0.0, 1.0, 0.0, 0.4, -0.3, 0.2)
-    rates = cubic_transition_rate(t, 0.0, 1.0, 0.0, 0.4, -0.3, 0.2)
-    np.testing.assert_allclose(np.gradient(values, t)[1:-1], rates[1:-1], atol=1e-6)
 
 
 @given(
@@ -62,14 +52,12 @@ def test_rest_to_rest_transition_is_monotone_and_held_outside(value_start, value
     assert np.all(np.diff(values) * direction >= -1e-12)
     np.testing.assert_array_equal(values[t <= 0.0], value_start)
     np.testing.assert_allclose(values[t >= duration], value_end, atol=1e-12)
-    rates = cubic_transition_rate(t, 0.0, duration, value_start, value_end)
-    np.testing.assert_array_equal(rates[(t < 0.0) | (t > duration)], 0.0)
 
 
 def test_peak_rate_of_rest_to_rest_transition_is_three_halves_the_mean():
     """A rest-to-rest cubic peaks at mid-interval with 1.5 times the mean rate."""
     t = np.linspace(1.0, 2.5, 3001)
-    rates = cubic_transition_rate(t, 1.0, 2.5, Z_WALK, Z_HDS)
+    rates = np.gradient(cubic_transition(t, 1.0, 2.5, Z_WALK, Z_HDS), t)
     mean_rate = (Z_HDS - Z_WALK) / 1.5
     assert rates.min() == pytest.approx(1.5 * mean_rate, rel=1e-6)
     assert t[rates.argmin()] == pytest.approx(1.75, abs=1e-3)

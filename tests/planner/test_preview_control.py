@@ -15,11 +15,12 @@ from stepover_cli.planner.preview_control import (
 COM_HEIGHT = 0.814  # m, HRP-2 (shared reference figures)
 DT = 0.005  # s
 PREVIEW_TIME = 1.6  # s
+Q_ERROR, R_INPUT = 1.0, 1e-6  # Kajita's weights, those of HRP-2's generator
 
 
 @pytest.fixture(scope="module")
 def gains():
-    return preview_gains(COM_HEIGHT, DT, PREVIEW_TIME)
+    return preview_gains(COM_HEIGHT, DT, PREVIEW_TIME, Q_ERROR, R_INPUT)
 
 
 def _model(com_height, dt):
@@ -114,7 +115,7 @@ def test_preview_gains_are_the_optimal_feedback_on_a_reference_buffer():
     Q_ext[0, 0] = 1.0
     P = _riccati_by_iteration(A_ext, B_ext, Q_ext, 1e-6)
     K = (B_ext.T @ P @ A_ext)[0] / (1e-6 + (B_ext.T @ P @ B_ext)[0, 0])
-    result = preview_gains(COM_HEIGHT, dt, preview_time)
+    result = preview_gains(COM_HEIGHT, dt, preview_time, Q_ERROR, R_INPUT)
     np.testing.assert_allclose(result.integral_gain, K[0], rtol=1e-8)
     np.testing.assert_allclose(result.state_gain, K[1:4], rtol=1e-8)
     np.testing.assert_allclose(result.preview_gains, K[4:], rtol=1e-8)
@@ -138,7 +139,7 @@ def test_closed_loop_is_stable(gains):
 
 
 def test_gains_are_cached_and_read_only(gains):
-    assert preview_gains(COM_HEIGHT, DT, PREVIEW_TIME) is gains
+    assert preview_gains(COM_HEIGHT, DT, PREVIEW_TIME, Q_ERROR, R_INPUT) is gains
     with pytest.raises(ValueError):
         gains.preview_gains[0] = 0.0
 

@@ -5,7 +5,7 @@ import pytest
 
 from stepover_cli.config import resolve_robot
 from stepover_cli.robot import IKError, check_solution, load_robot, solve_leg, solve_numerical
-from stepover_cli.robot.leg_ik import rpy_matrix
+from stepover_cli.robot.geometry import rpy_to_matrix
 from stepover_cli.robot.posture import configuration, frame_placements, half_sitting_joints, stand
 
 
@@ -19,7 +19,7 @@ def random_poses(robot, n, seed):
     rng = np.random.default_rng(seed)
     joints = np.tile(half_sitting_joints(robot), (n, 1))
     root = np.column_stack([rng.uniform(-0.2, 0.2, (n, 2)), rng.uniform(0.5, 0.7, n)])
-    root_rot = rpy_matrix(rng.uniform(-0.3, 0.3, (n, 3)))
+    root_rot = rpy_to_matrix(rng.uniform(-0.3, 0.3, (n, 3)))
     for side, offset in (("right", 0), ("left", 6)):
         leg = robot.legs[side]
         angles = rng.uniform(np.maximum(leg.lower, -1.0), np.minimum(leg.upper, 1.0), (n, 6))
@@ -66,7 +66,7 @@ def test_half_sitting_knee_and_standing_height(robot):
     sol = solve_leg(robot, "right", q[None], xyz[:, 0], rot[:, 0])
     assert np.degrees(sol.knee[0]) == pytest.approx(50.0, abs=1e-9)
     expected = leg.ankle_height + leg.thigh * np.cos(np.radians(26)) + leg.shank * np.cos(
-        np.radians(24)) - leg.hip_offset[2]
+        np.radians(24)) - leg.hip_joint_offset[2]
     assert q[2] == pytest.approx(expected, abs=1e-12)
 
 
@@ -88,9 +88,9 @@ def test_knee_below_bound_is_reported(robot):
     # Lower the sole until the knee opens to ~10 deg: reachable, but past q_min = 15 deg.
     target = leg.thigh + leg.shank
     reach = 2 * leg.thigh * np.cos(np.radians(5))
-    hip_z = q[0, 2] + leg.hip_offset[2]
+    hip_z = q[0, 2] + leg.hip_joint_offset[2]
     low = xyz[:, 0].copy()
-    low[:, :2] = q[0, :2] + leg.hip_offset[:2]
+    low[:, :2] = q[0, :2] + leg.hip_joint_offset[:2]
     low[:, 2] = hip_z - leg.ankle_height - reach
     sol = solve_leg(robot, "right", q, low, rot[:, 0])
     assert sol.reachable[0] and reach < target
