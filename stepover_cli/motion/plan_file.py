@@ -60,7 +60,7 @@ def summary_record(plan: Plan) -> SummaryRecord:
     e1, e2 = m.zmp_error(1), m.zmp_error(2)
     ds = plan.double_support
     return SummaryRecord(
-        feasible=True, step_length=_r(ds.step_length), hip_height=_r(ds.hip_height),
+        feasible=True, step_length=_r(ds.step_length), hip_height=_r(ds.root_height),
         duration=_r(m.duration), zmp_error_max_stage1=_r(e1.max()),
         zmp_error_max_stage2=_r(e2.max()), zmp_error_rms_stage1=_r(np.sqrt(np.mean(e1**2))),
         zmp_error_rms_stage2=_r(np.sqrt(np.mean(e2**2))),
@@ -101,7 +101,7 @@ def _swings(plan: Plan) -> tuple[SwingRecord, ...]:
 def _feasibility(plan: Plan) -> FeasibilityRecord:
     ds = plan.double_support
     return FeasibilityRecord(
-        step_length=_r(ds.step_length), hip_height=_r(ds.hip_height), delta_ds=_r(ds.delta_ds),
+        step_length=_r(ds.step_length), hip_height=_r(ds.root_height), delta_ds=_r(ds.delta_ds),
         rear=_foothold(ds.rear), front=_foothold(ds.front), waist_position=_rs(ds.waist_xy),
         waist_yaw=_r(ds.waist_yaw), knee_rear_deg=_r(math.degrees(ds.knee_rear), 6),
         knee_front_deg=_r(math.degrees(ds.knee_front), 6),

@@ -25,6 +25,7 @@ from scipy.spatial import ConvexHull
 
 from ..config.robot_config import Sole
 from ..errors import InputError
+from ..robot.geometry import sole_corners_xy
 
 FORMAT = "stepover-plan/2"
 SOURCE = "plan.json"
@@ -328,16 +329,10 @@ class PlanRecord:
         """The support polygon at ``t`` (s): the convex hull (M, 2) of the sole rectangles of
         the feet standing then, on their footholds, counter-clockwise, world frame."""
         standing = self.stance(np.array([t]))[0]
-        corners = np.vstack([_sole_corners(self.foothold(side, t), sole)
-                             for side, stands in zip(SIDES, standing) if stands])
+        corners = np.vstack([sole_corners_xy(sole, step.position, step.yaw)
+                             for step in (self.foothold(side, t) for side, stands
+                                          in zip(SIDES, standing) if stands)])
         return corners[ConvexHull(corners).vertices]
-
-
-def _sole_corners(step: FootstepRecord, sole: Sole) -> np.ndarray:
-    """The sole rectangle (4, 2) of a foothold, world frame: the sole frame's corners turned
-    by the footstep's yaw about z and moved to its position."""
-    c, s = math.cos(step.yaw), math.sin(step.yaw)
-    return sole.corners()[:, :2] @ np.array([[c, s], [-s, c]]) + np.asarray(step.position)
 
 
 # --- typed decoding and encoding ------------------------------------------------------------

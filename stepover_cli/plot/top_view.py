@@ -6,9 +6,9 @@ import numpy as np
 from matplotlib.collections import PolyCollection
 from matplotlib.figure import Figure
 
-from ..config.robot_config import Sole
 from ..motion.record import FootstepRecord
 from ..planner.collision import SafetyBox
+from ..robot.geometry import rotate_xy, sole_corners_xy
 from .scene import Scene
 from .style import COM, OBSTACLE, SAFETY, SIDE_COLOUR, ZMP_REF, ZMP_STAGE, new_figure, polygon
 
@@ -16,21 +16,9 @@ LABEL_INSET = 0.02
 """m from the sole's outer edge to the footstep's label."""
 
 
-def rotate(xy: np.ndarray, yaw: float) -> np.ndarray:
-    """Points (..., 2) rotated by ``yaw`` (rad) about the origin."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.asarray(xy, dtype=float) @ np.array([[c, s], [-s, c]])
-
-
-def sole_corners(position: np.ndarray, yaw: float, sole: Sole) -> np.ndarray:
-    """The sole rectangle (4, 2) in the world frame: the foothold ``position`` is the point
-    beneath the ankle, d_ah^X behind it to the heel and d_at^X ahead to the tip."""
-    return rotate(sole.corners()[:, :2], yaw) + np.asarray(position, dtype=float)
-
-
 def sole_point(step: FootstepRecord, x: float, y: float) -> np.ndarray:
     """The point (x, y) of the sole frame of footstep ``step`` in the world frame."""
-    return rotate(np.array([x, y]), step.yaw) + np.asarray(step.position, dtype=float)
+    return rotate_xy(np.array([x, y]), step.yaw) + np.asarray(step.position, dtype=float)
 
 
 def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
@@ -38,7 +26,7 @@ def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
     the obstacle's position and turned by its yaw, world frame."""
     local = np.array([[-half_x, -half_y], [half_x, -half_y], [half_x, half_y],
                       [-half_x, half_y]])
-    return rotate(local, box.yaw) + np.asarray(box.position_xy)
+    return rotate_xy(local, box.yaw) + np.asarray(box.position_xy)
 
 
 def double_support_polygons(scene: Scene) -> list[np.ndarray]:
@@ -67,7 +55,7 @@ def top_view(scene: Scene) -> Figure:
         side = step.side
         label = f"{side} soles (single-support polygons)" if side not in labelled else "_"
         labelled.add(side)
-        polygon(ax, sole_corners(step.position, step.yaw, scene.robot.sole),
+        polygon(ax, sole_corners_xy(scene.robot.sole, step.position, step.yaw),
                 f"footstep {i}", label, facecolor=SIDE_COLOUR[side], alpha=0.25,
                 edgecolor=SIDE_COLOUR[side], lw=1.0, zorder=3)
         outer = 0.5 * scene.robot.sole.width - LABEL_INSET

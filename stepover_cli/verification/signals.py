@@ -8,6 +8,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ..motion.readers import MotionDirectory
+from ..robot.geometry import sole_corners_in_world
 from .measure import (
     CONTACT_FORCE_MIN,
     ZMP_WINDOW,
@@ -20,7 +21,7 @@ from .measure import (
     zmp_from_wrench,
 )
 from .playback import Recording, interpolate
-from .world import World, root_from_inertial, sole_corners
+from .world import World, root_from_inertial
 
 
 @dataclass(frozen=True, eq=False)
@@ -76,7 +77,8 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
     t = recording.times
     root_xyz, root_rotation = root_from_inertial(world, recording.base_xyz, recording.base_quat)
     sole_rotation = Rotation.from_quat(recording.sole_quat.reshape(-1, 4))
-    corners = sole_corners(world.sole, recording.sole_xyz.reshape(-1, 3), sole_rotation)
+    corners = sole_corners_in_world(world.sole, recording.sole_xyz.reshape(-1, 3),
+                                    sole_rotation.as_matrix())
     corners = corners[:, :, :2].reshape(len(t), 2, 4, 2)
     contact = recording.wrench[:, :2, 2] > CONTACT_FORCE_MIN
     zmp = zmp_from_wrench(moving_average(recording.wrench.sum(axis=1), ZMP_WINDOW))

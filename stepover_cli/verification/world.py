@@ -39,6 +39,7 @@ from ..config.robot_config import RobotConfig, Sole
 from ..constants import GRAVITY
 from ..errors import InputError
 from ..motion.record import ObstacleRecord
+from ..robot.geometry import sole_corners_in_world
 
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
@@ -195,17 +196,6 @@ def root_from_inertial(world: World, base_xyz: np.ndarray, base_quat: np.ndarray
     return base_xyz - rotation.apply(offset), rotation
 
 
-def sole_corners(sole: Sole, sole_xyz: np.ndarray, sole_rotation: Rotation) -> np.ndarray:
-    """The four corners (N, 4, 3) of the sole rectangle in the world frame.
-
-    The rectangle lies in the sole frame's x-y plane: from ``heel_to_ankle`` behind to
-    ``ankle_to_tip`` in front of the ankle, ``width`` wide.
-    """
-    local = sole.corners()
-    matrices = sole_rotation.as_matrix().reshape(-1, 3, 3)
-    return np.asarray(sole_xyz).reshape(-1, 1, 3) + np.einsum("nij,kj->nki", matrices, local)
-
-
 def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.ndarray) -> float:
     """Put the robot at joint angles ``q`` (.pos order, rad), root at the WAIST pose given, then
     shifted vertically so that the lowest sole corner touches the ground; at rest.
@@ -218,7 +208,8 @@ def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.
     rotation = Rotation.from_euler("xyz", root_rpy)
     c.resetBasePositionAndOrientation(world.robot, *inertial_from_root(world, root_xyz, rotation))
     states = c.getLinkStates(world.robot, list(world.soles), computeForwardKinematics=1)
-    lowest = min(sole_corners(world.sole, np.array(s[4]), Rotation.from_quat(s[5]))[0, :, 2].min()
+    lowest = min(sole_corners_in_world(world.sole, np.array(s[4]),
+                                       Rotation.from_quat(s[5]).as_matrix())[:, 2].min()
                  for s in states)
     shifted = np.asarray(root_xyz, dtype=float) - (0.0, 0.0, lowest)
     c.resetBasePositionAndOrientation(world.robot, *inertial_from_root(world, shifted, rotation))
