@@ -51,7 +51,7 @@ def test_velocities_of_a_yawing_root_are_in_the_root_frame(hrp2):
 
     q[:, 3:7] = Rotation.from_euler("z", (rate * t)[:, None]).as_quat()
     q[:, 0] += 0.2 * t
-    v, a = velocities(q, DT)
+    v, a = velocities(hrp2.model, q, DT)
     assert v[5:-5, 5] == pytest.approx(rate, abs=1e-9)
     local_x = 0.2 * np.cos(rate * t)
     assert v[5:-5, 0] == pytest.approx(local_x[5:-5], abs=1e-6)
