@@ -41,7 +41,7 @@ def scratch(tmp_path, monkeypatch):
 
 def test_usage_block_commands_succeed(scratch):
     commands = usage_commands()
-    assert [c[0] for c in commands] == ["plan", "verify", "plot", "gains", "robot"]
+    assert [c[0] for c in commands] == ["plan", "verify", "plot", "gains", "samples", "robot"]
     for args in commands:
         result = CliRunner().invoke(main, args)
         assert result.exit_code == 0, (args, result.output)
