@@ -6,7 +6,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from .schema import from_mapping, read_yaml, spec
+from .schema import from_mapping, spec
+from .yaml_input import read_yaml
 
 
 @dataclass(frozen=True)

@@ -12,7 +12,8 @@ from pathlib import Path
 from typing import Literal
 
 from ..errors import InputError
-from .schema import from_mapping, read_yaml, spec
+from .schema import from_mapping, spec
+from .yaml_input import read_yaml
 
 LENGTH = "a positive length in metres"
 TIME = "a positive duration in seconds"

@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from .schema import from_mapping, read_yaml, spec
+from .schema import from_mapping, spec
+from .yaml_input import read_yaml
 
 LEG_ROLES = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
 """The roles of a leg's six joints, in the order of ``Leg.joints`` and of the IK's angles."""

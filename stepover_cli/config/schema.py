@@ -17,10 +17,7 @@ import dataclasses
 import math
 import types
 import typing
-from pathlib import Path
 from typing import Any, Literal, TypeVar, get_args, get_origin
-
-import yaml
 
 from ..errors import InputError
 
@@ -36,25 +33,6 @@ def spec(default: Any = dataclasses.MISSING, *, check: str | None = None, deg: b
     if deg and isinstance(default, (int, float)):
         default = math.radians(default)
     return dataclasses.field(default=default, metadata=meta)
-
-
-def read_yaml(path: Path) -> dict:
-    """Parse a YAML file into a mapping, or raise InputError naming the file."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(path, "", "a readable YAML file", exc.strerror) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"valid YAML (error at line {mark.line + 1})" if mark else "valid YAML"
-        raise InputError(path, "", where) from None
-    if data is None:
-        data = {}
-    if not isinstance(data, dict):
-        raise InputError(path, "", "a mapping at the top level", type(data).__name__)
-    return data
 
 
 def from_mapping(cls: type[T], data: Any, source: str, path: str) -> T:

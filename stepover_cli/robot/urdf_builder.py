@@ -19,7 +19,6 @@ about the link's centre of mass with the parallel-axis theorem,
 from __future__ import annotations
 
 import io
-import os
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,7 +28,8 @@ import trimesh
 import yourdfpy
 from scipy.spatial.transform import Rotation
 
-from ..config.schema import read_yaml
+from ..atomic import write_text
+from ..config.yaml_input import read_yaml
 from ..errors import InputError
 
 MODEL_FILE = "model.yaml"
@@ -113,9 +113,7 @@ def write_robot(robot_dir: Path) -> Path:
     for relative_path, text in files.items():
         target = robot_dir / relative_path
         target.parent.mkdir(parents=True, exist_ok=True)
-        staging = target.with_name(f".{target.name}.tmp")
-        staging.write_text(text, encoding="utf-8")
-        os.replace(staging, target)
+        write_text(target, text)
     return robot_dir / params["urdf_file"]
 
 
