@@ -15,21 +15,39 @@ from ..errors import InputError
 from .schema import from_mapping, spec
 from .yaml_input import read_yaml
 
-LENGTH = "a positive length in metres"
-TIME = "a positive duration in seconds"
+MAX_LENGTH = 10.0
+"""m: no length of a humanoid's motion is longer (every length a profile sets is bounded)."""
+MAX_DURATION = 60.0
+"""s: no phase of a step-over motion is longer (bounds the samples a profile can ask for)."""
+MAX_SIM_RATE = 20_000.0
+"""Hz: the finest simulation step of `stepover verify` (the convergence reference is 2 kHz)."""
+MAX_PREVIEW_SAMPLES = 10_000
+"""The longest preview window, in samples (jrl-walkgen's HRP-2 window is 320)."""
+
+
+def length(default: float) -> float:
+    """A positive length (m) of at most MAX_LENGTH."""
+    return spec(default, check="positive", maximum=MAX_LENGTH,
+                doc=f"a positive length in metres, at most {MAX_LENGTH:g}")
+
+
+def duration(default: float) -> float:
+    """A positive duration (s) of at most MAX_DURATION."""
+    return spec(default, check="positive", maximum=MAX_DURATION,
+                doc=f"a positive duration in seconds, at most {MAX_DURATION:g}")
 
 
 @dataclass(frozen=True)
 class PreviewSettings:
     """Cart-table preview control (section II): z_c, T, preview window, LQ weights."""
 
-    com_height: float = spec(0.814, check="positive", doc=LENGTH)
-    dt: float = spec(0.005, check="positive", doc=TIME)
-    preview_time: float = spec(1.6, check="positive", doc=TIME)
+    com_height: float = length(0.814)
+    dt: float = duration(0.005)
+    preview_time: float = duration(1.6)
     q_error: float = spec(1.0, check="positive", doc="a positive weight")
     r_input: float = spec(1.0e-9, check="positive", doc="a positive weight")
     second_stage: bool = spec(True)
-    second_stage_passes: int = spec(2, minimum=1, doc="a number of passes >= 1")
+    second_stage_passes: int = spec(2, minimum=1, maximum=10)
 
 
 @dataclass(frozen=True)
@@ -44,24 +62,24 @@ class Margins:
 class WalkingSettings:
     """Normal steps (section IV: 0.78 s single and 0.02 s double support, 0.23 m steps)."""
 
-    step_length: float = spec(0.23, check="positive", doc=LENGTH)
-    step_width: float = spec(0.19, check="positive", doc=LENGTH)
-    single_support: float = spec(0.78, check="positive", doc=TIME)
-    double_support: float = spec(0.02, check="positive", doc=TIME)
-    step_height: float = spec(0.05, check="positive", doc=LENGTH)
-    start_duration: float = spec(2.3, check="positive", doc=TIME)
-    end_duration: float = spec(2.0, check="positive", doc=TIME)
-    recovery_steps: int = spec(2, doc="0, or a number of steps >= 2")
+    step_length: float = length(0.23)
+    step_width: float = length(0.19)
+    single_support: float = duration(0.78)
+    double_support: float = duration(0.02)
+    step_height: float = length(0.05)
+    start_duration: float = duration(2.3)
+    end_duration: float = duration(2.0)
+    recovery_steps: int = spec(2, maximum=20, doc="0, or a number of steps from 2 to 20")
     first_leg: Literal["right", "left"] = spec("right")
-    zmp_shift: float = spec(0.6, check="positive", doc=TIME)
+    zmp_shift: float = duration(0.6)
 
 
 @dataclass(frozen=True)
 class LegSwingSettings:
     """One leg's step-over swing (section III-B): the foot rotations omega_1 at P1 and
     omega_2 at P2 of eq. (6) (the paper's sign: toe up positive) and the relative durations
-    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down. A profile gives all of a
-    leg's fields or none (then the paper's values for that leg)."""
+    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down. A field a profile leaves
+    out keeps the paper's value for that leg."""
 
     time_factors: tuple[float, float, float, float] = spec(check="positive",
                                                            doc="four positive numbers")
@@ -79,13 +97,13 @@ def _leg_swing(time_factors: tuple[float, float, float, float], omega1_deg: floa
 class StepOverSettings:
     """The step-over steps (sections III-B and IV)."""
 
-    single_support: float = spec(1.5, check="positive", doc=TIME)
-    double_support: float = spec(0.04, check="positive", doc=TIME)
+    single_support: float = duration(1.5)
+    double_support: float = duration(0.04)
     leading: LegSwingSettings = _leg_swing((2.0, 3.7, 1.0, 3.0), 20.0, 10.0)
     trailing: LegSwingSettings = _leg_swing((3.0, 2.7, 1.0, 3.0), -20.0, 0.0)
     swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
-    touchdown_points: int = spec(5, minimum=4, doc="a number of points >= 4")
-    cap_points: int = spec(4, minimum=1, doc="a number of points >= 1")
+    touchdown_points: int = spec(5, minimum=4, maximum=50)
+    cap_points: int = spec(4, minimum=1, maximum=50)
     zmp_at_sole_centre: bool = spec(True)
     waist_yaw: float = spec(25.0, deg=True, doc="an angle in degrees")
     chest_pitch: float = spec(0.0, deg=True, doc="an angle in degrees")
@@ -98,13 +116,13 @@ class StepOverSettings:
 class FeasibilitySettings:
     """The double-support search of section III-A and the delta_DS look-up table (eq. 5)."""
 
-    step_length_max: float = spec(0.60, check="positive", doc=LENGTH)
-    step_length_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
-    root_height_span: float = spec(0.095, check="positive", doc=LENGTH)
-    root_height_increments: int = spec(10, minimum=1, doc="a number of increments >= 1")
+    step_length_max: float = length(0.60)
+    step_length_increments: int = spec(10, minimum=1, maximum=100)
+    root_height_span: float = length(0.095)
+    root_height_increments: int = spec(10, minimum=1, maximum=100)
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
-    motion_attempts: int = spec(12, minimum=1, doc="a number of attempts >= 1")
+    motion_attempts: int = spec(12, minimum=1, maximum=1000)
 
 
 @dataclass(frozen=True)
@@ -113,26 +131,29 @@ class VerifySettings:
     of ``stepover verify`` (profiles/paper.yaml says what each one is)."""
 
     friction: float = spec(0.8, check="positive", doc="a positive friction coefficient")
-    sim_rate: float = spec(1000.0, check="positive", doc="a positive rate in Hz")
-    settle_time: float = spec(0.5, check="non_negative", doc="a duration >= 0 in seconds")
-    hold_time: float = spec(2.0, check="non_negative", doc="a duration >= 0 in seconds")
+    sim_rate: float = spec(1000.0, check="positive", maximum=MAX_SIM_RATE,
+                           doc=f"a positive rate in Hz, at most {MAX_SIM_RATE:g}")
+    settle_time: float = spec(0.5, check="non_negative", maximum=MAX_DURATION,
+                              doc=f"a duration in seconds from 0 to {MAX_DURATION:g}")
+    hold_time: float = spec(2.0, check="non_negative", maximum=MAX_DURATION,
+                            doc=f"a duration in seconds from 0 to {MAX_DURATION:g}")
     position_gain: float = spec(0.3, check="fraction", doc="PyBullet's positionGain, 0..1")
     velocity_gain: float = spec(1.0, check="non_negative", doc="PyBullet's velocityGain, >= 0")
-    fall_height: float = spec(0.25, check="positive", doc=LENGTH)
+    fall_height: float = length(0.25)
     stabilizer: bool = spec(False)
     stabilizer_gain: float = spec(1.0, check="non_negative",
                                   doc="a gain >= 0 in rad per second per metre of ZMP error")
-    stabilizer_time_constant: float = spec(0.2, check="positive", doc=TIME)
+    stabilizer_time_constant: float = duration(0.2)
     stabilizer_limit: float = spec(2.0, deg=True, check="positive",
                                    doc="a positive angle in degrees")
-    root_height_error_max: float = spec(0.05, check="positive", doc=LENGTH)
+    root_height_error_max: float = length(0.05)
     tilt_max: float = spec(10.0, deg=True, check="positive", doc="a positive angle in degrees")
     clearance_min: float = spec(0.01, doc="a length in metres")
     zmp_margin_min: float = spec(0.01, doc="a length in metres")
-    zmp_error_rms_max: float = spec(0.01, check="positive", doc=LENGTH)
-    zmp_error_max: float = spec(0.08, check="positive", doc=LENGTH)
-    slip_max: float = spec(0.02, check="positive", doc=LENGTH)
-    final_foot_error_max: float = spec(0.05, check="positive", doc=LENGTH)
+    zmp_error_rms_max: float = length(0.01)
+    zmp_error_max: float = length(0.08)
+    slip_max: float = length(0.02)
+    final_foot_error_max: float = length(0.05)
     touchdown_force_max: float = spec(1.5, check="positive",
                                       doc="a positive multiple of the robot's weight")
     joint_utilisation_max: float = spec(0.95, check="positive", doc="a positive fraction")
@@ -154,7 +175,29 @@ class Profile:
 def load_profile(path: str | Path) -> Profile:
     """Read and validate a profile file; omitted fields take the paper's defaults."""
     profile = from_mapping(Profile, read_yaml(Path(path)), str(path), "")
-    if profile.walking.recovery_steps == 1:
-        raise InputError(path, "walking.recovery_steps",
-                         "0, or at least 2 steps to stop with the feet side by side", 1)
+    check_consistent(profile, str(path))
     return profile
+
+
+def check_consistent(profile: Profile, source: str) -> None:
+    """The rules that tie fields together; InputError naming ``source`` and the field."""
+    pre, walk, over = profile.preview, profile.walking, profile.step_over
+    if walk.recovery_steps == 1:
+        raise InputError(source, "walking.recovery_steps",
+                         "0, or at least 2 steps to stop with the feet side by side", 1)
+    samples = pre.preview_time / pre.dt
+    if not 1 <= round(samples) <= MAX_PREVIEW_SAMPLES:
+        raise InputError(source, "preview.preview_time", f"from one to {MAX_PREVIEW_SAMPLES} "
+                         f"sampling periods of preview.dt ({pre.dt:g} s)", pre.preview_time)
+    for where, value in (("walking.double_support", walk.double_support),
+                         ("step_over.double_support", over.double_support)):
+        if value < 2 * pre.dt - 1e-12:
+            raise InputError(source, where, f"at least two sampling periods of preview.dt "
+                             f"({2 * pre.dt:g} s)", value)
+    for side in ("leading", "trailing"):
+        factors = getattr(over, side).time_factors
+        shortest = min(factors) / sum(factors) * over.single_support
+        if shortest < 2 * pre.dt - 1e-12:
+            raise InputError(source, f"step_over.{side}.time_factors", "factors that give each "
+                             f"part of the {over.single_support:g} s swing at least two sampling "
+                             f"periods ({2 * pre.dt:g} s)", factors)

@@ -5,7 +5,8 @@ Each dataclass field declares what it accepts through its metadata:
 - ``check``: ``"positive"``, ``"non_negative"``, ``"fraction"`` (0..1) or ``None``;
 - ``deg``: the YAML key is the field name plus ``_deg`` and holds degrees; the field holds
   radians (DESIGN.md: degrees only in YAML fields whose name says ``_deg``);
-- ``minimum``: the smallest value an integer field takes;
+- ``minimum``, ``maximum``: the smallest and largest values an integer field takes (every
+  count a user sets is bounded, so no input makes the planner loop or allocate without end);
 - ``doc``: a few words on the expected value, used in error messages.
 
 Errors name the file, the dotted field path and what was expected; unknown keys are errors.
@@ -25,9 +26,9 @@ T = TypeVar("T")
 
 
 def spec(default: Any = dataclasses.MISSING, *, check: str | None = None, deg: bool = False,
-         minimum: int = 0, doc: str = "") -> Any:
+         minimum: int = 0, maximum: int | None = None, doc: str = "") -> Any:
     """A dataclass field with a validation rule (see the module docstring)."""
-    meta = {"check": check, "deg": deg, "minimum": minimum, "doc": doc}
+    meta = {"check": check, "deg": deg, "minimum": minimum, "maximum": maximum, "doc": doc}
     if isinstance(default, (list, dict)):
         raise TypeError("use tuples or nested dataclasses for defaults")
     if deg and isinstance(default, (int, float)):
@@ -35,8 +36,10 @@ def spec(default: Any = dataclasses.MISSING, *, check: str | None = None, deg: b
     return dataclasses.field(default=default, metadata=meta)
 
 
-def from_mapping(cls: type[T], data: Any, source: str, path: str) -> T:
-    """Build the frozen dataclass ``cls`` from ``data``, validating every field."""
+def from_mapping(cls: type[T], data: Any, source: str, path: str, base: Any = None) -> T:
+    """Build the frozen dataclass ``cls`` from ``data``, validating every field. A field
+    ``data`` leaves out takes its value in ``base`` (an instance of ``cls``) when given, else
+    the field's default; a nested section given in part keeps the rest of its default."""
     if not isinstance(data, dict):
         raise InputError(source, path, "a mapping", data)
     hints = typing.get_type_hints(cls)
@@ -51,13 +54,22 @@ def from_mapping(cls: type[T], data: Any, source: str, path: str) -> T:
     values = {}
     for key, f in keys.items():
         where = _join(path, key)
-        if key not in data:
-            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
-                raise InputError(source, where, f"a value ({_describe(f, hints[f.name])})",
-                                 "nothing: the field is missing")
-            continue
-        values[f.name] = _convert(hints[f.name], data[key], f, source, where)
+        default = getattr(base, f.name) if base is not None else _default(f)
+        if key in data:
+            values[f.name] = _convert(hints[f.name], data[key], f, source, where, default)
+        elif default is not dataclasses.MISSING:
+            values[f.name] = default
+        else:
+            raise InputError(source, where, f"a value ({_describe(f, hints[f.name])})",
+                             "nothing: the field is missing")
     return cls(**values)
+
+
+def _default(f: dataclasses.Field) -> Any:
+    """The field's default value (made by its factory), or MISSING."""
+    if f.default_factory is not dataclasses.MISSING:
+        return f.default_factory()
+    return f.default
 
 
 def _join(path: str, key: str) -> str:
@@ -85,7 +97,8 @@ def _type_name(hint: Any) -> str:
         hint, getattr(hint, "__name__", str(hint)))
 
 
-def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, where: str) -> Any:
+def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, where: str,
+             default: Any = dataclasses.MISSING) -> Any:
     origin = get_origin(hint)
     if origin in (typing.Union, types.UnionType):
         options = [a for a in get_args(hint) if a is not type(None)]
@@ -93,7 +106,8 @@ def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, wh
             return None
         return _convert(options[0], value, f, source, where)
     if dataclasses.is_dataclass(hint):
-        return from_mapping(hint, value, source, where)
+        base = default if dataclasses.is_dataclass(default) else None
+        return from_mapping(hint, value, source, where, base)
     if origin is Literal:
         if value not in get_args(hint):
             raise InputError(source, where, _type_name(hint), value)
@@ -110,8 +124,11 @@ def _convert(hint: Any, value: Any, f: dataclasses.Field | None, source: str, wh
         return value
     if hint is int:
         minimum = f.metadata.get("minimum", 0) if f is not None else 0
-        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-            raise InputError(source, where, f"an integer >= {minimum}", value)
+        maximum = f.metadata.get("maximum") if f is not None else None
+        wrong = isinstance(value, bool) or not isinstance(value, int) or value < minimum
+        if wrong or (maximum is not None and value > maximum):
+            bound = f"from {minimum} to {maximum}" if maximum is not None else f">= {minimum}"
+            raise InputError(source, where, f"an integer {bound}", value)
         return value
     if hint is float:
         return _convert_number(value, f, source, where)
@@ -124,8 +141,10 @@ def _convert_number(value: Any, f: dataclasses.Field | None, source: str, where:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise InputError(source, where, expected, value)
     check = meta.get("check")
+    maximum = meta.get("maximum")
     bad = ((check == "positive" and value <= 0) or (check == "non_negative" and value < 0)
-           or (check == "fraction" and not 0 <= value <= 1))
+           or (check == "fraction" and not 0 <= value <= 1)
+           or (maximum is not None and value > maximum))
     if bad:
         raise InputError(source, where, expected, value)
     return math.radians(value) if meta.get("deg") else float(value)

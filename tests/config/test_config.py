@@ -136,10 +136,16 @@ def test_unknown_robot_and_profile_names():
 
 
 @pytest.mark.parametrize("text, field", [
-    ("step_over:\n  touchdown_points: 3\n", "step_over.touchdown_points: expected an integer >= 4"),
+    ("step_over:\n  touchdown_points: 3\n",
+     "step_over.touchdown_points: expected an integer from 4 to 50"),
     ("step_over:\n  leading:\n    time_factors: [2.0, -1.0, 1.0, 3.0]\n    omega1_deg: 20.0\n"
      "    omega2_deg: 10.0\n", "step_over.leading.time_factors[1]"),
-    ("step_over:\n  trailing:\n    omega1_deg: -20.0\n", "step_over.trailing.time_factors"),
+    ("step_over:\n  trailing:\n    time_factors: [1.0e-300, 1, 1, 1]\n",
+     "step_over.trailing.time_factors: expected factors that give each part"),
+    ("preview:\n  dt: 0.5\n", "walking.double_support: expected at least two sampling periods"),
+    ("preview:\n  preview_time: 1.0e+6\n", "preview.preview_time"),
+    ("feasibility:\n  step_length_increments: 100000\n", "from 1 to 100"),
+    ("verify:\n  sim_rate: 1.0e+9\n", "verify.sim_rate"),
     ("feasibility:\n  motion_attempts: 0\n", "feasibility.motion_attempts"),
     ("walking:\n  recovery_steps: 1\n", "walking.recovery_steps"),
 ])
@@ -148,3 +154,13 @@ def test_profile_bounds_are_input_errors(tmp_path, text, field):
     path.write_text(text)
     with pytest.raises(InputError, match=field.replace("[", r"\[").replace("]", r"\]")):
         load_profile(path)
+
+
+def test_a_section_given_in_part_keeps_the_rest_of_its_defaults(tmp_path):
+    path = tmp_path / "p.yaml"
+    path.write_text("step_over:\n  trailing:\n    omega1_deg: -15.0\n")
+    over, paper = load_profile(path).step_over, Profile().step_over
+    assert over.trailing.omega1 == pytest.approx(math.radians(-15.0))
+    assert over.trailing.time_factors == paper.trailing.time_factors
+    assert over.trailing.omega2 == paper.trailing.omega2
+    assert over.leading == paper.leading
