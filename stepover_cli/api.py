@@ -10,6 +10,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from .atomic import check_writable
 from .config import (
     Profile,
     RobotConfig,
@@ -20,7 +21,7 @@ from .config import (
 )
 from .errors import InputError
 from .motion.plan_file import summary
-from .motion.writers import write_motion
+from .motion.writers import check_replaceable, write_motion
 from .planner.pipeline import Plan, plan_motion
 from .robot import Robot, load_robot
 
@@ -56,11 +57,14 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     profile_given = profile if profile is not None else _beside(obstacle_file, spec.profile)
     profile_values = (profile_given if isinstance(profile_given, Profile)
                       else resolve_profile(profile_given))
+    if output is not None:
+        basename = motion_name(name, spec.name, obstacle_file)
+        check_replaceable(Path(output))
+        check_writable(output)
     loaded = load_robot(robot_config)
     result = plan_motion(loaded, spec.obstacle, profile_values)
     files: tuple[Path, ...] = ()
     if output is not None:
-        basename = motion_name(name, spec.name, obstacle_file)
         inputs = {"obstacle_file": Path(obstacle_file).name, "robot": robot_config.name,
                   "profile": profile_values.name if isinstance(profile_given, Profile | None)
                   else str(profile_given)}

@@ -42,6 +42,21 @@ def write_text(path: str | os.PathLike, text: str) -> None:
         stream.write(text)
 
 
+def check_writable(target: str | os.PathLike) -> None:
+    """InputError unless ``target`` can be written: a file can be made in its folder (or in
+    the nearest folder that exists, where the rest is still to be made). Checked before long
+    work, so a read-only output fails at once rather than after the planning or simulation."""
+    folder = Path(target).absolute().parent
+    while not folder.exists():
+        folder = folder.parent
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as exc:
+        raise InputError(target, "", f"an output in a folder this run can write ({folder})",
+                         exc.strerror) from None
+
+
 @contextmanager
 def exclusive(target: Path) -> Iterator[None]:
     """Hold the lock of ``target`` (a lock file ``.<name>.lock`` beside it, removed on

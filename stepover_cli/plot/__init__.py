@@ -5,7 +5,8 @@
     result.figures["fig4_zmp_com"].panel("zmp_com_x").artist("zmp_ref").points
 
 Figures are drawn on `matplotlib.figure.Figure` objects (Agg, svg and pdf canvases, no
-pyplot state) inside a local rc context, and written atomically.
+pyplot state) inside a local rc context. The figure folder is written whole: an interrupted
+plot leaves the previous figures as they were, never a mix of old and new.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 import matplotlib
 from matplotlib.figure import Figure
 
-from ..atomic import atomic_file
+from ..atomic import check_writable, replaced_directory
 from ..errors import InputError
 from ..motion.readers import read_motion
 from ..robot import load_robot
@@ -31,6 +32,7 @@ from .top_view import top_view
 __all__ = ["ArtistData", "FigureData", "PanelData", "PlotResult", "plot_motion", "save_figure"]
 
 FORMATS = ("png", "svg", "pdf")
+FIGURES = ("fig4_zmp_com", "fig5_arm_cog", "side_view", "joints_legs", "zmp_error", "top_view")
 DPI = 120
 METADATA = {"png": {"Software": None},
             "svg": {"Date": None, "Creator": None},
@@ -50,19 +52,34 @@ class PlotResult:
 
 
 def _drawers(scene: Scene) -> dict[str, Callable[[], Figure]]:
-    return {"fig4_zmp_com": lambda: fig4_zmp_com(scene),
-            "fig5_arm_cog": lambda: fig5_arm_cog(scene),
-            "side_view": lambda: side_view(scene, load_robot(scene.robot)),
-            "joints_legs": lambda: joints_legs(scene),
-            "zmp_error": lambda: zmp_error(scene),
-            "top_view": lambda: top_view(scene)}
+    drawers = {"fig4_zmp_com": lambda: fig4_zmp_com(scene),
+               "fig5_arm_cog": lambda: fig5_arm_cog(scene),
+               "side_view": lambda: side_view(scene, load_robot(scene.robot)),
+               "joints_legs": lambda: joints_legs(scene),
+               "zmp_error": lambda: zmp_error(scene),
+               "top_view": lambda: top_view(scene)}
+    return {name: drawers[name] for name in FIGURES}
 
 
 def save_figure(fig: Figure, path: Path, fmt: str) -> None:
-    """Write ``fig`` to ``path`` atomically, with no date or software version in the file
-    (same figure, same bytes)."""
-    with atomic_file(path, binary=True) as stream, matplotlib.rc_context(SAVE_STYLE):
+    """Write ``fig`` to ``path`` with no date or software version in the file (same figure,
+    same bytes)."""
+    with open(path, "wb") as stream, matplotlib.rc_context(SAVE_STYLE):
         fig.savefig(stream, format=fmt, dpi=DPI, metadata=METADATA[fmt])
+
+
+def check_replaceable(folder: Path) -> None:
+    """InputError unless ``folder`` is absent, empty or holds only figures of ours: the
+    figure folder is replaced whole, so a folder of other files is never touched."""
+    if not folder.exists():
+        return
+    if not folder.is_dir():
+        raise InputError(folder, "", "a folder to write the figures to", "a file")
+    ours = {f"{name}.{fmt}" for name in FIGURES for fmt in FORMATS}
+    others = sorted(p.name for p in folder.iterdir() if p.name not in ours)
+    if others:
+        raise InputError(folder, "", "an empty folder or one of stepover's figures to replace",
+                         f"other files ({others[0]}, ...)")
 
 
 def plot_motion(directory: str | Path, output: str | Path | None = None,
@@ -75,16 +92,16 @@ def plot_motion(directory: str | Path, output: str | Path | None = None,
     if fmt not in FORMATS:
         raise InputError("format", "", "one of " + ", ".join(FORMATS), fmt)
     motion_dir = read_motion(directory)
-    scene = load_scene(motion_dir)
     out = Path(output) if output is not None else motion_dir.path / "plots"
-    out.mkdir(parents=True, exist_ok=True)
+    check_replaceable(out)
+    check_writable(out)
+    scene = load_scene(motion_dir)
     files, figures = [], {}
-    with matplotlib.rc_context(STYLE):
+    with matplotlib.rc_context(STYLE), replaced_directory(out) as staging:
         for name, draw in _drawers(scene).items():
             fig = draw()
-            path = out / f"{name}.{fmt}"
-            save_figure(fig, path, fmt)
-            files.append(path)
+            save_figure(fig, staging / f"{name}.{fmt}", fmt)
+            files.append(out / f"{name}.{fmt}")
             figures[name] = describe(name, fig)
     missing = tuple(f"{name}: {' '.join(text.split())}" for name, data in figures.items()
                     for text in data.notes)

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pybullet
 
+from ..atomic import check_writable
 from ..config import Profile, RobotConfig, resolve_profile
 from ..config.profile import VerifySettings
 from ..config.robot_config import LEG_ROLES
@@ -36,6 +37,7 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
     a robot whose URDF is not the one planned with, or an unknown profile.
     """
     motion = read_motion(directory)
+    check_writable(motion.path / "verify")
     chosen = profile if isinstance(profile, Profile) else resolve_profile(
         profile or motion.record.inputs.profile)
     settings = chosen.verify if stabilizer is None else replace(chosen.verify,
