@@ -60,8 +60,8 @@ def from_mapping(cls: type[T], data: Any, source: str, path: str, base: Any = No
         elif default is not dataclasses.MISSING:
             values[f.name] = default
         else:
-            raise InputError(source, where, f"a value ({_describe(f, hints[f.name])})",
-                             "nothing: the field is missing")
+            raise InputError(source, where, f"a value ({_describe(f, hints[f.name])}); the "
+                             "field is missing")
     return cls(**values)
 
 
@@ -88,6 +88,11 @@ def _describe(f: dataclasses.Field, hint: Any) -> str:
 
 
 def _type_name(hint: Any) -> str:
+    if dataclasses.is_dataclass(hint):
+        needed = [f.name for f in dataclasses.fields(hint) if f.init
+                  and f.default is dataclasses.MISSING
+                  and f.default_factory is dataclasses.MISSING]
+        return "a mapping with " + ", ".join(needed) if needed else "a mapping"
     origin = get_origin(hint)
     if origin is Literal:
         return "one of " + ", ".join(repr(a) for a in get_args(hint))

@@ -80,9 +80,7 @@ def read_sequence(path: str | os.PathLike, dim: int | None = None) -> tuple[np.n
         raise HrpsysFormatError(path, "no sample: expected a time followed by values")
     numbers = _parse_numbers(path, text)
     if numbers.size == 0 or numbers.size % (dim + 1):
-        raise HrpsysFormatError(
-            path, f"{numbers.size} numbers is not a whole count of samples of 1 time + {dim} values"
-        )
+        raise HrpsysFormatError(path, _count_problem(text, numbers.size, dim))
     samples = numbers.reshape(-1, dim + 1)
     not_finite = ~np.isfinite(samples).all(axis=1)
     if not_finite.any():
@@ -97,6 +95,17 @@ def read_sequence(path: str | os.PathLike, dim: int | None = None) -> tuple[np.n
             f"follows {times[k]!r} s",
         )
     return times, values
+
+
+def _count_problem(text: str, count: int, dim: int) -> str:
+    """Why ``count`` numbers do not make samples of 1 time + ``dim`` values: the first line
+    that holds another count, where the samples are one a line."""
+    for number, line in enumerate(text.splitlines(), start=1):
+        tokens = len(line.split())
+        if tokens and tokens != dim + 1:
+            return (f"line {number} has {tokens} numbers, expected 1 time + {dim} values "
+                    f"({count} numbers in all)")
+    return f"{count} numbers is not a whole count of samples of 1 time + {dim} values"
 
 
 def _checked_samples(path: Path, times: np.ndarray, values: np.ndarray, dim: int | None):

@@ -164,7 +164,7 @@ def test_wrapped_lines_parse_like_one_sample_a_line(tmp_path):
     ("text", "dim", "reason"),
     [
         pytest.param("0 1 2\n0.005 1 x\n", 2, "not a number", id="non-numeric"),
-        pytest.param("0 1 2\n0.005 1\n", 2, "whole count", id="count"),
+        pytest.param("0 1 2\n0.005 1\n", 2, "line 2 has 2 numbers", id="count"),
         pytest.param("0 1 2\n0.005 1 2\n0.005 1 2\n", 2, "increase strictly", id="repeated-time"),
         pytest.param("0.01 1 2\n0.005 1 2\n", 2, "increase strictly", id="decreasing-time"),
         pytest.param("0 1 2\n0.005 nan 2\n", 2, "non-finite", id="nan"),
