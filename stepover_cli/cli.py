@@ -70,7 +70,7 @@ class Group(click.Group):
 
     def main(self, args=None, prog_name=None, **extra):  # noqa: D102 (click's signature)
         args = list(sys.argv[1:] if args is None else args)
-        signal.signal(signal.SIGTERM, _interrupt)
+        previous = signal.signal(signal.SIGTERM, _interrupt)
         try:
             code = super().main(args=args, prog_name=prog_name or "stepover",
                                 standalone_mode=False, **extra)
@@ -80,7 +80,7 @@ class Group(click.Group):
                 emit_json(dict(payload, exit_code=code))
             click.echo(f"stepover: {message}", err=True)
         finally:
-            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            signal.signal(signal.SIGTERM, previous)
         sys.exit(code if isinstance(code, int) else 0)
 
     def invoke(self, ctx: click.Context):
