@@ -12,7 +12,8 @@ BOMB = "a: &a [x, x, x, x, x, x, x, x]\n" + "".join(
     (b"obstacle: {height: 0.15, width: \xff\xfe}\n", "UTF-8"),
     ("obstacle: {height: 0.1, width: 0.05, length: 1.0, position: [0.8, 0]}\nname: a\nname: b\n",
      "'name' again"),
-    ("robot: hrp2\n", "obstacle: expected a value (a mapping with height, width, length, position)"),
+    ("robot: hrp2\n",
+     "obstacle: expected a value (a mapping with height, width, length, position)"),
     ("obstacle: {height: 0.1, width: 0.05, length: 1.0, position: [0.8, 0], yaw_deg: .nan}\n",
      "obstacle.yaw_deg"),
 ])
