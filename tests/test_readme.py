@@ -59,3 +59,26 @@ def test_python_example_runs(scratch, capsys):
 
 def test_readme_lists_the_paper_profile_as_it_is():
     assert blocks("yaml")[0] == (ROOT / "profiles" / "paper.yaml").read_text(encoding="utf-8")
+
+
+def test_ci_snippet_runs_as_written_on_a_fresh_folder(tmp_path):
+    """The README's CI snippet in a folder of two obstacle files: one that plans (the yawed
+    sample) and one that cannot be stepped over; `stepover` as installed beside Python."""
+    import json
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    snippet = blocks("sh")[0]
+    (tmp_path / "samples").mkdir()
+    shutil.copy(ROOT / "samples" / "yawed-15x5.yaml", tmp_path / "samples")
+    (tmp_path / "samples" / "wall.yaml").write_text(
+        "obstacle: {height: 0.60, width: 0.05, length: 1.0, position: [0.8, 0.0]}\n")
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+    done = subprocess.run(["bash", "-c", snippet], cwd=tmp_path, env=env, capture_output=True)
+    assert done.returncode == 0, done.stderr
+    results = tmp_path / "results"
+    assert json.loads((results / "wall.plan.json").read_text())["feasible"] is False
+    assert json.loads((results / "yawed-15x5.verify.json").read_text())["passed"] is True
+    assert not (results / "wall.verify.json").exists()
