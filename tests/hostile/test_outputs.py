@@ -100,3 +100,31 @@ def test_an_interrupted_start_up_is_one_line(tmp_path):
     assert run.returncode == 130, err
     assert err.decode().strip().splitlines() == ["stepover: interrupted"]
     assert not os.path.exists(tmp_path / "m")
+
+
+@pytest.fixture
+def read_only_copy(paper_plan, tmp_path):
+    """The planned sample behind a read-only bind mount (skipped where mounts are not
+    allowed): a read-only folder even for root, who ignores permission bits."""
+    import shutil
+
+    _, planned = paper_plan
+    source, mounted = tmp_path / "source", tmp_path / "read-only"
+    shutil.copytree(planned, source / "m", ignore=shutil.ignore_patterns("verify", "plots"))
+    mounted.mkdir()
+    if subprocess.run(["mount", "--bind", source, mounted], capture_output=True).returncode:
+        pytest.skip("bind mounts are not allowed here")
+    try:
+        if subprocess.run(["mount", "-o", "remount,bind,ro", mounted],
+                          capture_output=True).returncode:
+            pytest.skip("read-only remounts are not allowed here")
+        yield mounted / "m"
+    finally:
+        subprocess.run(["umount", mounted], capture_output=True)
+
+
+@pytest.mark.parametrize("command", ["verify", "plot"])
+def test_a_read_only_motion_directory_fails_before_the_work(stepover, read_only_copy, command):
+    result = stepover(command, read_only_copy, "--json")
+    assert result.exit_code == 2
+    assert "can write" in result.json["error"]
