@@ -1,5 +1,5 @@
 """``python -m stepover_cli``: the ``stepover`` command."""
 
-from .cli import main
+from .entry import run
 
-main()
+run()

@@ -94,7 +94,7 @@ def test_a_second_writer_of_the_same_folder_gets_exit_2(tmp_path):
 def test_an_interrupted_start_up_is_one_line(tmp_path):
     run = subprocess.Popen(_command("plan", "paper-15x5", "-o", tmp_path / "m"),
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    time.sleep(0.2)
+    time.sleep(0.5)
     run.send_signal(signal.SIGINT)
     _, err = run.communicate(timeout=60)
     assert run.returncode == 130, err
