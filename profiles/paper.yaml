@@ -15,6 +15,9 @@ preview:                      # section II, Kajita et al. 2003
 margins:                      # section III-A: 0.15 x 0.05 becomes 0.18 x 0.11
   height: 0.03                # S_h, m
   width: 0.03                 # S_w, m, each side
+  leg_clearance: 0.02         # m between the legs: soles, shank outlines, thighs (chosen: the
+                              # soles stand 0.05 m apart at the 0.19 m step width; crossing
+                              # or touching feet come to 0)
 walking:                      # section IV
   step_length: 0.23           # m, normal step
   step_width: 0.19            # m, feet at y = +/-0.095
@@ -81,6 +84,8 @@ verify:                       # stepover verify: PyBullet dynamics and the bound
                               # feet in the 20 ms double supports, so a 5 ms lag of the load
                               # transfer already costs 5 cm (chosen)
   slip_max: 0.02              # m, horizontal drift of a standing foot
+  sole_depth_max: 0.002       # m, deepest sole corner below the ground (chosen: a loaded sole
+                              # sinks 0.01 mm into the simulated ground)
   final_foot_error_max: 0.05  # m, final foot positions against the plan
   touchdown_force_max: 1.5    # peak vertical force at a touch-down, in robot weights (chosen:
                               # section III-B smooths the touch-down against impacts)

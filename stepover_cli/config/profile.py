@@ -34,10 +34,13 @@ class PreviewSettings:
 
 @dataclass(frozen=True)
 class Margins:
-    """Safety margins around the obstacle (S_h, S_w of section III-A)."""
+    """Safety margins around the obstacle (S_h, S_w of section III-A) and between the legs
+    (the smallest distance between the right leg's soles, shank outlines and thigh and the
+    left's, planner/leg_clearance.py)."""
 
     height: float = spec(0.03, check="non_negative", doc="a length >= 0 in metres")
     width: float = spec(0.03, check="non_negative", doc="a length >= 0 in metres")
+    leg_clearance: float = spec(0.02, check="non_negative", doc="a length >= 0 in metres")
 
 
 @dataclass(frozen=True)
@@ -132,6 +135,7 @@ class VerifySettings:
     zmp_error_rms_max: float = spec(0.01, check="positive", doc=LENGTH)
     zmp_error_max: float = spec(0.08, check="positive", doc=LENGTH)
     slip_max: float = spec(0.02, check="positive", doc=LENGTH)
+    sole_depth_max: float = spec(0.002, check="positive", doc=LENGTH)
     final_foot_error_max: float = spec(0.05, check="positive", doc=LENGTH)
     touchdown_force_max: float = spec(1.5, check="positive",
                                       doc="a positive multiple of the robot's weight")

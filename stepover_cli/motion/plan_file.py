@@ -68,7 +68,9 @@ def summary_record(plan: Plan) -> SummaryRecord:
         min_clearance=_r(plan.min_clearance_obstacle),
         min_clearance_where=plan.min_clearance_obstacle_where,
         min_clearance_safety_box=_r(plan.min_clearance_box),
-        min_clearance_safety_box_where=plan.min_clearance_box_where)
+        min_clearance_safety_box_where=plan.min_clearance_box_where,
+        min_leg_clearance=_r(plan.min_leg_clearance),
+        min_leg_clearance_where=plan.min_leg_clearance_where)
 
 
 def summary(plan: Plan) -> dict:

@@ -192,7 +192,8 @@ class SummaryRecord:
     """The figures a user reads first (the CLI's summaries): the double support over the
     obstacle, the motion's duration, the multibody ZMP error before and after the second
     preview stage (m), the smallest knee angle and the smallest clearances (m) with where
-    they occur."""
+    they occur: to the obstacle and its safety box during the step-over steps, and between
+    the legs (soles, shank outlines, thighs) over the whole motion."""
 
     feasible: bool
     step_length: float
@@ -207,6 +208,8 @@ class SummaryRecord:
     min_clearance_where: str
     min_clearance_safety_box: float
     min_clearance_safety_box_where: str
+    min_leg_clearance: float
+    min_leg_clearance_where: str
 
     def to_dict(self) -> dict:
         return _encode(self)

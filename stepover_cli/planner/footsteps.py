@@ -99,8 +99,9 @@ def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width
                    walking: Timing, step_over: Timing, start_duration: float,
                    end_duration: float, recovery_steps: int) -> FootstepPlan:
     """The step sequence from the start pose (feet at (0, +/- step_width / 2), yaw 0) over the
-    obstacle and to the stop. Raises InfeasibleError when the obstacle is too close to the
-    start."""
+    obstacle and to the stop. The approach walks the straight line from the start to the
+    point midway between the feet before the obstacle, the feet along it. Raises
+    InfeasibleError when the obstacle is too close to the start."""
     rear, front = double_support.rear, double_support.front
     first = front.side
     pre_first = _beside(rear, first, step_width)
@@ -111,10 +112,13 @@ def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width
                               "the rear foot would have to stand behind the start")
     strides = max(1, math.ceil(distance / step_length - WHOLE_STRIDE))
     initial = {s: _placement(np.zeros(2), 0.0, s, step_width) for s in ("right", "left")}
-    # Approach: leading feet at fractions k / strides of the way, the last two side by side.
+    # Approach: leading feet at fractions k / strides of the way, the last two side by side;
+    # the feet face along the way (a foot turned off it would step crabwise, the soles over
+    # one another) and turn to the obstacle's heading on the last two steps.
     fractions = [min(k, strides) / strides for k in range(1, strides + 2)]
     sides = [first if (strides - j) % 2 else rear.side for j in range(strides + 1)]
-    targets = [_placement(goal * f, rear.yaw * f, s, step_width) for f, s in zip(fractions, sides)]
+    bearing = float(np.arctan2(goal[1], goal[0]))
+    targets = [_placement(goal * f, bearing, s, step_width) for f, s in zip(fractions, sides)]
     targets[-2:] = [pre_first, rear]
     kinds = ["approach"] * strides + ["pre"]
     moves = list(zip(kinds, targets))

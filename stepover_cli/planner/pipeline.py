@@ -2,7 +2,8 @@
 
 feasibility (III-A) -> footsteps -> reference: ZMP reference, feet, root, waist and arm
 trajectories (III-B, IV) -> preview stages: stage 1, whole-body IK, multibody ZMP, stage 2 on
-the ZMP error, whole-body IK -> guards (joint limits, clearance). Each stage is a public
+the ZMP error, whole-body IK -> guards (joint limits, clearance to the obstacle and between
+the legs, soles above the ground). Each stage is a public
 function; ``plan_motion`` chains them. Pure: no file I/O.
 """
 
@@ -17,7 +18,7 @@ from ..config import Obstacle, Profile
 from ..config.profile import PreviewSettings
 from ..errors import InfeasibleError, SolverError
 from ..robot import LegSolution, Robot
-from ..robot.geometry import shank_and_sole_segments
+from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments, shank_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
 from .collision import SafetyBox, safety_box, segment_box_distance, segments_hit_box
@@ -31,10 +32,12 @@ from .feasibility import (
     search,
 )
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
+from .leg_clearance import check_leg_clearance, check_stance_width, leg_clearance
 from .motion import Motion
 from .multibody_zmp import multibody_zmp
 from .preview_control import PreviewGains, PreviewResult, correct, preview_gains, track
 from .trajectories import BodyMotion, FeetMotion, body_motion, feet_motion
+from .walking_path import check_on_path
 from .whole_body import check_legs, solve_whole_body
 
 CONTACT_TOLERANCE = 1e-3
@@ -42,6 +45,9 @@ CONTACT_TOLERANCE = 1e-3
 CLEARANCE_PERIOD = 0.02
 """s: the clearance to the boxes is measured on samples this far apart (the entry into the
 safety box is tested on every sample)."""
+GROUND_TOLERANCE = 1e-4
+"""m: a sole corner this little below the ground counts as on it (a swing sole turning about
+its heel or toe at lift-off dips by micrometres between the samples of its splines)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,6 +68,8 @@ class Plan:
     min_clearance_box_where: str
     min_clearance_obstacle: float
     min_clearance_obstacle_where: str
+    min_leg_clearance: float
+    min_leg_clearance_where: str
 
 
 @dataclass(frozen=True)
@@ -112,12 +120,15 @@ class Stages:
 @dataclass(frozen=True)
 class Clearances:
     """The smallest distance (m) from the shanks and soles to the safety box and to the
-    obstacle during the step-over steps, and which segment when."""
+    obstacle during the step-over steps, and between the legs over the whole motion, and
+    which segments when."""
 
     box: float
     box_where: str
     obstacle: float
     obstacle_where: str
+    legs: float
+    legs_where: str
 
 
 def crossing_frame(obstacle: Obstacle, profile: Profile, sole_width: float) -> CrossingFrame:
@@ -220,19 +231,28 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
 
 
 def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, times: np.ndarray,
-           steps: FootstepPlan) -> Clearances:
+           steps: FootstepPlan, leg_clearance_min: float) -> Clearances:
     """The bounds of the final motion: every joint in range and under its speed limit, no
-    shank or sole segment inside the safety box; InfeasibleError naming the first broken."""
+    shank or sole segment inside the safety box, no sole corner below the ground and the legs
+    ``leg_clearance_min`` (m) apart at every sample; InfeasibleError naming the first broken."""
     check_joint_limits(robot, q, times)
     obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                               obstacle.length, 0.0, 0.0)
     (to_box, box_where), (to_obstacle, obstacle_where) = motion_clearance(
         robot, q, times, [box, obstacle_box], steps)
-    return Clearances(to_box, box_where, to_obstacle, obstacle_where)
+    bodies = leg_and_sole_segments(robot, q)
+    check_soles_above_ground(bodies, times, GROUND_TOLERANCE)
+    legs = leg_clearance(bodies, times)
+    check_leg_clearance(legs, leg_clearance_min)
+    return Clearances(to_box, box_where, to_obstacle, obstacle_where, legs.distance, legs.where)
 
 
 def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
-    """Plan the step over ``obstacle``; raises InfeasibleError with the binding reason."""
+    """Plan the step over ``obstacle``; raises InfeasibleError with the binding reason, and
+    InputError when the profile's feet standing side by side would touch."""
+    check_stance_width(robot.config.sole, profile.walking.step_width,
+                       profile.margins.leg_clearance, f"profile {profile.name!r}")
+    check_on_path(obstacle, profile.walking.step_width)
     crossing = crossing_frame(obstacle, profile, robot.config.sole.width)
     still = standing(robot)
     preview = gains(profile.preview)
@@ -273,13 +293,15 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
         no_arms = preview_stages(robot, preview, pre, ref, stage1, held).q[keep, :2]
     ref, stages = ref.cropped(keep), stages.cropped(keep)
-    clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps)
+    clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps,
+                        profile.margins.leg_clearance)
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=ref.feet,
                 body=ref.body, motion=motion_record(robot, ref, stages, no_arms),
                 min_clearance_box=clearances.box, min_clearance_box_where=clearances.box_where,
                 min_clearance_obstacle=clearances.obstacle,
-                min_clearance_obstacle_where=clearances.obstacle_where)
+                min_clearance_obstacle_where=clearances.obstacle_where,
+                min_leg_clearance=clearances.legs, min_leg_clearance_where=clearances.legs_where)
 
 
 def motion_record(robot: Robot, ref: Reference, stages: Stages,
@@ -329,6 +351,19 @@ def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
         k, j = np.unravel_index(np.argmax(speed / limit), speed.shape)
         raise InfeasibleError(f"{robot.joint_names[j]} turns at {speed[k, j]:.2f} rad/s, over "
                               f"its {limit[j]:.2f} rad/s limit, at t = {times[k]:.3f} s")
+
+
+def check_soles_above_ground(segments: Segments, times: np.ndarray, tolerance: float) -> None:
+    """InfeasibleError when a sole corner (the start point of each sole edge of ``segments``,
+    world frame, at ``times`` s) goes more than ``tolerance`` (m) below the ground z = 0,
+    naming the side, the corner, the depth and the time."""
+    soles = np.flatnonzero([i.part == "sole" for i in segments.ids])
+    z = segments.start[:, soles, 2]
+    k, j = np.unravel_index(np.argmin(z), z.shape)
+    if z[k, j] < -tolerance:
+        side, index = segments.ids[soles[j]].side, segments.ids[soles[j]].index
+        raise InfeasibleError(f"the {side} sole's {SOLE_CORNERS[side][index - 1]} corner goes "
+                              f"{-1000 * z[k, j]:.1f} mm below the ground at t = {times[k]:.3f} s")
 
 
 def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list[SafetyBox],

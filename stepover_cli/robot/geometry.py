@@ -27,6 +27,10 @@ SOLE_EDGES = {"right": ("outer edge", "toe", "inner edge", "heel"),
               "left": ("inner edge", "toe", "outer edge", "heel")}
 """Names of the sole rectangle's edges, in the order of ``Sole.corners`` (from the heel
 corner on the sole frame's -y side, counter-clockwise)."""
+SOLE_CORNERS = {"right": ("outer heel", "outer toe", "inner toe", "inner heel"),
+                "left": ("inner heel", "inner toe", "outer toe", "outer heel")}
+"""Names of the sole rectangle's corners, in the order of ``Sole.corners``: edge i of
+``SOLE_EDGES`` runs from corner i to corner i + 1."""
 
 
 def yaw_rotation(yaw) -> np.ndarray:
@@ -206,6 +210,16 @@ def leg_segments(robot: Robot, q: np.ndarray) -> Segments:
     paper's leg layout, the thighs keep the body above the obstacle (section III-A)."""
     xyz, rot = frame_placements(robot, q, [robot.legs[s].shank_frame for s in SIDES])
     return shank_segments(robot, xyz, rot) + thigh_segments(robot, q, xyz)
+
+
+def leg_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:
+    """The shanks' leg layout, the thighs and the sole edges at configurations q (N, nq), one
+    forward kinematics pass for all; the sole edges' start points are the sole corners."""
+    legs = [robot.legs[side] for side in SIDES]
+    xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
+                                + [leg.sole_frame for leg in legs])
+    return (shank_segments(robot, xyz[:, :2], rot[:, :2]) + thigh_segments(robot, q, xyz[:, :2])
+            + sole_segments(robot.config.sole, xyz[:, 2:], rot[:, 2:]))
 
 
 def shank_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:

@@ -72,3 +72,19 @@ def test_zmp_reference_is_continuous_and_starts_and_ends_between_the_feet():
 def test_obstacle_behind_the_start_is_refused():
     with pytest.raises(InfeasibleError, match="too close"):
         footsteps(double_support(rear_x=-0.3))
+
+
+def test_a_turning_approach_keeps_the_soles_apart(hrp2):
+    """The yawed sample's double support (rear foot 0.28 m to the right of the crossing line,
+    20 deg): every foot lands clear of the standing one, with the walking gap between them
+    (a foot turned off its way would step crabwise, onto the other sole)."""
+    from stepover_cli.planner.leg_clearance import leg_clearance
+    from stepover_cli.robot.geometry import rotation_about, sole_segments
+
+    plan = footsteps(double_support(yaw=math.radians(20), rear_x=0.52, lateral=-0.28))
+    for step in plan.steps:
+        right, left = (step.end, step.stance) if step.side == "right" else (step.stance, step.end)
+        xyz = np.array([[[right.x, right.y, 0.0], [left.x, left.y, 0.0]]])
+        rot = rotation_about("z", np.array([[right.yaw, left.yaw]]))
+        gap = leg_clearance(sole_segments(hrp2.config.sole, xyz, rot), np.zeros(1)).distance
+        assert gap >= 0.04, (step.kind, gap)

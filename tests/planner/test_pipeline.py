@@ -151,3 +151,82 @@ def test_clearance_guard_catches_a_leg_inside_the_box(planned):
     clear, where = motion_clearance(result.robot, q, result.motion.times, [plan.box],
                                     plan.footsteps)[0]
     assert clear >= 0.0 and "at t =" in where
+
+
+def test_legs_keep_their_clearance_over_the_whole_motion(planned):
+    """The closest the legs come is the feet standing side by side: the step width less a
+    sole width, 0.05 m (the swing passes farther from the standing leg)."""
+    result, _ = planned
+    gap = result.plan.profile.walking.step_width - result.robot.config.sole.width
+    assert result.summary["min_leg_clearance"] == pytest.approx(gap)
+    assert "right sole" in result.summary["min_leg_clearance_where"]
+    assert "left sole" in result.summary["min_leg_clearance_where"]
+
+
+def test_leg_guard_names_both_bodies_and_the_time(planned):
+    from stepover_cli.errors import InfeasibleError
+    from stepover_cli.planner.pipeline import guards
+
+    result, _ = planned
+    plan = result.plan
+    with pytest.raises(InfeasibleError, match=r"the right sole .* comes within 50\.0 mm of the "
+                                              r"left sole .* at t = \d+\.\d{3} s"):
+        guards(result.robot, plan.obstacle, plan.box, motion_q(result), result.motion.times,
+               plan.footsteps, 0.06)
+
+
+def test_ground_guard_catches_a_sole_corner_below_the_ground(planned):
+    """The planned soles stay on or above the ground; the motion lowered by 5 mm buries a
+    sole corner, named with its depth and time."""
+    from stepover_cli.errors import InfeasibleError
+    from stepover_cli.planner.pipeline import GROUND_TOLERANCE, check_soles_above_ground
+    from stepover_cli.robot.geometry import leg_and_sole_segments
+
+    result, _ = planned
+    q = motion_q(result)
+    times = result.motion.times
+    segments = leg_and_sole_segments(result.robot, q)
+    check_soles_above_ground(segments, times, GROUND_TOLERANCE)
+    q[:, 2] -= 0.005
+    lowered = leg_and_sole_segments(result.robot, q)
+    with pytest.raises(InfeasibleError, match=r"the (right|left) sole's (inner|outer) "
+                                              r"(heel|toe) corner goes 5\.0 mm below the ground "
+                                              r"at t = \d+\.\d{3} s"):
+        check_soles_above_ground(lowered, times, GROUND_TOLERANCE)
+
+
+def test_yawed_sample_keeps_its_feet_apart():
+    """The yawed sample's approach turns 20 deg: its soles never touch (they overlapped when
+    the feet turned off their way)."""
+    from stepover_cli import plan
+
+    result = plan(ROOT / "samples" / "yawed-15x5.yaml")
+    assert result.summary["min_leg_clearance"] >= result.plan.profile.margins.leg_clearance
+
+
+@pytest.mark.parametrize(("position", "reason"), [
+    ((0.8, 2.0), "does not cross the walking path"),
+    ((-0.8, 0.0), "behind the start pose"),
+])
+def test_obstacles_off_the_path_are_refused(hrp2, position, reason):
+    from stepover_cli.config import Obstacle, Profile
+    from stepover_cli.errors import InfeasibleError
+    from stepover_cli.planner.pipeline import plan_motion
+
+    obstacle = Obstacle(height=0.15, width=0.05, length=1.0, position=position)
+    with pytest.raises(InfeasibleError, match=reason):
+        plan_motion(hrp2, obstacle, Profile())
+
+
+def test_a_step_width_narrower_than_the_soles_is_refused(hrp2):
+    from dataclasses import replace
+
+    from stepover_cli.config import Obstacle, Profile
+    from stepover_cli.errors import InputError
+    from stepover_cli.planner.pipeline import plan_motion
+
+    profile = Profile()
+    narrow = replace(profile, walking=replace(profile.walking, step_width=0.0001))
+    obstacle = Obstacle(height=0.15, width=0.05, length=1.0, position=(0.8, 0.0))
+    with pytest.raises(InputError, match="walking.step_width"):
+        plan_motion(hrp2, obstacle, narrow)

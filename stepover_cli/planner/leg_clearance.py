@@ -1,0 +1,115 @@
+"""The legs against each other: how close the right leg's bodies come to the left leg's.
+
+Each leg is the set of line segments of ``robot.geometry.leg_and_sole_segments``: the sole
+rectangle's four edges, the shank's leg layout (the front and rear outlines l_1 ... l_7 of the
+paper's Fig. 2, in the shank's sagittal plane) and the thigh (hip centre to knee axis). The
+clearance between the legs is the smallest distance between a segment of the right leg and
+one of the left leg, over every sample of the motion. Two soles that overlap on the ground
+have crossing edges (two congruent rectangles cannot hold one another strictly), so the edge
+distances also decide the overlap of the soles.
+
+The segments are outlines and centre lines, not the bodies' surfaces: the verification's
+self-collision check measures the URDF's collision shapes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..config.robot_config import Sole
+from ..errors import InfeasibleError, InputError
+from ..robot.geometry import SegmentId, Segments
+
+PARALLEL = 1e-12
+"""Relative size of |d1 x d2|^2 against |d1|^2 |d2|^2 below which two segments are taken as
+parallel (any closest pair then lies at an end point of one of them)."""
+
+
+def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return np.einsum("...i,...i->...", u, v)
+
+
+def segment_distances(start_a: np.ndarray, end_a: np.ndarray, start_b: np.ndarray,
+                      end_b: np.ndarray) -> np.ndarray:
+    """Distance (...) between the segments (start_a, end_a) and (start_b, end_b), end points
+    (..., 3) broadcast together, m; every segment of positive length.
+
+    The closest points p_a(s) = start_a + s d_a and p_b(t) = start_b + t d_b, s, t in [0, 1],
+    minimise |p_a(s) - p_b(t)|^2 (Ericson, Real-Time Collision Detection, sec. 5.1.9): s of
+    the lines' closest pair clamped to [0, 1] (0 for parallel segments), t of the closest
+    point of segment b to p_a(s), and where t had to be clamped, s again for that end of b.
+    """
+    d_a, d_b, r = end_a - start_a, end_b - start_b, start_a - start_b
+    a, e, b = _dot(d_a, d_a), _dot(d_b, d_b), _dot(d_a, d_b)
+    c, f = _dot(d_a, r), _dot(d_b, r)
+    denominator = a * e - b * b
+    skew = denominator > PARALLEL * a * e
+    s = np.where(skew, np.clip((b * f - c * e) / np.where(skew, denominator, 1.0), 0.0, 1.0),
+                 0.0)
+    t = (b * s + f) / e
+    s = np.where(t < 0.0, np.clip(-c / a, 0.0, 1.0),
+                 np.where(t > 1.0, np.clip((b - c) / a, 0.0, 1.0), s))
+    t = np.clip(t, 0.0, 1.0)
+    return np.linalg.norm(start_a + s[..., None] * d_a - start_b - t[..., None] * d_b, axis=-1)
+
+
+@dataclass(frozen=True)
+class LegClearance:
+    """The smallest distance (m) between the legs, the two segments and the time (s)."""
+
+    distance: float
+    right: SegmentId
+    left: SegmentId
+    time: float
+
+    @property
+    def where(self) -> str:
+        """The two segments and the time, e.g. "right sole inner edge to left sole heel at
+        t = 11.650 s"."""
+        return f"{self.right.label} to {self.left.label} at t = {self.time:.3f} s"
+
+
+def leg_clearance(segments: Segments, times: np.ndarray) -> LegClearance:
+    """The smallest distance between a right-leg and a left-leg segment of ``segments``
+    (N samples at ``times`` (N,) s), world frame.
+
+    Bounding spheres first: a pair's distance lies between |m_a - m_b| - h_a - h_b and
+    |m_a - m_b| (m the mid-points, h the half lengths), so only the pairs whose lower bound is
+    within the smallest upper bound can hold the minimum; those get their exact distance.
+    """
+    right = np.flatnonzero(segments.of_side("right"))
+    left = np.flatnonzero(segments.of_side("left"))
+    middle = 0.5 * (segments.start + segments.end)
+    half = 0.5 * np.linalg.norm(segments.end - segments.start, axis=-1)
+    apart = np.linalg.norm(middle[:, right, None] - middle[:, None, left], axis=-1)
+    lower = apart - half[:, right, None] - half[:, None, left]
+    k, i, j = np.nonzero(lower <= apart.min())
+    a, b = right[i], left[j]
+    exact = segment_distances(segments.start[k, a], segments.end[k, a], segments.start[k, b],
+                              segments.end[k, b])
+    best = int(np.argmin(exact))
+    return LegClearance(float(exact[best]), segments.ids[a[best]], segments.ids[b[best]],
+                        float(times[k[best]]))
+
+
+def check_leg_clearance(clearance: LegClearance, minimum: float) -> None:
+    """InfeasibleError when the legs come closer than ``minimum`` (m)."""
+    if clearance.distance < minimum:
+        raise InfeasibleError(
+            f"the {clearance.right.label} comes within {1000 * clearance.distance:.1f} mm of "
+            f"the {clearance.left.label} at t = {clearance.time:.3f} s (the legs must keep "
+            f"{1000 * minimum:.1f} mm apart, margins.leg_clearance)")
+
+
+def check_stance_width(sole: Sole, step_width: float, minimum: float, source: object) -> None:
+    """InputError naming ``source`` (the profile) when the feet standing side by side
+    ``step_width`` apart (m, between the sole frames) keep less than ``minimum`` (m) between
+    their soles: such a profile cannot be walked by a robot with this sole, whatever the
+    obstacle."""
+    if step_width - sole.width < minimum:
+        raise InputError(source, "walking.step_width",
+                         f"at least {sole.width + minimum:.3f} m: the robot's soles are "
+                         f"{sole.width:.3f} m wide and, side by side, must keep "
+                         f"margins.leg_clearance ({minimum:.3f} m) between them", step_width)
