@@ -9,7 +9,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from stepover_cli.robot.geometry import (
+    SOLE_CORNERS,
     heading,
+    leg_and_sole_segments,
     leg_segments,
     rotate_xy,
     rotation_about,
@@ -115,3 +117,21 @@ def test_shanks_stand_above_the_soles(hrp2, standing_q):
     segments = shank_and_sole_segments(hrp2, standing_q)
     shank = np.array([i.part in ("shin", "calf") for i in segments.ids])
     assert segments.start[0, shank, 2].min() > 0.0
+
+
+def test_leg_and_sole_segments_hold_shanks_thighs_and_named_sole_corners(hrp2, standing_q):
+    """One pass gives every body; each sole edge starts at the corner of its name: the right
+    foot's outer heel lies behind the ankle on its outer (-y) side."""
+    segments = leg_and_sole_segments(hrp2, standing_q)
+    assert {i.part for i in segments.ids} == {"shin", "calf", "thigh", "sole"}
+    sole = hrp2.config.sole
+    for j, segment in enumerate(segments.ids):
+        if segment.part != "sole":
+            continue
+        corner = SOLE_CORNERS[segment.side][segment.index - 1]
+        x, y, _ = segments.start[0, j]
+        ankle_y = -0.095 if segment.side == "right" else 0.095
+        assert x == pytest.approx(-sole.heel_to_ankle if "heel" in corner else sole.ankle_to_tip,
+                                  abs=1e-6)
+        outward = np.sign(ankle_y)
+        assert np.sign(y - ankle_y) == (outward if "outer" in corner else -outward)
