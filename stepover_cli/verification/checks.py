@@ -46,12 +46,14 @@ def groups(config: RobotConfig) -> dict[str, tuple[str, ...]]:
 
 
 def evaluate(s: Signals, record: PlanRecord, joint_names: list[str], period: float,
-             weight: float, obstacle_links: tuple[str, ...], settings: VerifySettings,
-             config: RobotConfig) -> tuple[Check, ...]:
-    """Every check of the run, in the order of the report: fall, obstacle, balance, feet,
-    joints. ``period`` is the sample period of ``s`` (s), ``weight`` the robot's (N),
-    ``obstacle_links`` the robot links that touched the obstacle."""
+             weight: float, obstacle_links: tuple[str, ...], self_links: tuple[str, ...],
+             settings: VerifySettings, config: RobotConfig) -> tuple[Check, ...]:
+    """Every check of the run, in the order of the report: fall, obstacle, self collision,
+    balance, feet, joints. ``period`` is the sample period of ``s`` (s), ``weight`` the
+    robot's (N), ``obstacle_links`` the robot links that touched the obstacle, ``self_links``
+    the pairs of its links that touched each other."""
     return (fall_checks(s, settings) + obstacle_checks(s, period, obstacle_links, settings)
+            + (self_collision_check(s, period, self_links),)
             + balance_checks(s, period, settings)
             + feet_checks(s, record, weight, settings)
             + joint_checks(s, joint_names, settings, config))
@@ -93,6 +95,16 @@ def obstacle_checks(s: Signals, period: float, links: tuple[str, ...],
     )
 
 
+def self_collision_check(s: Signals, period: float, pairs: tuple[str, ...]) -> Check:
+    """No two links of the robot touch (a link and its parent excepted, and the pairs that
+    overlap at half-sitting by construction: world.py)."""
+    touching = s.self_contacts > 0
+    first = (f"{', '.join(pairs)}, first at {_at(s, np.argmax(touching))}" if touching.any()
+             else "never")
+    return limit("self collision", touching.sum() * period, 0.0, "s",
+                 f"time any two links of the robot touch; {first}")
+
+
 def balance_checks(s: Signals, period: float, settings: VerifySettings) -> tuple[Check, ...]:
     """The ZMP measured from the contact forces inside the support polygon and on its plan."""
     standing = s.contact.any(axis=1)
@@ -118,7 +130,8 @@ def balance_checks(s: Signals, period: float, settings: VerifySettings) -> tuple
 
 def feet_checks(s: Signals, record: PlanRecord, weight: float,
                 settings: VerifySettings) -> tuple[Check, ...]:
-    """Stance feet do not slip, end where planned, and land softly."""
+    """No sole corner sinks into the ground; stance feet do not slip, end where planned, and
+    land softly."""
     stances = sorted(((start, end, i) for i, side in enumerate(SIDES)
                       for start, end in record.stance_intervals(side)), key=lambda p: p[0])
     drifts = [slip(s.times, s.sole_xyz[:, i, :2], s.contact[:, i], start, end)
@@ -132,7 +145,10 @@ def feet_checks(s: Signals, record: PlanRecord, weight: float,
              for f in landings]
     listed = "; ".join(f"{f.side} at {f.t_end:.2f} s: {p:.0f} N"
                        for f, p in zip(landings, peaks))
+    deepest = int(np.argmax(s.sole_depth))
     return (
+        limit("sole below ground", s.sole_depth[deepest], settings.sole_depth_max, "m",
+              f"deepest sole corner below the ground, at {_at(s, deepest)}"),
         limit("stance slip", max(drifts), settings.slip_max, "m",
               f"largest horizontal drift of a standing sole: {SIDES[worst_side]} foot standing "
               f"from {worst_start:.2f} s"),

@@ -23,8 +23,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet
 
+from .bullet import pybullet
 from .measure import CONTACT_FORCE_MIN, contact_rows, contact_wrenches, zmp_from_wrench
 from .world import World
 
@@ -132,7 +132,9 @@ class Recording:
     CoM frame; ``sole_xyz`` (M, 2, 3), ``sole_quat`` (M, 2, 4) the sole frames; ``com``
     (M, 3) the whole-body CoM; ``clearance`` (M,) the robot-obstacle distance (capped at
     ``CLEARANCE_CAP``); ``obstacle_contacts`` (M,) contact points with the obstacle summed over
-    the period and ``obstacle_links`` the robot links that touched it; ``correction`` (M, 2, 2)
+    the period and ``obstacle_links`` the robot links that touched it; ``self_contacts`` (M,)
+    contact points between two links of the robot summed over the period and ``self_links``
+    the pairs that touched ("LLEG_LINK5 / RLEG_LINK5"); ``correction`` (M, 2, 2)
     the stabilizer's ankle pitch and roll corrections (rad); ``fell_at`` the time the run was
     stopped because the robot fell, or None; ``snapshots`` (time, RGB image) pairs.
     """
@@ -150,6 +152,8 @@ class Recording:
     clearance: np.ndarray
     obstacle_contacts: np.ndarray
     obstacle_links: tuple[str, ...]
+    self_contacts: np.ndarray
+    self_links: tuple[str, ...]
     correction: np.ndarray
     fell_at: float | None
     snapshots: tuple[tuple[float, np.ndarray], ...]
@@ -189,7 +193,7 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     shots = {int(round(t / (stride * dt))) - 1: t for t in snapshot_times}
     state = {"correction": np.zeros((2, 2)), "rate": np.zeros((2, 2)), "alone": np.zeros(2)}
     log: dict[str, list] = {key: [] for key in Recording.__dataclass_fields__}
-    touched: set[str] = set()
+    touched: dict[str, set[str]] = {"obstacle": set(), "self": set()}
     settle(world, plan.start, playback)
     fell_at = None
     for period in range(periods):
@@ -210,18 +214,20 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
             fell_at = float(plan.times[steps[-1]])
             break
     arrays = {key: np.array(log[key], dtype=float) for key in log
-              if key not in ("snapshots", "obstacle_links", "fell_at")}
-    return Recording(**arrays, obstacle_links=tuple(sorted(touched)), fell_at=fell_at,
+              if key not in ("snapshots", "obstacle_links", "self_links", "fell_at")}
+    return Recording(**arrays, obstacle_links=tuple(sorted(touched["obstacle"])),
+                     self_links=tuple(sorted(touched["self"])), fell_at=fell_at,
                      snapshots=tuple(log["snapshots"]))
 
 
 def _play(world: World, plan: Schedule, playback: Playback, ankles: np.ndarray, steps,
-          state: dict, touched: set) -> dict:
+          state: dict, touched: dict[str, set[str]]) -> dict:
     """Run the simulation over ``steps``: the period's mean contact wrench, sums of the joint
-    velocities and torques and of the obstacle contacts, the last joint angles."""
+    velocities and torques, of the obstacle contacts and of the contacts between the robot's
+    own links, the last joint angles; the links that touched added to ``touched``."""
     c, robot, dt, joints = world.client, world.robot, world.time_step, world.joints.tolist()
     stabilizer = playback.stabilizer
-    sums = {"tau": 0.0, "qd": 0.0, "obstacle": 0}
+    sums = {"tau": 0.0, "qd": 0.0, "obstacle": 0, "self": 0}
     rows = []
     for k in steps:
         target = plan.q[k]
@@ -238,7 +244,11 @@ def _play(world: World, plan: Schedule, playback: Playback, ankles: np.ndarray, 
         sums["qd"] = sums["qd"] + np.array([s[1] for s in states])
         hits = c.getContactPoints(robot, world.obstacle)
         sums["obstacle"] += len(hits)
-        touched.update(world.link_names[h[3] + 1] for h in hits)
+        touched["obstacle"].update(world.link_names[h[3] + 1] for h in hits)
+        own = c.getContactPoints(robot, robot)
+        sums["self"] += len(own)
+        touched["self"].update(" / ".join(sorted((world.link_names[h[3] + 1],
+                                                  world.link_names[h[4] + 1]))) for h in own)
     sums["wrench"] = contact_wrenches(np.array(rows), world.feet, len(steps)).mean(axis=0)
     sums["q"] = np.array([s[0] for s in states])
     return sums
@@ -257,7 +267,7 @@ def _sample(world: World, t: float, sums: dict, stride: int) -> dict:
             "base_quat": base_quat, "sole_xyz": [s[4] for s in soles],
             "sole_quat": [s[5] for s in soles], "com": world.masses @ coms / world.mass,
             "clearance": min(distances, default=CLEARANCE_CAP),
-            "obstacle_contacts": sums["obstacle"]}
+            "obstacle_contacts": sums["obstacle"], "self_contacts": sums["self"]}
 
 
 def _stabilize(stabilizer: Stabilizer, state: dict, sample: dict, zmp_ref: np.ndarray,

@@ -8,7 +8,6 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 import numpy as np
-import pybullet
 
 from ..config import Profile, RobotConfig, resolve_profile
 from ..config.profile import VerifySettings
@@ -16,6 +15,7 @@ from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
 from ..motion.planned_robot import planned_robot
 from ..motion.readers import MotionDirectory, read_motion
+from .bullet import pybullet
 from .checks import evaluate, groups
 from .figures import figures
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
@@ -48,11 +48,12 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
     world, playback, recording = _simulate(motion, config, settings, progress)
     measured = signals(recording, world, motion)
     checks = evaluate(measured, motion.record, names, playback.stride * world.time_step,
-                      world.weight, recording.obstacle_links, settings, config)
+                      world.weight, recording.obstacle_links, recording.self_links, settings,
+                      config)
     columns = {g: [names.index(n) for n in joints] for g, joints in groups(config).items()}
     report = VerifyReport(
         passed=all(c.passed for c in checks), checks=checks,
-        settings=_settings(chosen.name, settings, playback, world.time_step),
+        settings=_settings(chosen.name, settings, playback, world),
         run=_run(measured, recording, motion, columns, world.weight))
     files = write_report(
         motion.path / "verify", report, motion.path.resolve().name,
@@ -101,8 +102,7 @@ def _version(package: str) -> str:
         return "unknown"
 
 
-def _settings(profile: str, settings: VerifySettings, playback: Playback,
-              time_step: float) -> dict:
+def _settings(profile: str, settings: VerifySettings, playback: Playback, world: World) -> dict:
     """The simulation's settings as report.json lists them."""
     stabilizer = {"on": settings.stabilizer}
     if settings.stabilizer:
@@ -110,13 +110,16 @@ def _settings(profile: str, settings: VerifySettings, playback: Playback,
                           time_constant=settings.stabilizer_time_constant,
                           limit=settings.stabilizer_limit)
     return {
-        "profile": profile, "sim_rate": settings.sim_rate, "time_step": time_step,
+        "profile": profile, "sim_rate": settings.sim_rate, "time_step": world.time_step,
         "solver": f"Dantzig LCP, constraint force mixing {CONSTRAINT_FORCE_MIXING:g}",
-        "record_period": playback.stride * time_step,
+        "record_period": playback.stride * world.time_step,
         "servo": {"control": "POSITION_CONTROL", "position_gain": settings.position_gain,
                   "velocity_gain": settings.velocity_gain, "force_cap": "URDF effort limit",
                   "velocity_cap": "none"},
         "contact": {"friction": settings.friction, "restitution": 0.0},
+        "self_collision": {"unchecked": "a link and its parent, the bodies of a multi-axis "
+                                       "joint, pairs in contact at half-sitting",
+                           "unchecked_pairs": [list(p) for p in world.unchecked]},
         "settle_time": settings.settle_time, "hold_time": settings.hold_time,
         "fall_height": settings.fall_height, "stabilizer": stabilizer,
         "zmp_reference": "zmp_ref (the planned, desired ZMP)",

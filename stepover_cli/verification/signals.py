@@ -39,7 +39,9 @@ class Signals:
     [[x_min, x_max], [y_min, y_max]]; ``q``, ``qd``, ``tau``
     (M, J) joint angles, velocities and motor torques; ``use_position``, ``use_velocity``,
     ``use_torque`` (M, J) their fractions of the URDF's limits; ``root_z_plan`` (M,) the
-    planned WAIST height; ``clearance`` (M,) and ``obstacle_contacts`` (M,) as recorded.
+    planned WAIST height; ``sole_depth`` (M,) how far the lowest sole corner is below the
+    ground (m, negative above it); ``clearance`` (M,), ``obstacle_contacts`` (M,) and
+    ``self_contacts`` (M,) as recorded.
     """
 
     times: np.ndarray
@@ -63,8 +65,10 @@ class Signals:
     use_velocity: np.ndarray
     use_torque: np.ndarray
     root_z_plan: np.ndarray
+    sole_depth: np.ndarray
     clearance: np.ndarray
     obstacle_contacts: np.ndarray
+    self_contacts: np.ndarray
 
     @property
     def zmp_error(self) -> np.ndarray:
@@ -79,6 +83,7 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
     sole_rotation = Rotation.from_quat(recording.sole_quat.reshape(-1, 4))
     corners = sole_corners_in_world(world.sole, recording.sole_xyz.reshape(-1, 3),
                                     sole_rotation.as_matrix())
+    depth = -corners[:, :, 2].reshape(len(t), -1).min(axis=1)
     corners = corners[:, :, :2].reshape(len(t), 2, 4, 2)
     contact = recording.wrench[:, :2, 2] > CONTACT_FORCE_MIN
     zmp = zmp_from_wrench(moving_average(recording.wrench.sum(axis=1), ZMP_WINDOW))
@@ -96,4 +101,5 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
         use_position=utilisation(recording.q, world.lower, world.upper),
         use_velocity=np.abs(recording.qd) / world.velocity_limit,
         use_torque=np.abs(recording.tau) / world.effort_limit, root_z_plan=plan_z[:, 0],
-        clearance=recording.clearance, obstacle_contacts=recording.obstacle_contacts)
+        sole_depth=depth, clearance=recording.clearance,
+        obstacle_contacts=recording.obstacle_contacts, self_contacts=recording.self_contacts)

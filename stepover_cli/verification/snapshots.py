@@ -6,9 +6,9 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-import pybullet
 
 from ..motion.record import ObstacleRecord, PlanRecord
+from .bullet import pybullet
 from .world import World
 
 PERIOD = 0.64

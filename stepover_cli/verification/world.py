@@ -19,20 +19,25 @@ PyBullet runs in DIRECT mode (no window). Contact parameters, applied to every b
 The URDF's inertias are used as written (``URDF_USE_INERTIA_FROM_FILE``). PyBullet reports
 the root link by its inertial frame (its CoM); ``root_inertial`` converts it to the WAIST
 frame of the plan.
+
+The robot collides with itself (``URDF_USE_SELF_COLLISION``), except a link with its parent
+(``URDF_USE_SELF_COLLISION_EXCLUDE_PARENT``: the two bodies of a joint meet at the joint by
+construction) and the bodies of one multi-axis joint with each other. A joint whose origin is
+its parent link's origin makes that link a mere connector between intersecting axes (HRP-2's
+hips, ankles, shoulders, elbows, wrists, chest and neck); the bodies on either side of the
+whole joint (thigh and waist across the hip, shank and foot across the ankle) meet at the
+joint as a parent and child do, and their convex collision shapes overlap by construction:
+at half-sitting in the hips and shoulders, at a strong ankle pitch in the ankles, where the
+real robot's joint limits keep its shells apart. Any pair still in contact at half-sitting is
+left out as well (none on HRP-2): it would report a contact at every instant of every motion.
 """
 
 from __future__ import annotations
 
-import ctypes
-import os
-import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet
-from pybullet_utils.bullet_client import BulletClient
+import yourdfpy
 from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
@@ -40,6 +45,7 @@ from ..constants import GRAVITY
 from ..errors import InputError
 from ..motion.record import ObstacleRecord
 from ..robot.geometry import sole_corners_in_world
+from .bullet import BulletClient, pybullet, silenced
 
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
@@ -48,6 +54,8 @@ ROBOT_LINK_FRICTION = 1.0
 GROUND_VISUAL_SIZE = 20.0
 """m, side of the grey square drawn as the ground in the snapshots."""
 OBSTACLE_RGBA = (0.85, 0.45, 0.15, 1.0)
+URDF_FLAGS = (pybullet.URDF_USE_INERTIA_FROM_FILE | pybullet.URDF_USE_SELF_COLLISION
+              | pybullet.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT)
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,7 +66,9 @@ class World:
     indices, right then left: the sole frames (beneath the ankles) and the foot links that
     carry the sole boxes. ``masses`` are the link masses (kg), root first, in PyBullet's
     link order (-1, 0, 1, ...). ``root_inertial`` is the root's CoM frame in the WAIST frame
-    (position, quaternion x y z w).
+    (position, quaternion x y z w). ``unchecked`` names the link pairs (besides a link and
+    its parent) left out of the self-collision: the bodies of a multi-axis joint and the pairs
+    in contact at half-sitting.
     """
 
     client: BulletClient
@@ -75,6 +85,7 @@ class World:
     masses: np.ndarray
     root_inertial: tuple[np.ndarray, np.ndarray]
     link_names: tuple[str, ...]
+    unchecked: tuple[tuple[str, str], ...]
     sole: Sole
     time_step: float
 
@@ -101,7 +112,7 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
     world frame, ``height``, ``width`` (along the walking direction) and ``length`` (m): the
     box of its real size, not of its safety margins.
     """
-    with quiet_stdout():
+    with silenced(1):
         client = BulletClient(connection_mode=pybullet.DIRECT)
         client.setGravity(0.0, 0.0, -GRAVITY)
         client.setTimeStep(time_step)
@@ -111,7 +122,7 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
         ground = _ground(client, friction)
         box = _obstacle(client, obstacle, friction)
         try:
-            robot = client.loadURDF(str(urdf_path), flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+            robot = client.loadURDF(str(urdf_path), flags=URDF_FLAGS)
         except pybullet.error as exc:
             client.disconnect()
             raise InputError(urdf_path, "", "a URDF that PyBullet can load", str(exc)) from None
@@ -132,30 +143,62 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
                               angularDamping=0.0, jointDamping=0.0)
     dynamics = client.getDynamicsInfo(robot, -1)
     masses = np.array([client.getDynamicsInfo(robot, link)[0] for link in range(-1, count)])
+    index = {name: i - 1 for i, name in enumerate((client.getBodyInfo(robot)[0].decode(),)
+                                                  + link_names)}
+    unchecked = sorted(tuple(sorted(pair, key=index.get)) for pair in joint_bodies(urdf_path))
+    for a, b in unchecked:
+        client.setCollisionFilterPair(robot, robot, index[a], index[b], 0)
+    all_links = ("root",) + link_names
+    unchecked += [(all_links[a + 1], all_links[b + 1]) for a, b in _exclude_overlaps(
+        client, robot, {names[n]: angle for n, angle in config.half_sitting().items()})]
     return World(client=client, robot=robot, ground=ground, obstacle=box, joints=joints,
                  lower=np.array([i[8] for i in info]), upper=np.array([i[9] for i in info]),
                  velocity_limit=np.array([i[11] for i in info]),
                  effort_limit=np.array([i[10] for i in info]), soles=soles, feet=feet,
                  masses=masses, root_inertial=(np.array(dynamics[3]), np.array(dynamics[4])),
-                 link_names=("root",) + link_names, sole=config.sole, time_step=time_step)
+                 link_names=all_links,
+                 unchecked=tuple(unchecked),
+                 sole=config.sole, time_step=time_step)
 
 
-@contextmanager
-def quiet_stdout() -> Iterator[None]:
-    """Send what the C library prints on the standard output (PyBullet's banner and solver
-    messages) to the null device, so that stdout carries only the program's own output."""
-    libc = ctypes.CDLL(None)
-    sys.stdout.flush()
-    libc.fflush(None)
-    saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
-    os.dup2(null, 1)
-    try:
-        yield
-    finally:
-        libc.fflush(None)
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(null)
+def joint_bodies(urdf_path) -> set[frozenset[str]]:
+    """The pairs of links (names) that are bodies of one multi-axis joint: across each chain
+    of joints that start at their parent link's origin, every two of the links from the
+    chain's top (the parent of its first connector link) down to the chain's last child, a
+    link and its parent excepted (PyBullet leaves those out already)."""
+    joints = yourdfpy.URDF.load(str(urdf_path), load_meshes=False,
+                                build_scene_graph=False).robot.joints
+    carrying = {j.child: j for j in joints}
+
+    def at_parent_origin(joint) -> bool:
+        return joint.type != "fixed" and (joint.origin is None
+                                          or not np.any(joint.origin[:3, 3]))
+
+    pairs = set()
+    for joint in filter(at_parent_origin, joints):
+        chain = [joint.child, joint.parent]
+        while chain[-1] in carrying and at_parent_origin(carrying[chain[-1]]):
+            chain.append(carrying[chain[-1]].parent)
+        if chain[-1] in carrying:
+            chain.append(carrying[chain[-1]].parent)
+        pairs.update(frozenset((a, b)) for i, a in enumerate(chain) for b in chain[i + 2:])
+    return pairs
+
+
+def _exclude_overlaps(client: BulletClient, robot: int, posture: dict[int, float]
+                      ) -> tuple[tuple[int, int], ...]:
+    """Turn off the collision of the link pairs in contact at ``posture`` (joint index to
+    angle, rad; the others at 0) and return them (PyBullet link indices, root -1)."""
+    for joint, angle in posture.items():
+        client.resetJointState(robot, joint, angle, 0.0)
+    client.performCollisionDetection()
+    pairs = tuple(sorted({tuple(sorted((c[3], c[4])))
+                          for c in client.getContactPoints(robot, robot)}))
+    for a, b in pairs:
+        client.setCollisionFilterPair(robot, robot, a, b, 0)
+    for joint in posture:
+        client.resetJointState(robot, joint, 0.0, 0.0)
+    return pairs
 
 
 def _ground(client: BulletClient, friction: float) -> int:

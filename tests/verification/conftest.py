@@ -99,3 +99,15 @@ def stand_still(directory: Path, duration: float) -> None:
     write_record(directory, replace(
         record, duration=duration, swings=(),
         footsteps=tuple(f for f in record.footsteps if not f.swings)))
+
+
+def turn_joints(directory: Path, offsets: dict[str, float], start: float, end: float) -> None:
+    """Add ``offsets`` (rad) to the named joints of the .pos file, ramped in linearly from
+    ``start`` to ``end`` (s) and held to the last sample."""
+    path = hrpsys_files(directory)[0]
+    names = read_record(directory).joint_names
+    times, q = read_sequence(path)
+    ramp = np.clip((times - start) / (end - start), 0.0, 1.0)
+    for name, offset in offsets.items():
+        q[:, names.index(name)] += offset * ramp
+    write_sequence(path, times, q)

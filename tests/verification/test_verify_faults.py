@@ -4,7 +4,14 @@ import pytest
 
 from stepover_cli.verification import verify_motion
 
-from .conftest import copy_motion, move_obstacle, speed_up, swing_joints
+from .conftest import (
+    copy_motion,
+    move_obstacle,
+    speed_up,
+    stand_still,
+    swing_joints,
+    turn_joints,
+)
 
 FALL = {"root height error", "root tilt"}
 
@@ -44,6 +51,15 @@ def waving_arms(sample_motion):
     return failed(directory)
 
 
+@pytest.fixture(scope="module")
+def feet_crossed(sample_motion):
+    """Standing, the hips turn both feet in by 0.6 rad until the toes cross."""
+    directory = copy_motion(sample_motion, "feet-crossed")
+    stand_still(directory, 3.0)
+    turn_joints(directory, {"RLEG_JOINT0": 0.6, "LLEG_JOINT0": -0.6}, 1.0, 2.5)
+    return verify_motion(directory, progress=False)
+
+
 def test_twice_as_fast_falls(twice_as_fast):
     assert FALL <= twice_as_fast
 
@@ -59,3 +75,9 @@ def test_a_joint_beyond_its_velocity_limit_is_named(fast_wrist):
 def test_arms_swung_hard_tip_the_robot(waving_arms):
     assert "support margin" in waving_arms
     assert FALL <= waving_arms
+
+
+def test_feet_crossing_each_other_are_a_self_collision(feet_crossed):
+    checks = {c.name: c for c in feet_crossed.checks}
+    assert not checks["self collision"].passed
+    assert "LLEG_LINK5 / RLEG_LINK5" in checks["self collision"].detail

@@ -40,6 +40,8 @@ def test_sample_stays_up_clear_of_the_obstacle_and_on_its_plan(sample_report):
     checks = {c.name: c for c in sample_report.checks}
     assert checks["root height error"].value < 0.01
     assert checks["obstacle contact"].value == 0.0
+    assert checks["self collision"].value == 0.0
+    assert checks["sole below ground"].value < 0.001
     assert checks["obstacle clearance"].value > 0.02
     assert checks["support margin"].value > 0.02
     assert checks["ZMP error RMS"].value < 0.005

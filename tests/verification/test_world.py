@@ -1,0 +1,50 @@
+"""The PyBullet world: the robot collides with itself, but not at rest and not across the
+bodies of one joint."""
+
+import numpy as np
+import pytest
+
+from stepover_cli.config import resolve_robot
+from stepover_cli.motion.record import ObstacleRecord, SafetyMargin
+from stepover_cli.verification.world import build_world, joint_bodies, place_robot
+
+
+@pytest.fixture(scope="module")
+def world():
+    config = resolve_robot("hrp2")
+    obstacle = ObstacleRecord(position=(0.8, 0.0), yaw=0.0, height=0.15, width=0.05,
+                              length=1.0, safety_margin=SafetyMargin(0.03, 0.03))
+    built = build_world(config.urdf_path, config, obstacle, 0.8, 0.001)
+    yield built, config
+    built.close()
+
+
+def own_contacts(world, config, turn: dict[str, float]) -> set[tuple[str, str]]:
+    """The pairs of the robot's links in contact at half-sitting with ``turn`` added (rad)."""
+    posture = config.half_sitting()
+    q = np.array([posture.get(n, 0.0) + turn.get(n, 0.0) for n in config.joint_names])
+    place_robot(world, q, np.array([0.0, 0.0, 0.65]), np.zeros(3))
+    world.client.performCollisionDetection()
+    return {tuple(sorted((world.link_names[c[3] + 1], world.link_names[c[4] + 1])))
+            for c in world.client.getContactPoints(world.robot, world.robot)}
+
+
+def test_nothing_touches_at_half_sitting(world):
+    assert own_contacts(*world, {}) == set()
+
+
+def test_feet_turned_in_until_the_toes_cross_collide(world):
+    contacts = own_contacts(*world, {"RLEG_JOINT0": 0.6, "LLEG_JOINT0": -0.6})
+    assert ("LLEG_LINK5", "RLEG_LINK5") in contacts
+
+
+def test_only_bodies_of_one_joint_are_left_unchecked(world):
+    """The legs are always checked against each other and against the arms; what is left out
+    lies within one multi-axis joint: the hip (waist, thigh), the ankle (shank, foot)."""
+    built, config = world
+    for a, b in built.unchecked:
+        assert a[:4] == b[:4] or "WAIST" in (a, b) or "CHEST_LINK1" in (a, b), (a, b)
+    pairs = joint_bodies(config.urdf_path)
+    assert frozenset(("RLEG_LINK3", "RLEG_LINK5")) in pairs
+    assert frozenset(("WAIST", "LLEG_LINK2")) in pairs
+    assert frozenset(("RLEG_LINK2", "RLEG_LINK4")) not in pairs
