@@ -7,7 +7,7 @@ Defaults are the paper's values (Verrelst et al. 2006) or those of HRP-2's patte
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
@@ -174,11 +174,21 @@ class Profile:
     step_over: StepOverSettings = field(default_factory=StepOverSettings)
     feasibility: FeasibilitySettings = field(default_factory=FeasibilitySettings)
     verify: VerifySettings = field(default_factory=VerifySettings)
+    path: str = field(default="", compare=False,
+                      metadata={"doc": "(set by the loader: the file the profile was read from)"})
+
+    @property
+    def source(self) -> str:
+        """What an error on one of its fields names: the file, else the profile's name."""
+        return self.path or f"profile {self.name!r}"
 
 
 def load_profile(path: str | Path) -> Profile:
     """Read and validate a profile file; omitted fields take the paper's defaults."""
-    profile = from_mapping(Profile, read_yaml(Path(path)), str(path), "")
+    data = read_yaml(Path(path))
+    if "path" in data:
+        raise InputError(path, "path", "no such field: the loader sets it")
+    profile = replace(from_mapping(Profile, data, str(path), ""), path=str(path))
     check_consistent(profile, str(path))
     return profile
 

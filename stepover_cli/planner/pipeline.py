@@ -251,7 +251,7 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     """Plan the step over ``obstacle``; raises InfeasibleError with the binding reason, and
     InputError when the profile's feet standing side by side would touch."""
     check_stance_width(robot.config.sole, profile.walking.step_width,
-                       profile.margins.leg_clearance, f"profile {profile.name!r}")
+                       profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)
     crossing = crossing_frame(obstacle, profile, robot.config.sole.width)
     still = standing(robot)
