@@ -24,11 +24,19 @@ from ..robot.geometry import (
 )
 from ..robot.posture import configuration, frame_placements
 from .scene import OVER, SIDES, Scene
-from .style import OBSTACLE, SAFETY, SIDE_COLOUR, new_figure, polygon
+from .style import OBSTACLE, SAFETY, SIDE_COLOUR, Margins, grid_box, new_figure, polygon, suptitle
 
 CONTROL_POINTS = (("P1", "^", "eq. (6a-b)"), ("cap", "D", "cap height"),
                   ("P2", "v", "eq. (6c-d)"))
 SWING_WORDS = {"over1": "first", "over2": "second"}
+CORNERS = ("o₁", "o₂", "o₃", "o₄")
+"""Names of the safety box corners o_1..o_4 (section III-A), subscripts as characters."""
+SIZE = (9.5, 7.4)
+"""inches, the figure."""
+CROSSING_MARGINS = Margins(left=0.60, right=1.80, bottom=3.95, top=0.46)
+"""The swing-path panel on top, its legend on the right."""
+LAYOUT_MARGINS = Margins(left=0.55, right=0.10, bottom=0.88, top=4.31, wgap=0.45)
+"""The row of the three leg-layout panels (two-line titles) above the figure legend."""
 
 
 def obstacle_xz(points_world: np.ndarray, box: SafetyBox) -> np.ndarray:
@@ -147,8 +155,8 @@ def _crossing_panel(ax: Axes, scene: Scene) -> None:
                 label="extra knots (eq. 8)" if first else "_knots")
         _knot_soles(ax, scene, kind)
     for i, (x, z) in enumerate(scene.box.corners_xz):
-        ax.annotate(f"$o_{i + 1}$", (x, z), xytext=(-12 if x < 0 else 4, 3 if z > 0 else -10),
-                    textcoords="offset points", fontsize=8)
+        ax.annotate(CORNERS[i], (x, z), xytext=(-12 if x < 0 else 4, 3 if z > 0 else -10),
+                    textcoords="offset points", fontsize=9, fontstyle="italic")
     ax.set_title("(a) step-over swing paths of the sole point beneath the ankle", loc="left")
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
@@ -199,14 +207,14 @@ def moments(robot: Robot, scene: Scene) -> list[tuple[str, str, int]]:
 
 def side_view(scene: Scene, robot: Robot) -> Figure:
     """Side view in the obstacle frame: swing paths (Fig. 3) and leg layouts (Fig. 2)."""
-    fig = new_figure(9.5, 7.4)
-    grid = fig.add_gridspec(2, 3, height_ratios=(1.0, 1.0))
-    top = fig.add_subplot(grid[0, :])
+    fig = new_figure(*SIZE, CROSSING_MARGINS)
+    top = fig.add_subplot()
     top.set_gid("crossing")
     _crossing_panel(top, scene)
+    row = fig.add_gridspec(1, 3, **grid_box(*SIZE, LAYOUT_MARGINS, cols=3))
     first = None
     for column, (name, title, k) in enumerate(moments(robot, scene)):
-        ax = fig.add_subplot(grid[1, column], sharex=first, sharey=first)
+        ax = fig.add_subplot(row[0, column], sharex=first, sharey=first)
         first = first or ax
         ax.set_gid(name)
         _draw_obstacle(ax, scene)
@@ -223,6 +231,6 @@ def side_view(scene: Scene, robot: Robot) -> Figure:
     handles, labels = first.get_legend_handles_labels()
     keep = [i for i, label in enumerate(labels) if not label.startswith(("first", "second"))]
     fig.legend([handles[i] for i in keep], [labels[i] for i in keep],
-               loc="outside lower center", ncols=4, frameon=False)
-    fig.suptitle(f"Side view of the step over in the obstacle frame: {scene.name}")
+               loc="lower center", ncols=4, frameon=False)
+    suptitle(fig, f"Side view of the step over in the obstacle frame: {scene.name}")
     return fig

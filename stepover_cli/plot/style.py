@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
@@ -41,9 +43,49 @@ OVER_DS = "#fdb863"
 NOTE_BOX = {"boxstyle": "round,pad=0.4", "facecolor": "#fff7e6", "edgecolor": "#e08214"}
 
 
-def new_figure(width: float, height: float) -> Figure:
-    """A figure of ``width`` x ``height`` inches with constrained layout (no pyplot state)."""
-    return Figure(figsize=(width, height), layout="constrained")
+@dataclass(frozen=True)
+class Margins:
+    """The space (inches) a figure keeps around and between its panels for what is drawn
+    outside them: tick labels, axis labels, titles, legends and the figure title. The layout
+    is fixed before drawing, so no layout engine runs at save (the figure is drawn once)."""
+
+    left: float
+    right: float
+    bottom: float
+    top: float
+    hgap: float = 0.0
+    wgap: float = 0.0
+
+
+TITLE_TOP = 0.06
+"""inches from the top edge of the figure to the top of its title."""
+
+
+def new_figure(width: float, height: float, margins: Margins, rows: int = 1,
+               cols: int = 1) -> Figure:
+    """A figure of ``width`` x ``height`` inches (no pyplot state) whose grid of ``rows`` x
+    ``cols`` panels fills the box inside ``margins``."""
+    fig = Figure(figsize=(width, height))
+    fig.subplots_adjust(**grid_box(width, height, margins, rows, cols))
+    return fig
+
+
+def grid_box(width: float, height: float, margins: Margins, rows: int = 1,
+             cols: int = 1) -> dict[str, float]:
+    """The gridspec parameters (figure fractions; gaps as fractions of the mean panel size)
+    that put ``rows`` x ``cols`` panels inside ``margins`` on a ``width`` x ``height`` inch
+    figure."""
+    panel_w = (width - margins.left - margins.right - (cols - 1) * margins.wgap) / cols
+    panel_h = (height - margins.bottom - margins.top - (rows - 1) * margins.hgap) / rows
+    return {"left": margins.left / width, "right": 1.0 - margins.right / width,
+            "bottom": margins.bottom / height, "top": 1.0 - margins.top / height,
+            "wspace": margins.wgap / panel_w, "hspace": margins.hgap / panel_h}
+
+
+def suptitle(fig: Figure, text: str) -> None:
+    """The figure's title, centred at the top edge."""
+    height = fig.get_size_inches()[1]
+    fig.suptitle(text, y=1.0 - TITLE_TOP / height, va="top")
 
 
 def _bands(ax: Axes, intervals: np.ndarray, name: str, colour: str, alpha: float) -> None:
@@ -73,7 +115,7 @@ def phase_legend(fig: Figure) -> None:
                Patch(facecolor=SUPPORT_COLOUR["left"], alpha=0.4, label="left-foot support"),
                Patch(facecolor=OVER_DS, alpha=0.8, label="double support over the obstacle"),
                Patch(facecolor="white", edgecolor="#bbbbbb", label="double support")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=4, frameon=False)
+    fig.legend(handles=handles, loc="lower center", ncols=4, frameon=False)
 
 
 def note(ax: Axes, text: str) -> None:

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter, NullFormatter
 
 from ..config.robot_config import LEG_ROLES
 from .scene import SIDES, Scene
@@ -18,10 +19,12 @@ from .style import (
     SIDE_COLOUR,
     ZMP_REF,
     ZMP_STAGE,
+    Margins,
     mark_phases,
     new_figure,
     note,
     phase_legend,
+    suptitle,
 )
 
 FIG5_MARGIN = 0.6
@@ -30,8 +33,26 @@ FIG5_MARGIN = 0.6
 ZMP_ERROR_FLOOR = 1e-5
 """m, lower end of the ZMP error's log axis."""
 
+FIG4_MARGINS = Margins(left=0.64, right=1.80, bottom=0.72, top=0.46, hgap=0.32)
+FIG5_MARGINS = {True: Margins(left=0.62, right=2.70, bottom=0.72, top=0.30),
+                False: Margins(left=0.62, right=1.62, bottom=0.72, top=0.30)}
+"""By whether the hip without arm motion is recorded: its legend label is the longest."""
+JOINTS_MARGINS = Margins(left=0.60, right=0.08, bottom=0.72, top=0.46, hgap=0.32, wgap=0.50)
+ZMP_ERROR_MARGINS = Margins(left=0.62, right=2.75, bottom=0.72, top=0.30)
+
+SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
 NO_ARM_NOTE = ("hip without arm motion not recorded:\n"
                "plan with step_over.record_without_arms: true")
+
+
+def power_of_ten(value: float, _position: int) -> str:
+    """A log axis tick label: 10ⁿ in superscript characters for a power of ten (no math
+    text), the number itself otherwise."""
+    exponent = np.log10(value)
+    if not np.isclose(exponent, np.round(exponent)):
+        return f"{value:g}"
+    return "10" + str(int(np.round(exponent))).translate(SUPERSCRIPTS)
 
 
 def _legend_right(ax: Axes) -> None:
@@ -64,7 +85,7 @@ def _feet_panel(ax: Axes, scene: Scene, axis: int, letter: str) -> None:
 
 def fig4_zmp_com(scene: Scene) -> Figure:
     """The paper's Fig. 4: ZMP and CoG in x and y, feet x and z, against time (world frame)."""
-    fig = new_figure(8.5, 8.8)
+    fig = new_figure(8.5, 8.8, FIG4_MARGINS, rows=4)
     axes = fig.subplots(4, 1, sharex=True)
     for ax, gid in zip(axes, ("zmp_com_x", "zmp_com_y", "feet_x", "feet_z"), strict=True):
         ax.set_gid(gid)
@@ -80,9 +101,9 @@ def fig4_zmp_com(scene: Scene) -> Figure:
         _legend_right(ax)
     axes[-1].set_xlabel("t (s)")
     axes[-1].set_xlim(scene.times[0], scene.times[-1])
-    fig.suptitle(f"ZMP, CoG and foot motion: {scene.name} "
-                 f"(obstacle {100 * scene.obstacle.height:.0f} cm high, "
-                 f"{100 * scene.obstacle.width:.0f} cm wide)")
+    suptitle(fig, f"ZMP, CoG and foot motion: {scene.name} "
+                  f"(obstacle {100 * scene.obstacle.height:.0f} cm high, "
+                  f"{100 * scene.obstacle.width:.0f} cm wide)")
     phase_legend(fig)
     return fig
 
@@ -96,7 +117,7 @@ def fig5_arm_cog(scene: Scene) -> Figure:
     start = scene.steps["over1"].t_start - FIG5_MARGIN
     end = scene.steps["over2"].t_end + FIG5_MARGIN
     window = (t >= start) & (t <= end)
-    fig = new_figure(8.5, 4.2)
+    fig = new_figure(8.5, 4.2, FIG5_MARGINS[m.root_no_arms is not None])
     ax = fig.subplots()
     ax.set_gid("x")
     mark_phases(ax, scene)
@@ -118,7 +139,7 @@ def fig5_arm_cog(scene: Scene) -> Figure:
     ax.set_xlabel("t (s)")
     ax.set_ylabel("x (m)")
     _legend_right(ax)
-    fig.suptitle(f"Hip shift induced by the upper-body (arm) motion: {scene.name}")
+    suptitle(fig, f"Hip shift induced by the upper-body (arm) motion: {scene.name}")
     phase_legend(fig)
     return fig
 
@@ -126,7 +147,7 @@ def fig5_arm_cog(scene: Scene) -> Figure:
 def joints_legs(scene: Scene) -> Figure:
     """The twelve leg joint angles (rad) against time, the knee bound q_min on the knees."""
     config = scene.robot
-    fig = new_figure(9.0, 10.0)
+    fig = new_figure(9.0, 10.0, JOINTS_MARGINS, rows=len(LEG_ROLES), cols=2)
     axes = fig.subplots(len(LEG_ROLES), 2, sharex=True)
     knee = LEG_ROLES.index("knee")
     for column, (side, leg) in enumerate((("right", config.right_leg),
@@ -139,7 +160,7 @@ def joints_legs(scene: Scene) -> Figure:
             ax.plot(scene.times, angle, gid="angle", color=SIDE_COLOUR[side], label=joint)
             if row == knee:
                 ax.axhline(config.knee_min, gid="q_min", color="black", ls="--", lw=1.0,
-                           label=f"$q_{{min}}$ = {config.knee_min:.3f} rad "
+                           label=f"qₘᵢₙ = {config.knee_min:.3f} rad "
                                  f"({np.degrees(config.knee_min):.0f} deg)")
                 ax.legend(handles=ax.get_lines()[-1:], loc="upper left")
             low, high = np.round([angle.min(), angle.max()], 3) + 0.0
@@ -149,14 +170,14 @@ def joints_legs(scene: Scene) -> Figure:
     for ax in axes[:, 0]:
         ax.set_ylabel("angle (rad)")
     axes[-1, 0].set_xlim(scene.times[0], scene.times[-1])
-    fig.suptitle(f"Leg joint angles: {scene.name} (right leg left column, left leg right)")
+    suptitle(fig, f"Leg joint angles: {scene.name} (right leg left column, left leg right)")
     phase_legend(fig)
     return fig
 
 
 def zmp_error(scene: Scene) -> Figure:
     """|ZMP_multibody - ZMP_ref| (m) before and after the second preview stage (Fig. 1)."""
-    fig = new_figure(8.5, 3.8)
+    fig = new_figure(8.5, 3.8, ZMP_ERROR_MARGINS)
     ax = fig.subplots()
     ax.set_gid("error")
     mark_phases(ax, scene)
@@ -165,11 +186,13 @@ def zmp_error(scene: Scene) -> Figure:
         ax.plot(scene.times, error, gid=f"stage{stage}", color=ZMP_STAGE[stage], lw=0.9,
                 label=f"{words} the second stage (max {1000 * error.max():.1f} mm)")
     ax.set_yscale("log")
+    ax.yaxis.set_major_formatter(FuncFormatter(power_of_ten))
+    ax.yaxis.set_minor_formatter(NullFormatter())
     ax.set_ylim(bottom=ZMP_ERROR_FLOOR)
     ax.set_xlim(scene.times[0], scene.times[-1])
     ax.set_xlabel("t (s)")
-    ax.set_ylabel(r"$|ZMP_{multibody} - ZMP_{ref}|$ (m)")
+    ax.set_ylabel("|multibody ZMP − desired ZMP| (m)")
     _legend_right(ax)
-    fig.suptitle(f"Multibody ZMP error: {scene.name}")
+    suptitle(fig, f"Multibody ZMP error: {scene.name}")
     phase_legend(fig)
     return fig

@@ -10,10 +10,23 @@ from ..motion.record import FootstepRecord
 from ..planner.collision import SafetyBox
 from ..robot.geometry import rotate_xy, sole_corners_xy
 from .scene import Scene
-from .style import COM, OBSTACLE, SAFETY, SIDE_COLOUR, ZMP_REF, ZMP_STAGE, new_figure, polygon
+from .style import (
+    COM,
+    OBSTACLE,
+    SAFETY,
+    SIDE_COLOUR,
+    ZMP_REF,
+    ZMP_STAGE,
+    Margins,
+    new_figure,
+    polygon,
+    suptitle,
+)
 
 LABEL_INSET = 0.02
 """m from the sole's outer edge to the footstep's label."""
+
+MARGINS = Margins(left=0.72, right=0.22, bottom=0.90, top=0.30)
 
 
 def sole_point(step: FootstepRecord, x: float, y: float) -> np.ndarray:
@@ -39,7 +52,7 @@ def double_support_polygons(scene: Scene) -> list[np.ndarray]:
 def top_view(scene: Scene) -> Figure:
     """Footsteps, double-support polygons, desired ZMP and CoM paths, obstacle footprint and
     its safety box seen from above (world frame)."""
-    fig = new_figure(8.0, 6.4)
+    fig = new_figure(8.0, 6.4, MARGINS)
     ax = fig.subplots()
     ax.set_gid("top")
     box, obstacle = scene.box, scene.obstacle
@@ -71,6 +84,6 @@ def top_view(scene: Scene) -> Figure:
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    fig.legend(loc="outside lower center", ncols=4, frameon=False)
-    fig.suptitle(f"Footsteps, support polygons, ZMP and CoM from above: {scene.name}")
+    fig.legend(loc="lower center", ncols=4, frameon=False)
+    suptitle(fig, f"Footsteps, support polygons, ZMP and CoM from above: {scene.name}")
     return fig
