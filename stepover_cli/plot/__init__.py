@@ -11,34 +11,20 @@ plot leaves the previous figures as they were, never a mix of old and new.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-
-import matplotlib
-from matplotlib.figure import Figure
 
 from ..atomic import check_writable, replaced_directory
 from ..errors import InputError
 from ..motion.readers import read_motion
 from ..robot import load_robot
-from .record import ArtistData, FigureData, PanelData, describe
-from .scene import Scene, load_scene
-from .side_view import side_view
-from .style import STYLE
-from .time_series import fig4_zmp_com, fig5_arm_cog, joints_legs, zmp_error
-from .top_view import top_view
+from .record import ArtistData, FigureData, PanelData
+from .render import DRAWERS, FORMATS, Job, draw_all, save_figure
+from .scene import load_scene
 
 __all__ = ["ArtistData", "FigureData", "PanelData", "PlotResult", "plot_motion", "save_figure"]
 
-FORMATS = ("png", "svg", "pdf")
-FIGURES = ("fig4_zmp_com", "fig5_arm_cog", "side_view", "joints_legs", "zmp_error", "top_view")
-DPI = 120
-METADATA = {"png": {"Software": None},
-            "svg": {"Date": None, "Creator": None},
-            "pdf": {"CreationDate": None, "Creator": None, "Producer": None}}
-SAVE_STYLE = {"svg.hashsalt": "stepover"}
-"""A fixed salt for the ids in SVG files (matplotlib draws random ones otherwise)."""
+FIGURES = tuple(DRAWERS)
 
 
 @dataclass(frozen=True, eq=False)
@@ -49,23 +35,6 @@ class PlotResult:
     files: tuple[Path, ...]
     figures: dict[str, FigureData]
     missing: tuple[str, ...]
-
-
-def _drawers(scene: Scene) -> dict[str, Callable[[], Figure]]:
-    drawers = {"fig4_zmp_com": lambda: fig4_zmp_com(scene),
-               "fig5_arm_cog": lambda: fig5_arm_cog(scene),
-               "side_view": lambda: side_view(scene, load_robot(scene.robot)),
-               "joints_legs": lambda: joints_legs(scene),
-               "zmp_error": lambda: zmp_error(scene),
-               "top_view": lambda: top_view(scene)}
-    return {name: drawers[name] for name in FIGURES}
-
-
-def save_figure(fig: Figure, path: Path, fmt: str) -> None:
-    """Write ``fig`` to ``path`` with no date or software version in the file (same figure,
-    same bytes)."""
-    with open(path, "wb") as stream, matplotlib.rc_context(SAVE_STYLE):
-        fig.savefig(stream, format=fmt, dpi=DPI, metadata=METADATA[fmt])
 
 
 def check_replaceable(folder: Path) -> None:
@@ -96,13 +65,9 @@ def plot_motion(directory: str | Path, output: str | Path | None = None,
     check_replaceable(out)
     check_writable(out)
     scene = load_scene(motion_dir)
-    files, figures = [], {}
-    with matplotlib.rc_context(STYLE), replaced_directory(out) as staging:
-        for name, draw in _drawers(scene).items():
-            fig = draw()
-            save_figure(fig, staging / f"{name}.{fmt}", fmt)
-            files.append(out / f"{name}.{fmt}")
-            figures[name] = describe(name, fig)
+    with replaced_directory(out) as staging:
+        figures = draw_all(Job(scene, load_robot(scene.robot), staging, fmt))
+    files = tuple(out / f"{name}.{fmt}" for name in figures)
     missing = tuple(f"{name}: {' '.join(text.split())}" for name, data in figures.items()
                     for text in data.notes)
-    return PlotResult(files=tuple(files), figures=figures, missing=missing)
+    return PlotResult(files=files, figures=figures, missing=missing)

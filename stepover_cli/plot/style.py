@@ -28,7 +28,10 @@ STYLE = {
     "lines.linewidth": 1.2,
     "legend.framealpha": 0.9,
     "legend.borderaxespad": 0.3,
+    "axes.titley": 1.0,
 }
+"""The rc settings of every figure. Titles sit at a fixed height above their panels (the
+layout is fixed; matplotlib need not look for tick labels above a panel)."""
 
 SIDE_COLOUR = {"right": "#c0392b", "left": "#2166ac"}
 ZMP_REF = "#000000"

@@ -34,7 +34,7 @@ ZMP_ERROR_FLOOR = 1e-5
 """m, lower end of the ZMP error's log axis."""
 
 FIG4_MARGINS = Margins(left=0.64, right=1.80, bottom=0.72, top=0.46, hgap=0.32)
-FIG5_MARGINS = {True: Margins(left=0.62, right=2.70, bottom=0.72, top=0.30),
+FIG5_MARGINS = {True: Margins(left=0.62, right=2.95, bottom=0.72, top=0.30),
                 False: Margins(left=0.62, right=1.62, bottom=0.72, top=0.30)}
 """By whether the hip without arm motion is recorded: its legend label is the longest."""
 JOINTS_MARGINS = Margins(left=0.60, right=0.08, bottom=0.72, top=0.46, hgap=0.32, wgap=0.50)

@@ -10,16 +10,21 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from matplotlib import image
+from matplotlib import image, rc_context
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.transforms import Bbox
 
 from stepover_cli import InputError, plan, read_motion
 from stepover_cli.config import load_robot_config
 from stepover_cli.motion.readers import read_record
 from stepover_cli.motion.timeseries import read_timeseries
 from stepover_cli.planner.collision import segments_intersect_2d, to_obstacle_frame
-from stepover_cli.plot import plot_motion, save_figure
+from stepover_cli.plot import plot_motion, render, save_figure
+from stepover_cli.plot.render import DPI, DRAWERS
 from stepover_cli.plot.scene import load_scene
+from stepover_cli.plot.style import STYLE
 from stepover_cli.plot.time_series import zmp_error
+from stepover_cli.robot import load_robot
 
 REPO = Path(__file__).resolve().parents[2]
 SAMPLES = REPO / "samples"
@@ -110,6 +115,23 @@ def test_the_same_figure_gives_the_same_bytes(motion, tmp_path, fmt, header):
     if fmt == "svg":
         assert b"<svg" in data[:1000]
     assert sorted(p.name for p in tmp_path.iterdir()) == [first.name, second.name]
+
+
+def test_one_process_draws_what_two_draw(plotted, motion_dir, tmp_path, monkeypatch):
+    monkeypatch.setattr(render, "cores", lambda: 1)
+    alone = plot_motion(motion_dir, output=tmp_path)
+    assert [p.name for p in alone.files] == [p.name for p in plotted.files]
+    for mine, theirs in zip(alone.files, plotted.files, strict=True):
+        assert mine.read_bytes() == theirs.read_bytes(), mine.name
+    for name, figure in alone.figures.items():
+        other = plotted.figures[name]
+        assert (figure.title, figure.legend, figure.notes) == (other.title, other.legend,
+                                                               other.notes)
+        for panel_name, panel in figure.panels.items():
+            assert panel.artists.keys() == other.panel(panel_name).artists.keys()
+            for artist_name, artist in panel.artists.items():
+                np.testing.assert_array_equal(
+                    artist.points, other.panel(panel_name).artist(artist_name).points)
 
 
 def test_a_missing_motion_directory_is_an_input_error(tmp_path):
@@ -362,3 +384,75 @@ def test_top_view_footsteps_stay_off_the_safety_box(request, sample):
     assert len(panel.artist("double_support").paths) == sum(
         f.t_end > f.t_start for f in md.record.footsteps) + 1
 
+
+
+# --- layout ----------------------------------------------------------------------------------
+
+def _drawn(scene, name):
+    """Figure ``name`` of ``scene`` laid out as at save, and the renderer that measured it."""
+    with rc_context(STYLE):
+        fig = DRAWERS[name](scene, load_robot(scene.robot))
+        fig.set_dpi(DPI)
+        renderer = FigureCanvasAgg(fig).get_renderer()
+        fig.draw(renderer)
+    return fig, renderer
+
+
+def _overlap(a: Bbox, b: Bbox, tolerance: float = 0.5) -> bool:
+    width = min(a.x1, b.x1) - max(a.x0, b.x0)
+    height = min(a.y1, b.y1) - max(a.y0, b.y0)
+    return width > tolerance and height > tolerance
+
+
+def _inside(box: Bbox, canvas: Bbox, tolerance: float = 0.5) -> bool:
+    return (box.x0 >= canvas.x0 - tolerance and box.y0 >= canvas.y0 - tolerance
+            and box.x1 <= canvas.x1 + tolerance and box.y1 <= canvas.y1 + tolerance)
+
+
+def _layout_faults(fig, renderer) -> list[str]:
+    """Panels whose tick labels, axis labels, titles or legends leave the canvas or run into
+    another panel's; figure titles and legends that leave it or cover a panel."""
+    canvas = fig.bbox
+    panels = [(ax.get_gid() or f"axes {i}", ax.get_tightbbox(renderer))
+              for i, ax in enumerate(fig.axes)]
+    extras = [(f"text {t.get_text()[:30]!r}", t.get_window_extent(renderer))
+              for t in fig.texts if t.get_text()]
+    extras += [(f"legend {i}", lg.get_window_extent(renderer))
+               for i, lg in enumerate(fig.legends)]
+    faults = [f"{name} leaves the canvas" for name, box in panels + extras
+              if not _inside(box, canvas)]
+    faults += [f"{a} overlaps {b}" for i, (a, box_a) in enumerate(panels)
+               for b, box_b in panels[i + 1:] if _overlap(box_a, box_b)]
+    faults += [f"{a} overlaps {b}" for a, box_a in extras for b, box_b in panels
+               if _overlap(box_a, box_b)]
+    return faults
+
+
+@pytest.mark.parametrize("sample", ["paper", "yawed"])
+@pytest.mark.parametrize("name", FIGURES)
+def test_labels_titles_and_legends_stay_on_the_canvas_and_apart(request, sample, name):
+    md, _ = request.getfixturevalue(sample)
+    fig, renderer = _drawn(load_scene(md), name)
+    assert fig.get_layout_engine() is None
+    assert _layout_faults(fig, renderer) == []
+
+
+def test_fig5_layout_holds_the_label_of_the_hip_without_arm_motion(motion):
+    scene = load_scene(motion)
+    shifted = replace(scene.motion, root_no_arms=scene.motion.root_xyz[:, :2] - 0.1234)
+    fig, renderer = _drawn(replace(scene, motion=shifted), "fig5_arm_cog")
+    legend = fig.axes[0].get_legend().get_texts()
+    assert any("max shift 123.4 mm" in text.get_text() for text in legend)
+    assert _layout_faults(fig, renderer) == []
+
+
+def test_the_layout_check_sees_a_legend_off_the_canvas_and_overlapping_panels(motion):
+    fig, renderer = _drawn(load_scene(motion), "joints_legs")
+    fig.subplots_adjust(right=0.99, hspace=0.0)
+    fig.draw(renderer)
+    faults = _layout_faults(fig, renderer)
+    assert any("overlaps" in fault for fault in faults)
+    fig, renderer = _drawn(load_scene(motion), "zmp_error")
+    fig.subplots_adjust(right=0.9)
+    fig.draw(renderer)
+    assert "error leaves the canvas" in _layout_faults(fig, renderer)
