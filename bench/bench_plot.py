@@ -1,0 +1,73 @@
+"""Plot benchmark: wall time of the whole `stepover plot` command on the paper-15x5 sample
+(all figures, start-up included) and the in-process time of each figure.
+
+Target (issue "fast enough to search"): `stepover plot` under 2 s of wall time on a 2-core
+machine. Prints min and median of several runs.
+
+Run: python bench/bench_plot.py
+"""
+
+from __future__ import annotations
+
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
+RUNS = 5
+
+
+def summary(times: list[float]) -> str:
+    return f"min {min(times):6.3f} s  median {statistics.median(times):6.3f} s"
+
+
+def whole_command(motion: Path) -> None:
+    times = []
+    for _ in range(RUNS):
+        start = time.perf_counter()
+        proc = subprocess.run([sys.executable, "-m", "stepover_cli", "plot", str(motion)],
+                              cwd=ROOT, capture_output=True, text=True)
+        times.append(time.perf_counter() - start)
+        if proc.returncode:
+            sys.exit(f"stepover plot failed ({proc.returncode}): {proc.stderr}")
+    print(f"stepover plot paper-15x5, all figures, {RUNS} runs: {summary(times)}")
+
+
+def per_figure(motion: Path) -> None:
+    from stepover_cli.motion.readers import read_motion
+    from stepover_cli.plot.render import DRAWERS, Job
+    from stepover_cli.plot.scene import load_scene
+    from stepover_cli.robot import load_robot
+
+    start = time.perf_counter()
+    scene = load_scene(read_motion(motion))
+    robot = load_robot(scene.robot)
+    print(f"in-process, one process: read the motion, scene and robot "
+          f"{1000 * (time.perf_counter() - start):7.1f} ms")
+    with tempfile.TemporaryDirectory() as folder:
+        job = Job(scene, robot, Path(folder), "png")
+        for name in DRAWERS:
+            times = []
+            for _ in range(RUNS):
+                start = time.perf_counter()
+                job.draw(name)
+                times.append(time.perf_counter() - start)
+            print(f"  {name:14s} build, draw, save, describe  {summary(times)}")
+
+
+def main() -> None:
+    from stepover_cli import plan
+
+    with tempfile.TemporaryDirectory() as folder:
+        motion = Path(folder) / "paper-15x5"
+        plan(SAMPLE, output=motion)
+        whole_command(motion)
+        per_figure(motion)
+
+
+if __name__ == "__main__":
+    main()
