@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .atomic import check_writable
 from .config import (
@@ -20,10 +21,10 @@ from .config import (
     resolve_robot,
 )
 from .errors import InputError
-from .motion.plan_file import summary
-from .motion.writers import check_replaceable, write_motion
-from .planner.pipeline import Plan, plan_motion
-from .robot import Robot, load_robot
+
+if TYPE_CHECKING:
+    from .planner.pipeline import Plan
+    from .robot import Robot
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,6 +51,11 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     paper. Raises InputError (bad input) or InfeasibleError (the obstacle cannot be stepped
     over).
     """
+    from .motion.plan_file import summary
+    from .motion.writers import check_replaceable, write_motion
+    from .planner.pipeline import plan_motion
+    from .robot import load_robot
+
     obstacle_file = resolve_obstacle(obstacle_file)
     spec = load_obstacle(obstacle_file)
     robot_config = robot if isinstance(robot, RobotConfig) else resolve_robot(

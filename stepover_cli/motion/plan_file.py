@@ -10,11 +10,10 @@ import hashlib
 import math
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..planner.pipeline import Plan
-from ..robot import Robot
 from .record import (
     FORMAT,
     ControlPoint,
@@ -33,6 +32,10 @@ from .record import (
     SummaryRecord,
     SwingRecord,
 )
+
+if TYPE_CHECKING:
+    from ..planner.pipeline import Plan
+    from ..robot import Robot
 
 TIMESERIES = "timeseries.csv"
 
