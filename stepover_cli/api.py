@@ -117,3 +117,40 @@ def plot(motion_dir: str | Path, output: str | Path | None = None, fmt: str = "p
     from .plot import plot_motion
 
     return plot_motion(motion_dir, output=output, fmt=fmt)
+
+
+@dataclass(frozen=True, eq=False)
+class EnvelopeResult:
+    """An envelope run: its cells (``envelope.results``), where they ran, the files written
+    (envelope.csv, envelope.json, envelope.png) and the JSON summary."""
+
+    envelope: object
+    files: tuple[Path, ...]
+    summary: dict
+
+
+def envelope(output: str | Path, heights=None, widths=None, yaws_deg=(0.0,), laterals=(0.0,),
+             robot: str | None = None, profile: str | None = None, verify: bool = False,
+             workers: int | None = None, scheduler: str | None = None,
+             progress: bool | None = None) -> EnvelopeResult:
+    """Plan (and verify) every obstacle of the grid on Dask (``stepover envelope``): a local
+    cluster of ``workers`` processes (default: the CPU count), or the scheduler at
+    ``scheduler``. Cells already in ``output`` with the same robot, profile and ``verify``
+    are not computed again."""
+    import os
+
+    from .envelope.cells import Setup
+    from .envelope.grid import DEFAULT_HEIGHTS, DEFAULT_WIDTHS, cells
+    from .envelope.map import write_map
+    from .envelope.run import run_envelope
+    from .envelope.table import summary, write_tables
+
+    if workers is not None and workers < 1:
+        raise InputError("--workers", "", "a number of workers >= 1", workers)
+    setup = Setup(robot=resolve_robot(robot), profile=resolve_profile(profile), verify=verify,
+                  output=str(Path(output)))
+    grid = cells(heights or DEFAULT_HEIGHTS, widths or DEFAULT_WIDTHS, yaws_deg, laterals)
+    result = run_envelope(grid, setup, workers or os.cpu_count() or 1, scheduler, progress)
+    files = (*write_tables(Path(output), result, setup),
+             write_map(Path(output) / "envelope.png", result.results))
+    return EnvelopeResult(envelope=result, files=files, summary=summary(result, setup))

@@ -256,3 +256,46 @@ def samples(as_json):
     for row in rows:
         click.echo(f"{row['name']:<16} {row['height']:.3f} m high, {row['width']:.3f} m wide, "
                    f"yaw {row['yaw_deg']:g} deg, robot {row['robot'] or 'default'}")
+
+
+@main.command()
+@click.option("--heights", help="Obstacle heights O_h, comma-separated metres "
+              "(default 0.05,0.10,0.15,0.18,0.20,0.25).")
+@click.option("--widths", help="Obstacle widths O_w, comma-separated metres "
+              "(default 0.02,0.05,0.10,0.20,0.30).")
+@click.option("--yaw-deg", "yaws", help="Obstacle yaws, comma-separated degrees (default 0).")
+@click.option("--lateral", "laterals", help="Sideways offsets of the obstacle's centre, "
+              "comma-separated metres (default 0).")
+@click.option("--robot", help="Bundled robot name, or path to a robot.yaml or its folder.")
+@click.option("--profile", help="Bundled profile name, or path to a profile YAML.")
+@click.option("--verify", is_flag=True, help="Also verify every planned cell in simulation.")
+@click.option("--workers", type=int, help="Local Dask workers (default: the CPU count).")
+@click.option("--scheduler", help="Address of a running Dask scheduler (tcp://HOST:PORT) "
+              "instead of a local cluster.")
+@click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("envelope"), show_default=True, help="Folder of the results.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def envelope(heights, widths, yaws, laterals, robot, profile, verify, workers, scheduler,
+             output, as_json):
+    """Plan (and verify) a grid of obstacles on Dask; a table and a map in OUTPUT."""
+    from .api import envelope as envelope_api
+    from .envelope.grid import DEFAULT_HEIGHTS, DEFAULT_WIDTHS, parse_list
+
+    result = envelope_api(
+        output, heights=parse_list(heights, "--heights", DEFAULT_HEIGHTS, positive=True),
+        widths=parse_list(widths, "--widths", DEFAULT_WIDTHS, positive=True),
+        yaws_deg=parse_list(yaws, "--yaw-deg", (0.0,), positive=False),
+        laterals=parse_list(laterals, "--lateral", (0.0,), positive=False),
+        robot=robot, profile=profile, verify=verify, workers=workers, scheduler=scheduler)
+    info = dict(result.summary, files=[str(p) for p in result.files])
+    if as_json:
+        info.pop("results")
+        emit_json(info)
+        return
+    counts = ", ".join(f"{n} {o}" for o, n in info["outcomes"].items() if n)
+    engine = info["engine"]
+    where = (f" on {engine['workers']} {engine['kind']} worker(s) at {engine['scheduler']}"
+             if engine else "")
+    click.echo(f"{info['cells']} cells ({info['computed']} computed{where}): {counts}")
+    for path in result.files:
+        click.echo(str(path))

@@ -1,12 +1,14 @@
-"""Imports point down only: config -> robot -> planner -> motion -> verification, plot -> api
--> cli (DESIGN.md); the leaf modules (errors, constants, atomic) import nothing above them."""
+"""Imports point down only: config -> robot -> planner -> motion -> verification, plot ->
+envelope -> api -> cli (DESIGN.md); the leaf modules (errors, constants, atomic, progress)
+import nothing above them."""
 
 import ast
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "stepover_cli"
-LAYERS = {"errors": 0, "constants": 0, "atomic": 1, "config": 2, "robot": 3, "planner": 4,
-          "motion": 5, "verification": 6, "plot": 6, "api": 7, "cli": 8}
+LAYERS = {"errors": 0, "constants": 0, "progress": 0, "atomic": 1, "config": 2, "robot": 3, "planner": 4,
+          "motion": 5, "verification": 6, "plot": 6, "envelope": 7, "api": 8,
+          "entry": 9, "cli": 9, "__main__": 10}
 
 
 def unit_of(path: Path) -> str:
