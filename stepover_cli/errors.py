@@ -43,9 +43,19 @@ class InputError(StepoverError, ValueError):
 
 
 class InfeasibleError(StepoverError):
-    """The obstacle cannot be stepped over; the message is the binding reason (exit code 3)."""
+    """The obstacle cannot be stepped over; the message is the binding reason (exit code 3).
+
+    ``bound`` (the kind of bound, e.g. "joint speed") and ``joint`` (the joint or body it
+    concerns) name the binding bound for callers that show it apart from the message; None
+    when the raiser does not say.
+    """
 
     exit_code = 3
+
+    def __init__(self, *args: object, bound: str | None = None, joint: str | None = None):
+        super().__init__(*args)
+        self.bound = bound
+        self.joint = joint
 
 
 class SolverError(StepoverError):

@@ -27,3 +27,15 @@ def test_numpy_numbers_are_quoted_as_plain_numbers():
 def test_a_long_value_is_cut():
     text = quote("x" * 10_000)
     assert len(text) == MAX_QUOTED and text.endswith("...")
+
+
+def test_an_infeasible_error_names_its_binding_bound_and_keeps_its_message():
+    import pickle
+
+    plain = InfeasibleError("the left knee straightens")
+    message = "LLEG_JOINT3 turns too fast"
+    named = InfeasibleError(message, bound="joint speed", joint="LLEG_JOINT3")
+    assert (plain.bound, plain.joint) == (None, None)
+    assert str(named) == message and named.args == (message,)
+    copy = pickle.loads(pickle.dumps(named))
+    assert (str(copy), copy.bound, copy.joint) == (str(named), "joint speed", "LLEG_JOINT3")
