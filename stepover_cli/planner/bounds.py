@@ -384,7 +384,8 @@ PHRASES = {
     "leg reach": lambda m: f"the {m.subject} reaches {m.value:.4f} of its straight length",
     "safety box": lambda m: (f"the {m.subject} comes {_mm(m.value)} "
                              f"{'outside' if m.value >= 0 else 'inside'} the obstacle's "
-                             f"safety box"),
+                             f"safety box" + (f" (touching to {_mm(m.limit)} allowed)"
+                                              if m.limit < 0 else "")),
     "leg clearance": lambda m: (f"the legs come {_mm(m.value)} apart, {m.subject} (they "
                                 f"must keep {_mm(m.limit)}, margins.leg_clearance)"),
     "support polygon": lambda m: (f"the multibody ZMP is {_mm(m.value)} "

@@ -253,7 +253,12 @@ def test_the_safety_box_margin_is_negative_exactly_where_a_body_enters_the_box(p
     worst = bounds.clearance_margin("safety box", clearance, labels,
                                     np.repeat(times[window], len(segments.ids)), 0.0, 0.03)
     assert worst.margin < 0.0 and worst.subject in labels
-    assert "inside the obstacle's safety box" in worst.describe()
+    assert "inside the obstacle's safety box, at t = " in worst.describe()
+    touching = bounds.clearance_margin("safety box", [-0.0004], ["left sole heel"], [9.0],
+                                       -0.001, 0.03)
+    assert touching.margin == pytest.approx(0.02)
+    assert touching.describe() == ("the left sole heel comes 0.4 mm inside the obstacle's "
+                                   "safety box (touching to 1.0 mm allowed), at t = 9.000 s")
 
 
 def test_the_legs_clearance_is_scaled_by_the_profiles_minimum(paper):
