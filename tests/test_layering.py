@@ -6,7 +6,8 @@ import ast
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "stepover_cli"
-LAYERS = {"errors": 0, "constants": 0, "progress": 0, "atomic": 1, "config": 2, "robot": 3, "planner": 4,
+LAYERS = {"errors": 0, "constants": 0, "progress": 0, "atomic": 1, "config": 2, "robot": 3,
+          "planner": 4,
           "motion": 5, "verification": 6, "plot": 6, "envelope": 7, "api": 8,
           "cli": 9, "entry": 10, "__main__": 11}
 
