@@ -118,7 +118,7 @@ def _staged(target: Path) -> Iterator[Path]:
     try:
         yield staging
         os.chmod(staging, 0o755)
-        with _signals_held():
+        with signals_held():
             _swap(staging, target)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
@@ -136,9 +136,10 @@ def _swap(staging: Path, target: Path) -> None:
 
 
 @contextmanager
-def _signals_held() -> Iterator[None]:
-    """SIGINT and SIGTERM held back (delivered when the block ends): an interrupt between
-    the renames of a swap would leave no target at all."""
+def signals_held() -> Iterator[None]:
+    """SIGINT and SIGTERM held back, delivered when the block ends: for work an interrupt
+    must not cut in two (between the renames of a swap there would be no target at all; in
+    a compiled library's initialisation an interrupt turns into an ImportError)."""
     held = {signal.SIGINT, signal.SIGTERM}
     previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
     try:

@@ -6,6 +6,7 @@ import json
 import math
 import signal
 import sys
+from importlib import import_module
 from pathlib import Path
 
 import click
@@ -32,6 +33,17 @@ class Interrupted(Exception):
 
 def _interrupt(signum: int, _frame) -> None:
     raise Interrupted(signum)
+
+
+def preload(*modules: str) -> None:
+    """Import the modules a command needs with SIGINT and SIGTERM held back: compiled
+    libraries (Pinocchio, PyBullet, SciPy) turn an interrupt during their initialisation into
+    an ImportError; held, the interrupt arrives just after, as an interrupt."""
+    from .atomic import signals_held
+
+    with signals_held():
+        for module in modules:
+            import_module(module, __package__)
 
 
 def emit_json(payload: dict) -> None:
@@ -88,7 +100,8 @@ class Group(click.Group):
         try:
             return super().invoke(ctx)
         except KeyboardInterrupt:
-            raise Interrupted(signal.SIGINT) from None
+            pass
+        raise Interrupted(signal.SIGINT)
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})
@@ -117,6 +130,7 @@ def _figure(value) -> str:
 def plan(obstacle, output, robot, profile, basename, as_json):
     """Plan the step over OBSTACLE (a YAML file, or a bundled sample's name: see `stepover
     samples`) and write the motion directory."""
+    preload(".api", ".planner.pipeline", ".motion.writers")
     from .api import plan as plan_api
 
     result = plan_api(obstacle, output=output, robot=robot, profile=profile, name=basename)
@@ -142,6 +156,7 @@ def plan(obstacle, output, robot, profile, basename, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def verify(motion_dir, profile, stabilizer, as_json):
     """Play MOTION_DIR in a PyBullet dynamic simulation and check it."""
+    preload(".api", ".verification.run")
     from .api import verify as verify_api
 
     report = verify_api(motion_dir, profile=profile, stabilizer=stabilizer)
@@ -170,6 +185,7 @@ def verify(motion_dir, profile, stabilizer, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def plot(motion_dir, output, fmt, as_json):
     """Draw the figures of MOTION_DIR (the paper's Figs. 2-5 and more)."""
+    preload(".api", ".plot")
     from .api import plot as plot_api
 
     result = plot_api(motion_dir, output=output, fmt=fmt)
@@ -191,6 +207,7 @@ def plot(motion_dir, output, fmt, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def gains(profile, com_height, output, as_json):
     """Print the preview-control gains in the layout of PreviewControlParameters.ini."""
+    preload(".planner.preview_control")
     from .config import resolve_profile
     from .planner.preview_control import format_gains_ini, preview_gains
 
@@ -227,6 +244,7 @@ def robot() -> None:
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def robot_build(robot_dir, as_json):
     """Generate ROBOT_DIR's URDF from its model.yaml."""
+    preload(".robot.urdf_builder")
     from .robot.urdf_builder import write_robot
 
     urdf = write_robot(robot_dir)
@@ -278,6 +296,7 @@ def samples(as_json):
 def envelope(heights, widths, yaws, laterals, robot, profile, verify, workers, scheduler,
              output, as_json):
     """Plan (and verify) a grid of obstacles on Dask; a table and a map in OUTPUT."""
+    preload(".api", ".envelope.run", ".planner.pipeline", "distributed")
     from .api import envelope as envelope_api
     from .envelope.grid import DEFAULT_HEIGHTS, DEFAULT_WIDTHS, parse_list
 

@@ -9,6 +9,8 @@ def run() -> None:
     try:
         from .cli import main
     except KeyboardInterrupt:
+        main = None
+    if main is None:
         sys.stderr.write("stepover: interrupted\n")
         sys.exit(130)
     main()

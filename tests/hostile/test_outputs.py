@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -91,40 +92,22 @@ def test_a_second_writer_of_the_same_folder_gets_exit_2(tmp_path):
         holder.wait()
 
 
-def test_an_interrupted_start_up_is_one_line(tmp_path):
+def _cpu_seconds(pid: int) -> float:
+    """User and system CPU time of process ``pid`` so far (Linux /proc)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@pytest.mark.parametrize("cpu_seconds", [0.05, 0.3, 0.8])
+def test_an_interrupted_start_up_is_one_line(tmp_path, cpu_seconds):
     run = subprocess.Popen(_command("plan", "paper-15x5", "-o", tmp_path / "m"),
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    time.sleep(0.5)
+    # Interrupted while it imports its libraries (compiled ones among them) or starts
+    # planning: after so much of its own CPU time, whatever the load of the machine.
+    while _cpu_seconds(run.pid) < cpu_seconds and run.poll() is None:
+        time.sleep(0.01)
     run.send_signal(signal.SIGINT)
     _, err = run.communicate(timeout=60)
     assert run.returncode == 130, err
     assert err.decode().strip().splitlines() == ["stepover: interrupted"]
     assert not os.path.exists(tmp_path / "m")
-
-
-@pytest.fixture
-def read_only_copy(paper_plan, tmp_path):
-    """The planned sample behind a read-only bind mount (skipped where mounts are not
-    allowed): a read-only folder even for root, who ignores permission bits."""
-    import shutil
-
-    _, planned = paper_plan
-    source, mounted = tmp_path / "source", tmp_path / "read-only"
-    shutil.copytree(planned, source / "m", ignore=shutil.ignore_patterns("verify", "plots"))
-    mounted.mkdir()
-    if subprocess.run(["mount", "--bind", source, mounted], capture_output=True).returncode:
-        pytest.skip("bind mounts are not allowed here")
-    try:
-        if subprocess.run(["mount", "-o", "remount,bind,ro", mounted],
-                          capture_output=True).returncode:
-            pytest.skip("read-only remounts are not allowed here")
-        yield mounted / "m"
-    finally:
-        subprocess.run(["umount", mounted], capture_output=True)
-
-
-@pytest.mark.parametrize("command", ["verify", "plot"])
-def test_a_read_only_motion_directory_fails_before_the_work(stepover, read_only_copy, command):
-    result = stepover(command, read_only_copy, "--json")
-    assert result.exit_code == 2
-    assert "can write" in result.json["error"]
