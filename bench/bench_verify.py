@@ -1,34 +1,110 @@
 """Speed of ``stepover verify`` on the paper-15x5 sample: seconds of wall time per second of
-motion (target: under 1 on one core), for the whole verification (simulation, measurements,
-report and figures).
+motion, for the whole command (a fresh process: start-up, simulation, measurements, checks,
+report and figures), min and median of several runs, with the target beside it; then where
+the time goes, stage by stage, in the process (min and median of each stage).
 
-Run: python bench/bench_verify.py
+Run: python bench/bench_verify.py [RUNS]
 """
 
+import statistics
+import subprocess
+import sys
 import tempfile
 import time
+from collections import defaultdict
+from functools import wraps
 from pathlib import Path
 
 from stepover_cli import plan
-from stepover_cli.config import resolve_profile
-from stepover_cli.verification import verify_motion
+from stepover_cli.verification import playback, run
 
-SAMPLE = Path(__file__).resolve().parents[1] / "samples" / "paper-15x5.yaml"
+ROOT = Path(__file__).resolve().parents[1]
+SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
+TARGET = 0.5
+"""s of wall time per second of motion, the whole command (issue 10)."""
+STAGES = (("read motion", run, "read_motion"), ("build world", run, "build_world"),
+          ("settle", playback, "settle"), ("simulate", run, "simulate"),
+          ("measure", run, "signals"), ("checks", run, "evaluate"),
+          ("figures, report", run, "write_report"))
+"""The stages timed in the process: each a function of the verification, looked up by name
+at call time; "simulate" is reported without its "settle"."""
+
+
+def whole_command(motion: Path, runs: int) -> list[float]:
+    """Wall times (s) of ``python -m stepover_cli verify MOTION`` in a fresh process."""
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "stepover_cli", "verify", str(motion)], cwd=ROOT,
+                       check=True, capture_output=True)
+        times.append(time.perf_counter() - start)
+    return times
+
+
+def start_up(runs: int) -> list[float]:
+    """Wall times (s) of a fresh process importing what ``stepover verify`` imports first."""
+    code = "import stepover_cli.cli, stepover_cli.api, stepover_cli.verification.run"
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
+        times.append(time.perf_counter() - start)
+    return times
+
+
+def stages(motion: Path, runs: int) -> dict[str, list[float]]:
+    """Per-stage wall times (s) of ``runs`` in-process verifications, and their totals."""
+    spent: dict[str, list[float]] = defaultdict(list)
+    originals = {(module, name): getattr(module, name) for _, module, name in STAGES}
+
+    def timed(label, function):
+        @wraps(function)
+        def wrapper(*args, **kwargs):
+            start = time.perf_counter()
+            try:
+                return function(*args, **kwargs)
+            finally:
+                spent[label][-1] += time.perf_counter() - start
+        return wrapper
+
+    try:
+        for label, module, name in STAGES:
+            setattr(module, name, timed(label, originals[module, name]))
+        for _ in range(runs):
+            for label, _, _ in STAGES:
+                spent[label].append(0.0)
+            start = time.perf_counter()
+            run.verify_motion(motion, progress=False)
+            spent["total"].append(time.perf_counter() - start)
+            spent["simulate"][-1] -= spent["settle"][-1]
+    finally:
+        for (module, name), function in originals.items():
+            setattr(module, name, function)
+    spent["other"] = [t - sum(spent[label][i] for label, _, _ in STAGES)
+                      for i, t in enumerate(spent["total"])]
+    return spent
 
 
 def main() -> None:
+    runs = int(sys.argv[1]) if len(sys.argv) > 1 else 3
     with tempfile.TemporaryDirectory() as folder:
         motion = Path(folder) / "paper-15x5"
         duration = plan(SAMPLE, output=motion).motion.duration
-        settings = resolve_profile("paper").verify
-        start = time.perf_counter()
-        report = verify_motion(motion, progress=False)
-        wall = time.perf_counter() - start
-    simulated = settings.settle_time + report.run["simulated_time"]
-    print(f"verify paper-15x5: {duration:.2f} s of motion, {simulated:.2f} s simulated at "
-          f"{settings.sim_rate:.0f} Hz, {wall:.2f} s wall")
-    print(f"{wall / duration:.3f} s of wall time per second of motion "
-          f"({wall / simulated:.3f} per simulated second); passed: {report.passed}")
+        command = whole_command(motion, runs)
+        imports = start_up(runs)
+        spent = stages(motion, runs)
+    best, middle = min(command), statistics.median(command)
+    print(f"verify paper-15x5 ({duration:.2f} s of motion), whole command, {runs} runs: "
+          f"min {best:.2f} s, median {middle:.2f} s")
+    print(f"wall per second of motion: min {best / duration:.3f}, median "
+          f"{middle / duration:.3f} (target <= {TARGET}): "
+          f"{'met' if middle / duration <= TARGET else 'NOT met'}")
+    print(f"  {'start-up and imports':22s} min {min(imports):6.3f} s  median "
+          f"{statistics.median(imports):6.3f} s  (fresh process)")
+    for label in [s[0] for s in STAGES] + ["other", "total"]:
+        times = spent[label]
+        print(f"  {label:22s} min {min(times):6.3f} s  median {statistics.median(times):6.3f} s"
+              f"  ({statistics.median(times) / duration:.3f} per second of motion)")
 
 
 if __name__ == "__main__":

@@ -39,6 +39,5 @@ def silenced(*descriptors: int) -> Iterator[None]:
 
 with silenced(1, 2):
     import pybullet
-    from pybullet_utils.bullet_client import BulletClient
 
-__all__ = ["BulletClient", "pybullet", "silenced"]
+__all__ = ["pybullet", "silenced"]

@@ -20,16 +20,19 @@ TOUCHDOWN_WINDOW = (-0.1, 0.2)
 """s around a planned touch-down where its impact is looked for (early or late landing)."""
 
 
-def contact_rows(points, step: int) -> list[tuple]:
-    """PyBullet contact points of the robot (body A) with the ground as rows of numbers: the
-    step, the robot link, the point on the ground (3), the ground's normal (3) and the normal
-    force, then each friction direction (3) followed by its force (world frame, m, N)."""
-    return [(step, c[3], *c[6], *c[7], c[9], *c[11], c[10], *c[13], c[12]) for c in points]
+def contact_rows(steps, first_step: int) -> np.ndarray:
+    """PyBullet contact points of the robot (body A), ``steps`` a list of each step's points
+    from step ``first_step`` on, as rows (P, 19) of numbers: the step, the other body, the
+    robot link, the other body's link, the point on the other body (3), its normal (3) and the
+    normal force, then each friction direction (3) followed by its force (world frame, m, N)."""
+    return np.array([(k, c[2], c[3], c[4], *c[6], *c[7], c[9], *c[11], c[10], *c[13], c[12])
+                     for k, points in enumerate(steps, first_step) for c in points],
+                    dtype=float).reshape(-1, 19)
 
 
 def contact_wrenches(rows: np.ndarray, feet: tuple[int, int], steps: int) -> np.ndarray:
     """Contact force and moment about the world origin on each foot and on the other links,
-    at each step, from the ``contact_rows`` (P, 17) of ``steps`` steps.
+    at each step, from the ``contact_rows`` (P, 19) of ``steps`` steps with the ground.
 
     The force on the robot at a contact is the normal force along the ground's normal plus
     the two friction forces along their directions. Returns (steps, 3, 6): right foot, left
@@ -38,9 +41,9 @@ def contact_wrenches(rows: np.ndarray, feet: tuple[int, int], steps: int) -> np.
     out = np.zeros((steps, 3, 6))
     if len(rows) == 0:
         return out
-    step, link, (x, y, z) = rows[:, 0].astype(int), rows[:, 1], rows[:, 2:5].T
-    fx, fy, fz = (rows[:, 5:8] * rows[:, 8:9] + rows[:, 9:12] * rows[:, 12:13]
-                  + rows[:, 13:16] * rows[:, 16:17]).T
+    step, link, (x, y, z) = rows[:, 0].astype(int), rows[:, 2], rows[:, 4:7].T
+    fx, fy, fz = (rows[:, 7:10] * rows[:, 10:11] + rows[:, 11:14] * rows[:, 14:15]
+                  + rows[:, 15:18] * rows[:, 18:19]).T
     wrench = np.column_stack([fx, fy, fz, y * fz - z * fy, z * fx - x * fz, x * fy - y * fx])
     source = np.where(link == feet[0], 0, np.where(link == feet[1], 1, 2))
     np.add.at(out, (step, source), wrench)

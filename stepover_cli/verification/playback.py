@@ -159,21 +159,31 @@ class Recording:
     snapshots: tuple[tuple[float, np.ndarray], ...]
 
 
+def servo(world: World, playback: Playback) -> Callable[[list, list], None]:
+    """The command of the joint servos: a function setting every joint's position servo to
+    a target posture and velocity (.pos order, lists; rad, rad/s), its force capped at the
+    effort limit. The joint indices, force caps and gains are built once."""
+    client, robot, joints = world.client, world.robot, world.joints.tolist()
+    forces = world.effort_limit.tolist()
+    position_gains = [playback.position_gain] * len(joints)
+    velocity_gains = [playback.velocity_gain] * len(joints)
+    set_motors, mode = pybullet.setJointMotorControlArray, pybullet.POSITION_CONTROL
+
+    def command(q: list, qd: list) -> None:
+        set_motors(robot, joints, mode, targetPositions=q, targetVelocities=qd, forces=forces,
+                   positionGains=position_gains, velocityGains=velocity_gains,
+                   physicsClientId=client)
+
+    return command
+
+
 def settle(world: World, posture: np.ndarray, playback: Playback) -> None:
     """Stand for ``settle_time`` with the servos holding ``posture``."""
+    command, step, client = servo(world, playback), pybullet.stepSimulation, world.client
+    q, qd = posture.tolist(), [0.0] * len(posture)
     for _ in range(int(round(playback.settle_time / world.time_step))):
-        command(world, posture, np.zeros_like(posture), playback)
-        world.client.stepSimulation()
-
-
-def command(world: World, q: np.ndarray, qd: np.ndarray, playback: Playback) -> None:
-    """Set every joint's position servo: target ``q``, ``qd``, force capped at the effort."""
-    count = len(world.joints)
-    world.client.setJointMotorControlArray(
-        world.robot, world.joints.tolist(), pybullet.POSITION_CONTROL, targetPositions=q.tolist(),
-        targetVelocities=qd.tolist(), forces=world.effort_limit.tolist(),
-        positionGains=[playback.position_gain] * count,
-        velocityGains=[playback.velocity_gain] * count)
+        command(q, qd)
+        step(physicsClientId=client)
 
 
 def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarray,
@@ -187,99 +197,132 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     the period's mean ZMP and integrated at every step, so that the commands stay continuous.
     ``snapshot`` renders the scene at the periods nearest ``snapshot_times``; ``progress``
     receives the fraction played once per period.
+
+    Read at every step: the robot's contact points (the wrench is a period mean, and a contact
+    with the obstacle or between the robot's own links may last a single step) and the joint
+    states (the torques and velocities are period means); at each period's end the root pose,
+    the link frames and the obstacle distance. What is read goes straight into arrays
+    allocated for the whole run (no per-step Python objects left for the garbage collector
+    to scan).
     """
-    stride, dt = playback.stride, world.time_step
+    client, robot, dt, stride = world.client, world.robot, world.time_step, playback.stride
+    joints = world.joints.tolist()
+    step, contact_points = pybullet.stepSimulation, pybullet.getContactPoints
+    joint_states = pybullet.getJointStates
     periods = len(plan.times) // stride
     shots = {int(round(t / (stride * dt))) - 1: t for t in snapshot_times}
     state = {"correction": np.zeros((2, 2)), "rate": np.zeros((2, 2)), "alone": np.zeros(2)}
-    log: dict[str, list] = {key: [] for key in Recording.__dataclass_fields__}
-    touched: dict[str, set[str]] = {"obstacle": set(), "self": set()}
+    log = _allocate(periods, stride, len(joints))
+    rows, snapshots = [], []
+    command, (q, qd) = servo(world, playback), (plan.q.tolist(), plan.qd.tolist())
     settle(world, plan.start, playback)
-    fell_at = None
+    fell_at, period = None, -1
     for period in range(periods):
-        log["correction"].append(state["correction"])
-        steps = range(period * stride, (period + 1) * stride)
-        sums = _play(world, plan, playback, ankles, steps, state, touched)
-        sample = _sample(world, plan.times[steps[-1]], sums, stride)
-        for key, value in sample.items():
-            log[key].append(value)
+        log["correction"][period] = state["correction"]
+        points, first = [], period * stride
+        for k in range(first, first + stride):
+            command(_corrected(playback.stabilizer, state, plan.q[k], ankles, dt)
+                    if playback.stabilizer is not None else q[k], qd[k])
+            step(physicsClientId=client)
+            points.append(contact_points(robot, physicsClientId=client))
+            log["joints"][k] = [(s[0], s[1], s[3])
+                                for s in joint_states(robot, joints, physicsClientId=client)]
+        rows.append(contact_rows(points, first))
+        _read_period(world, log, period)
+        last = first + stride - 1
         if playback.stabilizer is not None:
-            _stabilize(playback.stabilizer, state, sample, plan.zmp_ref[steps[-1]], stride * dt)
+            _stabilize(playback.stabilizer, state, _period_wrench(world, rows[-1], first, stride),
+                       log["sole_quat"][period], plan.zmp_ref[last], stride * dt)
         if period in shots and snapshot is not None:
-            log["snapshots"].append((shots[period], snapshot()))
+            snapshots.append((shots[period], snapshot()))
         if progress is not None:
             progress((period + 1) / periods)
-        waist_z = sample["base_xyz"][2] - world.root_inertial[0][2]
-        if plan.root_z[steps[-1]] - waist_z > playback.fall_height:
-            fell_at = float(plan.times[steps[-1]])
+        if plan.root_z[last] - (log["base_xyz"][period, 2] - world.root_inertial[0][2]) \
+                > playback.fall_height:
+            fell_at = float(plan.times[last])
             break
-    arrays = {key: np.array(log[key], dtype=float) for key in log
-              if key not in ("snapshots", "obstacle_links", "self_links", "fell_at")}
-    return Recording(**arrays, obstacle_links=tuple(sorted(touched["obstacle"])),
-                     self_links=tuple(sorted(touched["self"])), fell_at=fell_at,
-                     snapshots=tuple(log["snapshots"]))
+    return _recording(world, plan.times[stride - 1::stride][:period + 1], stride, log,
+                      np.concatenate(rows), fell_at, tuple(snapshots))
 
 
-def _play(world: World, plan: Schedule, playback: Playback, ankles: np.ndarray, steps,
-          state: dict, touched: dict[str, set[str]]) -> dict:
-    """Run the simulation over ``steps``: the period's mean contact wrench, sums of the joint
-    velocities and torques, of the obstacle contacts and of the contacts between the robot's
-    own links, the last joint angles; the links that touched added to ``touched``."""
-    c, robot, dt, joints = world.client, world.robot, world.time_step, world.joints.tolist()
-    stabilizer = playback.stabilizer
-    sums = {"tau": 0.0, "qd": 0.0, "obstacle": 0, "self": 0}
-    rows = []
-    for k in steps:
-        target = plan.q[k]
-        if stabilizer is not None:
-            state["correction"] = np.clip(state["correction"] + dt * state["rate"],
-                                          -stabilizer.limit, stabilizer.limit)
-            target = target.copy()
-            target[ankles] += state["correction"]
-        command(world, target, plan.qd[k], playback)
-        c.stepSimulation()
-        rows += contact_rows(c.getContactPoints(robot, world.ground), k - steps[0])
-        states = c.getJointStates(robot, joints)
-        sums["tau"] = sums["tau"] + np.array([s[3] for s in states])
-        sums["qd"] = sums["qd"] + np.array([s[1] for s in states])
-        hits = c.getContactPoints(robot, world.obstacle)
-        sums["obstacle"] += len(hits)
-        touched["obstacle"].update(world.link_names[h[3] + 1] for h in hits)
-        own = c.getContactPoints(robot, robot)
-        sums["self"] += len(own)
-        touched["self"].update(" / ".join(sorted((world.link_names[h[3] + 1],
-                                                  world.link_names[h[4] + 1]))) for h in own)
-    sums["wrench"] = contact_wrenches(np.array(rows), world.feet, len(steps)).mean(axis=0)
-    sums["q"] = np.array([s[0] for s in states])
-    return sums
+def _allocate(periods: int, stride: int, joints: int) -> dict[str, np.ndarray]:
+    """The arrays ``simulate`` fills: per step the joint angles, velocities and torques
+    (steps, J, 3), per period the root pose, sole frames, CoM, obstacle distance and the
+    stabilizer's corrections."""
+    return {"joints": np.zeros((periods * stride, joints, 3)), "base_xyz": np.zeros((periods, 3)),
+            "base_quat": np.zeros((periods, 4)), "sole_xyz": np.zeros((periods, 2, 3)),
+            "sole_quat": np.zeros((periods, 2, 4)), "com": np.zeros((periods, 3)),
+            "clearance": np.zeros(periods), "correction": np.zeros((periods, 2, 2))}
 
 
-def _sample(world: World, t: float, sums: dict, stride: int) -> dict:
-    """One recorded sample: period means of the sums, the state at the period's end."""
-    c, robot = world.client, world.robot
-    base_xyz, base_quat = c.getBasePositionAndOrientation(robot)
-    frames = c.getLinkStates(robot, list(range(len(world.link_names) - 1)))
-    coms = np.vstack([base_xyz, [f[0] for f in frames]])
-    soles = [frames[s] for s in world.soles]
-    distances = [p[8] for p in c.getClosestPoints(robot, world.obstacle, CLEARANCE_CAP)]
-    return {"times": t, "wrench": sums["wrench"], "q": sums["q"],
-            "qd": sums["qd"] / stride, "tau": sums["tau"] / stride, "base_xyz": base_xyz,
-            "base_quat": base_quat, "sole_xyz": [s[4] for s in soles],
-            "sole_quat": [s[5] for s in soles], "com": world.masses @ coms / world.mass,
-            "clearance": min(distances, default=CLEARANCE_CAP),
-            "obstacle_contacts": sums["obstacle"], "self_contacts": sums["self"]}
+def _read_period(world: World, log: dict[str, np.ndarray], period: int) -> None:
+    """Read the state at the end of ``period`` into ``log``: root pose, sole frames, CoM,
+    robot-obstacle distance."""
+    client, robot = world.client, world.robot
+    base_xyz, base_quat = pybullet.getBasePositionAndOrientation(robot, physicsClientId=client)
+    frames = pybullet.getLinkStates(robot, list(range(len(world.link_names) - 1)),
+                                    physicsClientId=client)
+    coms = np.array([base_xyz, *(f[0] for f in frames)])
+    log["base_xyz"][period], log["base_quat"][period] = base_xyz, base_quat
+    log["sole_xyz"][period] = [frames[s][4] for s in world.soles]
+    log["sole_quat"][period] = [frames[s][5] for s in world.soles]
+    log["com"][period] = world.masses @ coms / world.mass
+    log["clearance"][period] = min((c[8] for c in pybullet.getClosestPoints(
+        robot, world.obstacle, CLEARANCE_CAP, physicsClientId=client)), default=CLEARANCE_CAP)
 
 
-def _stabilize(stabilizer: Stabilizer, state: dict, sample: dict, zmp_ref: np.ndarray,
-               period: float) -> None:
+def _corrected(stabilizer: Stabilizer, state: dict, q: np.ndarray, ankles: np.ndarray,
+               dt: float) -> list:
+    """The posture ``q`` with the stabilizer's ankle corrections, integrated over ``dt``."""
+    state["correction"] = np.clip(state["correction"] + dt * state["rate"], -stabilizer.limit,
+                                  stabilizer.limit)
+    target = q.copy()
+    target[ankles] += state["correction"]
+    return target.tolist()
+
+
+def _recording(world: World, times: np.ndarray, stride: int, log: dict[str, np.ndarray],
+               rows: np.ndarray, fell_at: float | None, snapshots: tuple) -> Recording:
+    """The Recording of the run that ``simulate`` read into ``log`` and the contact ``rows``
+    (``contact_rows``), its periods ending at ``times``."""
+    periods, names = len(times), world.link_names
+    period_of = rows[:, 0].astype(int) // stride
+    on = {body: rows[:, 1] == body for body in (world.ground, world.obstacle, world.robot)}
+    wrench = contact_wrenches(rows[on[world.ground]], world.feet, periods * stride)
+    joint = log["joints"][:periods * stride].reshape(periods, stride, -1, 3)
+    obstacle_links = {names[int(link) + 1] for link in rows[on[world.obstacle], 2]}
+    self_links = {" / ".join(sorted((names[int(a) + 1], names[int(b) + 1])))
+                  for a, b in rows[on[world.robot]][:, [2, 3]]}
+    return Recording(
+        times=times, wrench=wrench.reshape(periods, stride, 3, 6).mean(axis=1),
+        q=joint[:, -1, :, 0], qd=joint[:, :, :, 1].sum(axis=1) / stride,
+        tau=joint[:, :, :, 2].sum(axis=1) / stride,
+        **{key: log[key][:periods] for key in ("base_xyz", "base_quat", "sole_xyz", "sole_quat",
+                                               "com", "clearance", "correction")},
+        obstacle_contacts=np.bincount(period_of[on[world.obstacle]], minlength=periods),
+        obstacle_links=tuple(sorted(obstacle_links)),
+        self_contacts=np.bincount(period_of[on[world.robot]], minlength=periods),
+        self_links=tuple(sorted(self_links)), fell_at=fell_at, snapshots=snapshots)
+
+
+def _period_wrench(world: World, rows: np.ndarray, first: int, stride: int) -> np.ndarray:
+    """The mean contact wrench (3, 6) over the ``stride`` steps from ``first`` on, from their
+    ``contact_rows``."""
+    ground = rows[rows[:, 1] == world.ground]
+    ground[:, 0] -= first
+    return contact_wrenches(ground, world.feet, stride).mean(axis=0)
+
+
+def _stabilize(stabilizer: Stabilizer, state: dict, wrench: np.ndarray, sole_quat: np.ndarray,
+               zmp_ref: np.ndarray, period: float) -> None:
     """Update the stabilizer's ``state`` (``alone``: time each foot has stood alone on the
-    ground, s; ``rate`` of the corrections) from the period's mean contact wrench."""
-    wrench = sample["wrench"]
+    ground, s; ``rate`` of the corrections) from the mean contact ``wrench`` (3, 6) of the
+    last ``period`` (s) and the sole orientations (2, 4) at its end."""
     in_contact = wrench[:2, 2] > CONTACT_FORCE_MIN
     state["alone"] = np.where(in_contact & (in_contact.sum() == 1), state["alone"] + period, 0.0)
     error = zmp_from_wrench(wrench.sum(axis=0)) - zmp_ref
     stance = state["alone"] >= STANCE_DELAY
     if not np.isfinite(error).all():
         error, stance = np.zeros(2), np.zeros(2, dtype=bool)
-    yaw = np.array([pybullet.getEulerFromQuaternion(q)[2] for q in sample["sole_quat"]])
+    yaw = np.array([pybullet.getEulerFromQuaternion(q)[2] for q in sole_quat])
     state["rate"] = stabilizer.rate(state["correction"], error, yaw, stance)

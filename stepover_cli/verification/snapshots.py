@@ -43,8 +43,9 @@ def side_camera(world: World, obstacle: ObstacleRecord) -> Callable[[], np.ndarr
     projection = pybullet.computeProjectionMatrixFOV(FIELD_OF_VIEW, WIDTH / HEIGHT, 0.1, 10.0)
 
     def render() -> np.ndarray:
-        image = world.client.getCameraImage(WIDTH, HEIGHT, view, projection,
-                                            renderer=pybullet.ER_TINY_RENDERER)[2]
+        image = pybullet.getCameraImage(WIDTH, HEIGHT, view, projection,
+                                        renderer=pybullet.ER_TINY_RENDERER,
+                                        physicsClientId=world.client)[2]
         return np.asarray(image, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3]
 
     return render

@@ -45,7 +45,7 @@ from ..constants import GRAVITY
 from ..errors import InputError
 from ..motion.record import ObstacleRecord
 from ..robot.geometry import sole_corners_in_world
-from .bullet import BulletClient, pybullet, silenced
+from .bullet import pybullet, silenced
 
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
@@ -60,7 +60,8 @@ URDF_FLAGS = (pybullet.URDF_USE_INERTIA_FROM_FILE | pybullet.URDF_USE_SELF_COLLI
 
 @dataclass(frozen=True, eq=False)
 class World:
-    """A loaded simulation.
+    """A loaded simulation: ``client`` the physics server (every pybullet call's
+    physicsClientId), ``robot``, ``ground`` and ``obstacle`` its bodies.
 
     Joint arrays follow the .pos column order. ``soles`` and ``feet`` are PyBullet link
     indices, right then left: the sole frames (beneath the ankles) and the foot links that
@@ -71,7 +72,7 @@ class World:
     in contact at half-sitting.
     """
 
-    client: BulletClient
+    client: int
     robot: int
     ground: int
     obstacle: int
@@ -101,7 +102,7 @@ class World:
 
     def close(self) -> None:
         """Disconnect from the physics server."""
-        self.client.disconnect()
+        pybullet.disconnect(physicsClientId=self.client)
 
 
 def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, friction: float,
@@ -112,53 +113,54 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
     world frame, ``height``, ``width`` (along the walking direction) and ``length`` (m): the
     box of its real size, not of its safety margins.
     """
+    p = pybullet
     with silenced(1):
-        client = BulletClient(connection_mode=pybullet.DIRECT)
-        client.setGravity(0.0, 0.0, -GRAVITY)
-        client.setTimeStep(time_step)
-        client.setPhysicsEngineParameter(
-            constraintSolverType=pybullet.CONSTRAINT_SOLVER_LCP_DANTZIG,
-            globalCFM=CONSTRAINT_FORCE_MIXING)
+        client = p.connect(p.DIRECT)
+        p.setGravity(0.0, 0.0, -GRAVITY, physicsClientId=client)
+        p.setTimeStep(time_step, physicsClientId=client)
+        p.setPhysicsEngineParameter(constraintSolverType=p.CONSTRAINT_SOLVER_LCP_DANTZIG,
+                                    globalCFM=CONSTRAINT_FORCE_MIXING, physicsClientId=client)
         ground = _ground(client, friction)
         box = _obstacle(client, obstacle, friction)
         try:
-            robot = client.loadURDF(str(urdf_path), flags=URDF_FLAGS)
-        except pybullet.error as exc:
-            client.disconnect()
+            robot = p.loadURDF(str(urdf_path), flags=URDF_FLAGS, physicsClientId=client)
+        except p.error as exc:
+            p.disconnect(physicsClientId=client)
             raise InputError(urdf_path, "", "a URDF that PyBullet can load", str(exc)) from None
-    count = client.getNumJoints(robot)
-    names = {client.getJointInfo(robot, j)[1].decode(): j for j in range(count)}
-    link_names = tuple(client.getJointInfo(robot, j)[12].decode() for j in range(count))
+    count = p.getNumJoints(robot, physicsClientId=client)
+    info = [p.getJointInfo(robot, j, physicsClientId=client) for j in range(count)]
+    names = {i[1].decode(): j for j, i in enumerate(info)}
+    link_names = tuple(i[12].decode() for i in info)
     missing = [n for n in config.joint_names if n not in names]
     if missing:
-        client.disconnect()
+        p.disconnect(physicsClientId=client)
         raise InputError(urdf_path, "", f"the joints of {config.path}", f"no joint {missing[0]}")
     joints = np.array([names[n] for n in config.joint_names])
-    info = [client.getJointInfo(robot, int(j)) for j in joints]
+    played = [info[j] for j in joints]
     soles = tuple(link_names.index(leg.sole_frame) for leg in (config.right_leg, config.left_leg))
-    feet = tuple(client.getJointInfo(robot, s)[16] for s in soles)
+    feet = tuple(info[s][16] for s in soles)
     for link in range(-1, count):
-        client.changeDynamics(robot, link, lateralFriction=ROBOT_LINK_FRICTION, restitution=0.0,
-                              rollingFriction=0.0, spinningFriction=0.0, linearDamping=0.0,
-                              angularDamping=0.0, jointDamping=0.0)
-    dynamics = client.getDynamicsInfo(robot, -1)
-    masses = np.array([client.getDynamicsInfo(robot, link)[0] for link in range(-1, count)])
-    index = {name: i - 1 for i, name in enumerate((client.getBodyInfo(robot)[0].decode(),)
-                                                  + link_names)}
+        p.changeDynamics(robot, link, lateralFriction=ROBOT_LINK_FRICTION, restitution=0.0,
+                         rollingFriction=0.0, spinningFriction=0.0, linearDamping=0.0,
+                         angularDamping=0.0, jointDamping=0.0, physicsClientId=client)
+    dynamics = [p.getDynamicsInfo(robot, link, physicsClientId=client)
+                for link in range(-1, count)]
+    bodies = (p.getBodyInfo(robot, physicsClientId=client)[0].decode(),) + link_names
+    index = {name: i - 1 for i, name in enumerate(bodies)}
     unchecked = sorted(tuple(sorted(pair, key=index.get)) for pair in joint_bodies(urdf_path))
     for a, b in unchecked:
-        client.setCollisionFilterPair(robot, robot, index[a], index[b], 0)
+        p.setCollisionFilterPair(robot, robot, index[a], index[b], 0, physicsClientId=client)
     all_links = ("root",) + link_names
     unchecked += [(all_links[a + 1], all_links[b + 1]) for a, b in _exclude_overlaps(
         client, robot, {names[n]: angle for n, angle in config.half_sitting().items()})]
     return World(client=client, robot=robot, ground=ground, obstacle=box, joints=joints,
-                 lower=np.array([i[8] for i in info]), upper=np.array([i[9] for i in info]),
-                 velocity_limit=np.array([i[11] for i in info]),
-                 effort_limit=np.array([i[10] for i in info]), soles=soles, feet=feet,
-                 masses=masses, root_inertial=(np.array(dynamics[3]), np.array(dynamics[4])),
-                 link_names=all_links,
-                 unchecked=tuple(unchecked),
-                 sole=config.sole, time_step=time_step)
+                 lower=np.array([i[8] for i in played]), upper=np.array([i[9] for i in played]),
+                 velocity_limit=np.array([i[11] for i in played]),
+                 effort_limit=np.array([i[10] for i in played]), soles=soles, feet=feet,
+                 masses=np.array([d[0] for d in dynamics]),
+                 root_inertial=(np.array(dynamics[0][3]), np.array(dynamics[0][4])),
+                 link_names=all_links, unchecked=tuple(unchecked), sole=config.sole,
+                 time_step=time_step)
 
 
 def joint_bodies(urdf_path) -> set[frozenset[str]]:
@@ -185,43 +187,49 @@ def joint_bodies(urdf_path) -> set[frozenset[str]]:
     return pairs
 
 
-def _exclude_overlaps(client: BulletClient, robot: int, posture: dict[int, float]
+def _exclude_overlaps(client: int, robot: int, posture: dict[int, float]
                       ) -> tuple[tuple[int, int], ...]:
     """Turn off the collision of the link pairs in contact at ``posture`` (joint index to
     angle, rad; the others at 0) and return them (PyBullet link indices, root -1)."""
+    p = pybullet
     for joint, angle in posture.items():
-        client.resetJointState(robot, joint, angle, 0.0)
-    client.performCollisionDetection()
+        p.resetJointState(robot, joint, angle, 0.0, physicsClientId=client)
+    p.performCollisionDetection(physicsClientId=client)
     pairs = tuple(sorted({tuple(sorted((c[3], c[4])))
-                          for c in client.getContactPoints(robot, robot)}))
+                          for c in p.getContactPoints(robot, robot, physicsClientId=client)}))
     for a, b in pairs:
-        client.setCollisionFilterPair(robot, robot, a, b, 0)
+        p.setCollisionFilterPair(robot, robot, a, b, 0, physicsClientId=client)
     for joint in posture:
-        client.resetJointState(robot, joint, 0.0, 0.0)
+        p.resetJointState(robot, joint, 0.0, 0.0, physicsClientId=client)
     return pairs
 
 
-def _ground(client: BulletClient, friction: float) -> int:
+def _ground(client: int, friction: float) -> int:
     """The ground plane z = 0 (world frame), drawn as a grey square."""
-    visual = client.createVisualShape(pybullet.GEOM_BOX, rgbaColor=(0.6, 0.6, 0.6, 1.0),
-                                      halfExtents=(GROUND_VISUAL_SIZE / 2,) * 2 + (0.001,),
-                                      visualFramePosition=(0.0, 0.0, -0.001))
-    ground = client.createMultiBody(0.0, client.createCollisionShape(pybullet.GEOM_PLANE),
-                                    visual)
-    client.changeDynamics(ground, -1, lateralFriction=friction, restitution=0.0)
+    p = pybullet
+    visual = p.createVisualShape(p.GEOM_BOX, rgbaColor=(0.6, 0.6, 0.6, 1.0),
+                                 halfExtents=(GROUND_VISUAL_SIZE / 2,) * 2 + (0.001,),
+                                 visualFramePosition=(0.0, 0.0, -0.001), physicsClientId=client)
+    ground = p.createMultiBody(0.0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client),
+                               visual, physicsClientId=client)
+    p.changeDynamics(ground, -1, lateralFriction=friction, restitution=0.0,
+                     physicsClientId=client)
     return ground
 
 
-def _obstacle(client: BulletClient, obstacle: ObstacleRecord, friction: float) -> int:
+def _obstacle(client: int, obstacle: ObstacleRecord, friction: float) -> int:
     """The obstacle: a static box standing on the ground at its world pose."""
+    p = pybullet
     half = (obstacle.width / 2, obstacle.length / 2, obstacle.height / 2)
     x, y = obstacle.position
-    box = client.createMultiBody(
-        0.0, client.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half),
-        client.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=OBSTACLE_RGBA),
+    box = p.createMultiBody(
+        0.0, p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client),
+        p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=OBSTACLE_RGBA,
+                            physicsClientId=client),
         basePosition=(x, y, half[2]),
-        baseOrientation=client.getQuaternionFromEuler((0.0, 0.0, obstacle.yaw)))
-    client.changeDynamics(box, -1, lateralFriction=friction, restitution=0.0)
+        baseOrientation=p.getQuaternionFromEuler((0.0, 0.0, obstacle.yaw)),
+        physicsClientId=client)
+    p.changeDynamics(box, -1, lateralFriction=friction, restitution=0.0, physicsClientId=client)
     return box
 
 
@@ -245,16 +253,19 @@ def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.
 
     Returns the vertical shift applied, m.
     """
-    c = world.client
+    p, client, robot = pybullet, world.client, world.robot
     for joint, angle in zip(world.joints, q):
-        c.resetJointState(world.robot, int(joint), float(angle), 0.0)
+        p.resetJointState(robot, int(joint), float(angle), 0.0, physicsClientId=client)
     rotation = Rotation.from_euler("xyz", root_rpy)
-    c.resetBasePositionAndOrientation(world.robot, *inertial_from_root(world, root_xyz, rotation))
-    states = c.getLinkStates(world.robot, list(world.soles), computeForwardKinematics=1)
+    p.resetBasePositionAndOrientation(robot, *inertial_from_root(world, root_xyz, rotation),
+                                      physicsClientId=client)
+    states = p.getLinkStates(robot, list(world.soles), computeForwardKinematics=1,
+                             physicsClientId=client)
     lowest = min(sole_corners_in_world(world.sole, np.array(s[4]),
                                        Rotation.from_quat(s[5]).as_matrix())[:, 2].min()
                  for s in states)
     shifted = np.asarray(root_xyz, dtype=float) - (0.0, 0.0, lowest)
-    c.resetBasePositionAndOrientation(world.robot, *inertial_from_root(world, shifted, rotation))
-    c.resetBaseVelocity(world.robot, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    p.resetBasePositionAndOrientation(robot, *inertial_from_root(world, shifted, rotation),
+                                      physicsClientId=client)
+    p.resetBaseVelocity(robot, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), physicsClientId=client)
     return -float(lowest)

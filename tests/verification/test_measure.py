@@ -29,12 +29,12 @@ def contact(link, point, normal_force, friction=(0.0, 0.0)):
 
 
 def contact_wrench(points, feet):
-    return contact_wrenches(np.array(contact_rows(points, 0)), feet, 1)[0]
+    return contact_wrenches(contact_rows([points], 0), feet, 1)[0]
 
 
 def test_wrenches_are_summed_per_step():
-    rows = np.array(contact_rows([contact(RIGHT, (0.0, 0.0, 0.0), 10.0)], 0)
-                    + contact_rows([contact(RIGHT, (0.0, 0.0, 0.0), 20.0)] * 2, 2))
+    rows = contact_rows([[contact(RIGHT, (0.0, 0.0, 0.0), 10.0)], [],
+                         [contact(RIGHT, (0.0, 0.0, 0.0), 20.0)] * 2], 0)
     np.testing.assert_allclose(contact_wrenches(rows, (RIGHT, LEFT), 3)[:, 0, 2], [10, 0, 40])
 
 

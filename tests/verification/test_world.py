@@ -6,6 +6,7 @@ import pytest
 
 from stepover_cli.config import resolve_robot
 from stepover_cli.motion.record import ObstacleRecord, SafetyMargin
+from stepover_cli.verification.bullet import pybullet
 from stepover_cli.verification.world import build_world, joint_bodies, place_robot
 
 
@@ -24,9 +25,10 @@ def own_contacts(world, config, turn: dict[str, float]) -> set[tuple[str, str]]:
     posture = config.half_sitting()
     q = np.array([posture.get(n, 0.0) + turn.get(n, 0.0) for n in config.joint_names])
     place_robot(world, q, np.array([0.0, 0.0, 0.65]), np.zeros(3))
-    world.client.performCollisionDetection()
+    pybullet.performCollisionDetection(physicsClientId=world.client)
     return {tuple(sorted((world.link_names[c[3] + 1], world.link_names[c[4] + 1])))
-            for c in world.client.getContactPoints(world.robot, world.robot)}
+            for c in pybullet.getContactPoints(world.robot, world.robot,
+                                               physicsClientId=world.client)}
 
 
 def test_nothing_touches_at_half_sitting(world):
