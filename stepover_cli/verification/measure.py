@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.ndimage import maximum_filter1d, uniform_filter1d
-from scipy.spatial import ConvexHull
 
 CONTACT_FORCE_MIN = 5.0
 """N: a foot carrying less vertical force than this is not in contact (chosen: 1 % of the
@@ -17,6 +16,8 @@ computed from: a force-sensor ZMP's bandwidth (-3 dB near 18 Hz). The rigid feet
 simulation load a single corner for up to 10 ms at an impact, which no body tips on; the
 average spreads such transients as a sole's compliance does."""
 TOUCHDOWN_WINDOW = (-0.1, 0.2)
+HULL_TOLERANCE = 1e-12
+"""m: a point this close to an edge line counts as on it (collinear corners of two soles)."""
 """s around a planned touch-down where its impact is looked for (early or late landing)."""
 
 
@@ -78,13 +79,25 @@ def polygon_margin(points: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Signed distance (N,) from ``p`` (N, 2) to the edges of the convex hull of ``points``
     (N, M, 2): positive inside (the distance to the nearest edge), negative outside.
 
-    Each hull facet's equation n . x + d = 0 has a unit outward normal n, so -(n . p + d) is
-    the signed distance to its line; the margin is the smallest of them (outside the hull,
-    minus the distance to the farthest violated edge line, a lower bound of the true
-    distance that is exact near the polygon).
+    The hull's edges are the segments a -> b between two of the points with every point on
+    or to the left of the line (counter-clockwise); the signed distance to that line of a
+    point x is cross(b - a, x - a) / |b - a|, positive on the left. The margin is the
+    smallest over the edges (outside the hull, minus the distance to the farthest violated
+    edge line, a lower bound of the true distance that is exact near the polygon). All the
+    samples at once: every ordered pair of points is tried as an edge.
     """
-    return np.array([-(ConvexHull(corners).equations @ (*point, 1.0)).max()
-                     for corners, point in zip(points, p)])
+    first, second = np.nonzero(~np.eye(points.shape[1], dtype=bool))
+    start, edge = points[:, first], points[:, second] - points[:, first]
+    length = np.linalg.norm(edge, axis=-1)
+
+    def left(x: np.ndarray) -> np.ndarray:
+        offset = x - start[..., None, :]
+        return edge[..., 0, None] * offset[..., 1] - edge[..., 1, None] * offset[..., 0]
+
+    tolerance = HULL_TOLERANCE * length[..., None]
+    on_hull = (left(points[:, None]) >= -tolerance).all(axis=-1) & (length > HULL_TOLERANCE)
+    distance = left(p[:, None, None])[..., 0] / np.where(on_hull, length, 1.0)
+    return np.where(on_hull, distance, np.inf).min(axis=1)
 
 
 def support_margin(zmp: np.ndarray, corners: np.ndarray, contact: np.ndarray) -> np.ndarray:

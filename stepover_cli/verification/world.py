@@ -35,9 +35,9 @@ left out as well (none on HRP-2): it would report a contact at every instant of 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from xml.etree import ElementTree
 
 import numpy as np
-import yourdfpy
 from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
@@ -163,18 +163,33 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
                  time_step=time_step)
 
 
+@dataclass(frozen=True)
+class _Joint:
+    """A URDF joint: its type, parent and child links, origin in the parent link frame (m)."""
+
+    type: str
+    parent: str
+    child: str
+    origin_xyz: tuple[float, ...]
+
+    @classmethod
+    def read(cls, element: ElementTree.Element) -> _Joint:
+        origin = element.find("origin")
+        xyz = origin.get("xyz", "0 0 0") if origin is not None else "0 0 0"
+        return cls(element.get("type"), element.find("parent").get("link"),
+                   element.find("child").get("link"), tuple(float(v) for v in xyz.split()))
+
+
 def joint_bodies(urdf_path) -> set[frozenset[str]]:
     """The pairs of links (names) that are bodies of one multi-axis joint: across each chain
     of joints that start at their parent link's origin, every two of the links from the
     chain's top (the parent of its first connector link) down to the chain's last child, a
     link and its parent excepted (PyBullet leaves those out already)."""
-    joints = yourdfpy.URDF.load(str(urdf_path), load_meshes=False,
-                                build_scene_graph=False).robot.joints
+    joints = [_Joint.read(element) for element in ElementTree.parse(urdf_path).findall("joint")]
     carrying = {j.child: j for j in joints}
 
-    def at_parent_origin(joint) -> bool:
-        return joint.type != "fixed" and (joint.origin is None
-                                          or not np.any(joint.origin[:3, 3]))
+    def at_parent_origin(joint: _Joint) -> bool:
+        return joint.type != "fixed" and not any(joint.origin_xyz)
 
     pairs = set()
     for joint in filter(at_parent_origin, joints):
