@@ -1,6 +1,8 @@
 """The report's figures: ZMP, contact forces, torque use, snapshot strip.
 
-Drawn on matplotlib Figure objects (Agg canvas, no pyplot and no global state).
+Drawn on matplotlib Figure objects (Agg canvas, no pyplot and no global state), each with a
+fixed layout (no tight or constrained layout, which draw a figure once more to measure it):
+drawn once, when saved.
 """
 
 from __future__ import annotations
@@ -15,6 +17,10 @@ from .signals import Signals
 DPI = 110
 METADATA = {"Software": None}
 """No software version in the PNGs: the same run gives the same bytes."""
+SNAPSHOT_GAP = 0.03
+"""White between two snapshots of the strip, in widths of a snapshot."""
+STRIP_LAYOUT = {"left": 0.08, "right": 0.98, "bottom": 0.14, "top": 0.97}
+"""Margins (fractions of the figure) of the 9 x 3.5 in time plots: room for the labels."""
 
 
 def _save(figure, path: Path) -> Path:
@@ -48,7 +54,7 @@ def force_figure(s: Signals, weight: float, path: Path) -> Path:
     ax.set_xlabel("time (s)")
     ax.set_ylabel("vertical force (N)")
     ax.legend(loc="upper right", fontsize=8)
-    figure.tight_layout()
+    figure.subplots_adjust(**STRIP_LAYOUT)
     return _save(figure, path)
 
 
@@ -62,21 +68,25 @@ def torque_figure(s: Signals, columns: dict[str, list[int]], bound: float, path:
     ax.set_xlabel("time (s)")
     ax.set_ylabel("torque / effort limit (%)")
     ax.legend(loc="upper right", fontsize=8)
-    figure.tight_layout()
+    figure.subplots_adjust(**STRIP_LAYOUT)
     return _save(figure, path)
 
 
 def snapshot_strip(snapshots: tuple[tuple[float, np.ndarray], ...], path: Path) -> Path:
-    """The snapshots side by side, each titled with its time."""
+    """The snapshots side by side, each titled with its time: one image (the snapshots
+    joined with a white gap) on one axes, resampled once."""
     count = max(len(snapshots), 1)
     figure = Figure(figsize=(1.3 * count, 2.2))
-    axes = figure.subplots(1, count, squeeze=False)
-    for ax in axes[0]:
-        ax.axis("off")
-    for ax, (t, image) in zip(axes[0], snapshots):
-        ax.imshow(image)
-        ax.set_title(f"{t:.2f} s", fontsize=7)
-    figure.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.9, wspace=0.02)
+    ax = figure.add_axes((0.01, 0.01, 0.98, 0.89))
+    ax.axis("off")
+    if snapshots:
+        height, width = snapshots[0][1].shape[:2]
+        gap = np.full((height, round(SNAPSHOT_GAP * width), 3), 255, dtype=np.uint8)
+        strip = np.hstack([part for _, image in snapshots for part in (image, gap)][:-1])
+        ax.imshow(strip)
+        for i, (t, _) in enumerate(snapshots):
+            ax.text(i * (width + gap.shape[1]) + width / 2, -0.04 * height, f"{t:.2f} s",
+                    fontsize=7, ha="center", va="bottom")
     return _save(figure, path)
 
 
