@@ -1,11 +1,13 @@
 """Speed of ``stepover verify`` on the paper-15x5 sample: seconds of wall time per second of
 motion, for the whole command (a fresh process: start-up, simulation, measurements, checks,
-report and figures), min and median of several runs, with the target beside it; then where
-the time goes, stage by stage, in the process (min and median of each stage).
+report and figures), min and median of several runs, with the target beside it, and the
+process's CPU time (which other work on a shared machine inflates less); then where the
+time goes, stage by stage, in the process (min and median of each stage, wall).
 
 Run: python bench/bench_verify.py [RUNS]
 """
 
+import resource
 import statistics
 import subprocess
 import sys
@@ -30,15 +32,21 @@ STAGES = (("read motion", run, "read_motion"), ("build world", run, "build_world
 at call time; "simulate" is reported without its "settle"."""
 
 
-def whole_command(motion: Path, runs: int) -> list[float]:
-    """Wall times (s) of ``python -m stepover_cli verify MOTION`` in a fresh process."""
-    times = []
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def whole_command(motion: Path, runs: int) -> tuple[list[float], list[float]]:
+    """Wall and CPU times (s) of ``python -m stepover_cli verify MOTION`` in a fresh process."""
+    wall, cpu = [], []
     for _ in range(runs):
-        start = time.perf_counter()
+        start, used = time.perf_counter(), _children_cpu()
         subprocess.run([sys.executable, "-m", "stepover_cli", "verify", str(motion)], cwd=ROOT,
                        check=True, capture_output=True)
-        times.append(time.perf_counter() - start)
-    return times
+        wall.append(time.perf_counter() - start)
+        cpu.append(_children_cpu() - used)
+    return wall, cpu
 
 
 def start_up(runs: int) -> list[float]:
@@ -90,7 +98,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         motion = Path(folder) / "paper-15x5"
         duration = plan(SAMPLE, output=motion).motion.duration
-        command = whole_command(motion, runs)
+        command, cpu = whole_command(motion, runs)
         imports = start_up(runs)
         spent = stages(motion, runs)
     best, middle = min(command), statistics.median(command)
@@ -99,6 +107,8 @@ def main() -> None:
     print(f"wall per second of motion: min {best / duration:.3f}, median "
           f"{middle / duration:.3f} (target <= {TARGET}): "
           f"{'met' if middle / duration <= TARGET else 'NOT met'}")
+    print(f"CPU per second of motion: min {min(cpu) / duration:.3f}, median "
+          f"{statistics.median(cpu) / duration:.3f}")
     print(f"  {'start-up and imports':22s} min {min(imports):6.3f} s  median "
           f"{statistics.median(imports):6.3f} s  (fresh process)")
     for label in [s[0] for s in STAGES] + ["other", "total"]:
