@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.ndimage import maximum_filter1d, uniform_filter1d
-from scipy.spatial import ConvexHull
 
 CONTACT_FORCE_MIN = 5.0
 """N: a foot carrying less vertical force than this is not in contact (chosen: 1 % of the
@@ -17,19 +16,24 @@ computed from: a force-sensor ZMP's bandwidth (-3 dB near 18 Hz). The rigid feet
 simulation load a single corner for up to 10 ms at an impact, which no body tips on; the
 average spreads such transients as a sole's compliance does."""
 TOUCHDOWN_WINDOW = (-0.1, 0.2)
+HULL_TOLERANCE = 1e-12
+"""m: a point this close to an edge line counts as on it (collinear corners of two soles)."""
 """s around a planned touch-down where its impact is looked for (early or late landing)."""
 
 
-def contact_rows(points, step: int) -> list[tuple]:
-    """PyBullet contact points of the robot (body A) with the ground as rows of numbers: the
-    step, the robot link, the point on the ground (3), the ground's normal (3) and the normal
-    force, then each friction direction (3) followed by its force (world frame, m, N)."""
-    return [(step, c[3], *c[6], *c[7], c[9], *c[11], c[10], *c[13], c[12]) for c in points]
+def contact_rows(steps, first_step: int) -> np.ndarray:
+    """PyBullet contact points of the robot (body A), ``steps`` a list of each step's points
+    from step ``first_step`` on, as rows (P, 19) of numbers: the step, the other body, the
+    robot link, the other body's link, the point on the other body (3), its normal (3) and the
+    normal force, then each friction direction (3) followed by its force (world frame, m, N)."""
+    return np.array([(k, c[2], c[3], c[4], *c[6], *c[7], c[9], *c[11], c[10], *c[13], c[12])
+                     for k, points in enumerate(steps, first_step) for c in points],
+                    dtype=float).reshape(-1, 19)
 
 
 def contact_wrenches(rows: np.ndarray, feet: tuple[int, int], steps: int) -> np.ndarray:
     """Contact force and moment about the world origin on each foot and on the other links,
-    at each step, from the ``contact_rows`` (P, 17) of ``steps`` steps.
+    at each step, from the ``contact_rows`` (P, 19) of ``steps`` steps with the ground.
 
     The force on the robot at a contact is the normal force along the ground's normal plus
     the two friction forces along their directions. Returns (steps, 3, 6): right foot, left
@@ -38,9 +42,9 @@ def contact_wrenches(rows: np.ndarray, feet: tuple[int, int], steps: int) -> np.
     out = np.zeros((steps, 3, 6))
     if len(rows) == 0:
         return out
-    step, link, (x, y, z) = rows[:, 0].astype(int), rows[:, 1], rows[:, 2:5].T
-    fx, fy, fz = (rows[:, 5:8] * rows[:, 8:9] + rows[:, 9:12] * rows[:, 12:13]
-                  + rows[:, 13:16] * rows[:, 16:17]).T
+    step, link, (x, y, z) = rows[:, 0].astype(int), rows[:, 2], rows[:, 4:7].T
+    fx, fy, fz = (rows[:, 7:10] * rows[:, 10:11] + rows[:, 11:14] * rows[:, 14:15]
+                  + rows[:, 15:18] * rows[:, 18:19]).T
     wrench = np.column_stack([fx, fy, fz, y * fz - z * fy, z * fx - x * fz, x * fy - y * fx])
     source = np.where(link == feet[0], 0, np.where(link == feet[1], 1, 2))
     np.add.at(out, (step, source), wrench)
@@ -75,13 +79,25 @@ def polygon_margin(points: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Signed distance (N,) from ``p`` (N, 2) to the edges of the convex hull of ``points``
     (N, M, 2): positive inside (the distance to the nearest edge), negative outside.
 
-    Each hull facet's equation n . x + d = 0 has a unit outward normal n, so -(n . p + d) is
-    the signed distance to its line; the margin is the smallest of them (outside the hull,
-    minus the distance to the farthest violated edge line, a lower bound of the true
-    distance that is exact near the polygon).
+    The hull's edges are the segments a -> b between two of the points with every point on
+    or to the left of the line (counter-clockwise); the signed distance to that line of a
+    point x is cross(b - a, x - a) / |b - a|, positive on the left. The margin is the
+    smallest over the edges (outside the hull, minus the distance to the farthest violated
+    edge line, a lower bound of the true distance that is exact near the polygon). All the
+    samples at once: every ordered pair of points is tried as an edge.
     """
-    return np.array([-(ConvexHull(corners).equations @ (*point, 1.0)).max()
-                     for corners, point in zip(points, p)])
+    first, second = np.nonzero(~np.eye(points.shape[1], dtype=bool))
+    start, edge = points[:, first], points[:, second] - points[:, first]
+    length = np.linalg.norm(edge, axis=-1)
+
+    def left(x: np.ndarray) -> np.ndarray:
+        offset = x - start[..., None, :]
+        return edge[..., 0, None] * offset[..., 1] - edge[..., 1, None] * offset[..., 0]
+
+    tolerance = HULL_TOLERANCE * length[..., None]
+    on_hull = (left(points[:, None]) >= -tolerance).all(axis=-1) & (length > HULL_TOLERANCE)
+    distance = left(p[:, None, None])[..., 0] / np.where(on_hull, length, 1.0)
+    return np.where(on_hull, distance, np.inf).min(axis=1)
 
 
 def support_margin(zmp: np.ndarray, corners: np.ndarray, contact: np.ndarray) -> np.ndarray:
