@@ -16,11 +16,11 @@ from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
 from ..motion.planned_robot import planned_robot
 from ..motion.readers import MotionDirectory, read_motion
+from ..progress import progress_bar
 from .bullet import pybullet
 from .checks import evaluate, groups
 from .figures import figures
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
-from .progress import progress_bar
 from .report import VerifyReport, timeseries_csv, write_report
 from .signals import Signals, signals
 from .snapshots import side_camera, snapshot_times
