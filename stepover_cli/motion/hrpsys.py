@@ -17,7 +17,8 @@ import os
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial.transform import Rotation
+
+from ..robot.geometry import rpy_to_matrix
 
 ZMP_DIM = 3
 WAIST_DIM = 6
@@ -192,23 +193,14 @@ def read_waist(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     return read_sequence(path, WAIST_DIM)
 
 
-def waist_rotation(waist_rpy: np.ndarray) -> Rotation:
-    """Root link orientations in the world frame from roll, pitch, yaw (N, 3) in rad.
-
-    hrpsys (OpenHRP's hrp::rotFromRpy) composes R = Rz(yaw) Ry(pitch) Rx(roll): roll about
-    the fixed world x axis first, then pitch about world y, then yaw about world z, which is
-    scipy's extrinsic "xyz" sequence.
-    """
-    return Rotation.from_euler("xyz", np.asarray(waist_rpy, dtype=float))
-
-
 def zmp_in_root_frame(
     zmp_world: np.ndarray, waist_xyz: np.ndarray, waist_rpy: np.ndarray
 ) -> np.ndarray:
     """The ZMP in the root (waist) link frame, as a .zmp file holds it.
 
-    p^root = R_waist^T (p^world - p_waist), with R_waist = Rz(yaw) Ry(pitch) Rx(roll)
-    (see `waist_rotation`).
+    p^root = R_waist^T (p^world - p_waist), with R_waist = Rz(yaw) Ry(pitch) Rx(roll): hrpsys
+    (OpenHRP's hrp::rotFromRpy) turns by the roll about the fixed world x axis first, then by
+    the pitch about world y, then by the yaw about world z.
 
     Args:
         zmp_world: ZMP (N, 3) in the world frame (m).
@@ -219,4 +211,4 @@ def zmp_in_root_frame(
         ZMP (N, 3) in the root link frame (m).
     """
     offset = np.asarray(zmp_world, dtype=float) - np.asarray(waist_xyz, dtype=float)
-    return waist_rotation(waist_rpy).apply(offset, inverse=True)
+    return np.einsum("nji,nj->ni", rpy_to_matrix(np.asarray(waist_rpy, dtype=float)), offset)

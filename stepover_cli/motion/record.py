@@ -21,7 +21,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 from ..config.robot_config import Sole
 from ..errors import InputError
@@ -330,7 +329,10 @@ class PlanRecord:
 
     def support_polygon(self, t: float, sole: Sole) -> np.ndarray:
         """The support polygon at ``t`` (s): the convex hull (M, 2) of the sole rectangles of
-        the feet standing then, on their footholds, counter-clockwise, world frame."""
+        the feet standing then, on their footholds, counter-clockwise, world frame (scipy's
+        qhull, imported here: only the figures and the verification ask for the polygon)."""
+        from scipy.spatial import ConvexHull
+
         standing = self.stance(np.array([t]))[0]
         corners = np.vstack([sole_corners_xy(sole, step.position, step.yaw)
                              for step in (self.foothold(side, t) for side, stands

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import coal
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ..errors import InputError
+from ..robot.geometry import rotation_about
 
 GJK_TOLERANCE = 1e-10
 """m: convergence tolerance of coal's GJK in the segment-to-box distances."""
@@ -122,7 +122,7 @@ class SafetyBox:
     @property
     def rotation_obstacle_to_world(self) -> np.ndarray:
         """R_{o->w} of eq. (4), (3, 3): the yaw of the obstacle about the world z axis."""
-        return Rotation.from_euler("z", self.yaw).as_matrix()
+        return rotation_about("z", self.yaw)
 
     @property
     def origin_world(self) -> np.ndarray:

@@ -12,12 +12,12 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import LEG_ROLES
 from ..errors import InfeasibleError
 from .geometry import rotation_about
 from .model import LegGeometry, Robot
+from .posture import root_rotation
 
 REACH_TOLERANCE = 1e-12
 """m: a hip-to-ankle distance this much over the straight leg still counts as reachable."""
@@ -131,8 +131,7 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
         ok[k] = np.linalg.norm(err) < NUMERICAL_REACHED
         out[k] = qk[rows]
     straight = leg.thigh + leg.shank
-    hip = q[:, :3] + np.einsum("nij,j->ni", Rotation.from_quat(q[:, 3:7]).as_matrix(),
-                               leg.hip_joint_offset)
+    hip = q[:, :3] + np.einsum("nij,j->ni", root_rotation(q), leg.hip_joint_offset)
     ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
     return LegSolution(angles=out, reachable=ok,
                        reach=np.linalg.norm(hip - ankle, axis=1) / straight)

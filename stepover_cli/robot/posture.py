@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
-from scipy.spatial.transform import Rotation
 
 from .model import Robot
 
@@ -20,14 +19,50 @@ def configuration(robot: Robot, root_xyz: np.ndarray, root_rot: np.ndarray,
     root_xyz = np.atleast_2d(root_xyz)
     q = np.zeros((len(root_xyz), robot.model.nq))
     q[:, :3] = root_xyz
-    q[:, 3:7] = Rotation.from_matrix(np.reshape(root_rot, (-1, 3, 3))).as_quat()
+    q[:, 3:7] = quaternion_from_matrix(np.reshape(root_rot, (-1, 3, 3)))
     q[:, robot.pos_index] = np.atleast_2d(joints)
     return q
 
 
 def root_rotation(q: np.ndarray) -> np.ndarray:
     """The root rotations (N, 3, 3) in the world frame."""
-    return Rotation.from_quat(np.atleast_2d(q)[:, 3:7]).as_matrix()
+    return matrix_from_quaternion(np.atleast_2d(q)[:, 3:7])
+
+
+def quaternion_from_matrix(rot: np.ndarray) -> np.ndarray:
+    """Unit quaternions (N, 4), (x, y, z, w), of rotation matrices (N, 3, 3).
+
+    Shepperd's method: of 4 w^2 - 1 = trace and 4 x_i^2 - 1 = 2 R_ii - trace, the largest gives
+    the best-conditioned component, and the others follow from the sums and differences of
+    the off-diagonal pairs; the result is normalised. Written out over the series (Pinocchio's
+    ``Quaternion(R)`` takes one matrix); the same arithmetic as scipy's ``from_matrix``, so q
+    does not depend on which of the two wrote it.
+    """
+    trace = rot[:, 0, 0] + rot[:, 1, 1] + rot[:, 2, 2]
+    choice = np.argmax(np.column_stack([rot[:, 0, 0], rot[:, 1, 1], rot[:, 2, 2], trace]), 1)
+    quat = np.empty((len(rot), 4))
+    for i in range(3):
+        j, k = (i + 1) % 3, (i + 2) % 3
+        rows = choice == i
+        r = rot[rows]
+        quat[rows, i] = 1 - trace[rows] + 2 * r[:, i, i]
+        quat[rows, j] = r[:, j, i] + r[:, i, j]
+        quat[rows, k] = r[:, k, i] + r[:, i, k]
+        quat[rows, 3] = r[:, k, j] - r[:, j, k]
+    rows = choice == 3
+    r = rot[rows]
+    quat[rows] = np.column_stack([r[:, 2, 1] - r[:, 1, 2], r[:, 0, 2] - r[:, 2, 0],
+                                  r[:, 1, 0] - r[:, 0, 1], 1 + trace[rows]])
+    return quat / np.linalg.norm(quat, axis=1, keepdims=True)
+
+
+def matrix_from_quaternion(quat: np.ndarray) -> np.ndarray:
+    """Rotation matrices (N, 3, 3) of quaternions (N, 4), (x, y, z, w), normalised first."""
+    x, y, z, w = (quat / np.linalg.norm(quat, axis=1, keepdims=True)).T
+    return np.stack([x * x - y * y - z * z + w * w, 2 * (x * y - z * w), 2 * (x * z + y * w),
+                     2 * (x * y + z * w), -x * x + y * y - z * z + w * w, 2 * (y * z - x * w),
+                     2 * (x * z - y * w), 2 * (y * z + x * w), -x * x - y * y + z * z + w * w],
+                    -1).reshape(-1, 3, 3)
 
 
 def half_sitting_joints(robot: Robot) -> np.ndarray:
@@ -64,7 +99,8 @@ def com_positions(robot: Robot, q: np.ndarray) -> np.ndarray:
 def stand(robot: Robot, joints: np.ndarray, yaw: float = 0.0) -> np.ndarray:
     """q of the robot standing with ``joints`` (.pos order): root yawed by ``yaw``, placed so the
     soles' mean is at the world origin's (x, y) and the lower sole is on the ground (z = 0)."""
-    q = configuration(robot, np.zeros(3), Rotation.from_euler("z", yaw).as_matrix(), joints)[0]
+    q = configuration(robot, np.zeros(3), np.eye(3), joints)[0]
+    q[3:7] = [0.0, 0.0, np.sin(0.5 * yaw), np.cos(0.5 * yaw)]
     soles = [leg.sole_frame for leg in robot.legs.values()]
     xyz, _ = frame_placements(robot, q, soles)
     q[:2] -= xyz[0, :, :2].mean(axis=0)
