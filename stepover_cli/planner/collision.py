@@ -265,6 +265,35 @@ def segments_hit_box(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox) -
     return np.any(crosses_face, axis=-1) | _inside(a, box) | _inside(b, box)
 
 
+def segment_box_distance_bounds(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox
+                                ) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper bounds (M,) on each segment's distance to the box, closed forms.
+
+    In the obstacle frame the box is axis-aligned: the distance from the segment's own
+    axis-aligned bounding box to it is a lower bound (the segment lies in that box), the
+    distance from the nearer end point an upper bound (a point of the segment). A segment whose
+    lower bound is 0 may touch the box; one whose lower bound exceeds another's upper bound
+    cannot be the closest, so the exact distances (`segment_box_distance`) are only needed
+    for the others.
+
+    Args:
+        a_world, b_world: end points (..., 3) of the segments in the world frame (m).
+        box: the safety box.
+
+    Returns:
+        Arrays (...) of the lower and the upper bounds (m), >= 0.
+    """
+    a = to_obstacle_frame(a_world, box)
+    b = to_obstacle_frame(b_world, box)
+    low = np.array([-box.half_width_x, -box.half_length_y, 0.0])
+    high = np.array([box.half_width_x, box.half_length_y, box.height_z])
+
+    def gap(lowest: np.ndarray, highest: np.ndarray) -> np.ndarray:
+        return np.linalg.norm(np.maximum(np.maximum(low - highest, lowest - high), 0.0), axis=-1)
+
+    return (gap(np.minimum(a, b), np.maximum(a, b)), np.minimum(gap(a, a), gap(b, b)))
+
+
 def _frames_along(directions: np.ndarray) -> np.ndarray:
     """Rotations (M, 3, 3) whose z axis is each unit direction (M, 3).
 

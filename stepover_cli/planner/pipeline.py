@@ -18,10 +18,16 @@ from ..config import Obstacle, Profile
 from ..config.profile import PreviewSettings
 from ..errors import InfeasibleError, SolverError
 from ..robot import LegSolution, Robot
-from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments, shank_and_sole_segments
+from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
-from .collision import SafetyBox, safety_box, segment_box_distance, segments_hit_box
+from .collision import (
+    SafetyBox,
+    safety_box,
+    segment_box_distance,
+    segment_box_distance_bounds,
+    segments_hit_box,
+)
 from .delta_ds import delta_table
 from .feasibility import (
     CrossingFrame,
@@ -238,9 +244,9 @@ def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, time
     check_joint_limits(robot, q, times)
     obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                               obstacle.length, 0.0, 0.0)
-    (to_box, box_where), (to_obstacle, obstacle_where) = motion_clearance(
-        robot, q, times, [box, obstacle_box], steps)
     bodies = leg_and_sole_segments(robot, q)
+    (to_box, box_where), (to_obstacle, obstacle_where) = motion_clearance(
+        bodies.of_parts(("shin", "calf", "sole")), times, [box, obstacle_box], steps)
     check_soles_above_ground(bodies, times, GROUND_TOLERANCE)
     legs = leg_clearance(bodies, times)
     check_leg_clearance(legs, leg_clearance_min)
@@ -366,24 +372,24 @@ def check_soles_above_ground(segments: Segments, times: np.ndarray, tolerance: f
                               f"{-1000 * z[k, j]:.1f} mm below the ground at t = {times[k]:.3f} s")
 
 
-def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list[SafetyBox],
+def motion_clearance(segments: Segments, times: np.ndarray, boxes: list[SafetyBox],
                      steps: FootstepPlan) -> list[tuple[float, str]]:
-    """The smallest distance from the shanks' leg layout and the soles to each box during the
-    step-over steps (m, and which segment when; sampled every CLEARANCE_PERIOD); InfeasibleError
-    if any segment enters the first box (the safety box) anywhere in the motion (every
-    sample)."""
-    segments = shank_and_sole_segments(robot, q)
+    """The smallest distance from ``segments`` (the shanks' leg layout and the soles, at
+    ``times``) to each box during the step-over steps (m, and which segment when; sampled
+    every CLEARANCE_PERIOD); InfeasibleError if any segment enters the first box (the safety
+    box) anywhere in the motion (every sample).
+
+    Only the segments whose bounds (`segment_box_distance_bounds`) allow it are tested
+    exactly: those whose bounding box meets the safety box for the entry, those whose lower
+    bound is within the smallest upper bound for the clearance; the others cannot enter the
+    box or hold the minimum, so the results are those of testing every segment.
+    """
     a, b = segments.start, segments.end
     box = boxes[0]
     inner = dataclasses.replace(box, half_width_x=box.half_width_x - CONTACT_TOLERANCE,
                                 half_length_y=box.half_length_y - CONTACT_TOLERANCE,
                                 height_z=box.height_z - CONTACT_TOLERANCE)
-    # Only segments within reach of the box are tested: the bounding sphere of each against
-    # that of the box.
-    centre = np.array([*box.position_xy, 0.5 * box.height_z])
-    radius = np.linalg.norm([box.half_width_x, box.half_length_y, 0.5 * box.height_z])
-    reach = np.linalg.norm(0.5 * (a + b) - centre, axis=-1) - 0.5 * np.linalg.norm(b - a, axis=-1)
-    near = reach <= radius
+    near = segment_box_distance_bounds(a, b, inner)[0] == 0.0
     hits = np.zeros(a.shape[:2], dtype=bool)
     hits[near] = segments_hit_box(a[near], b[near], inner)
     if hits.any():
@@ -396,7 +402,10 @@ def motion_clearance(robot: Robot, q: np.ndarray, times: np.ndarray, boxes: list
     sampled = segments[window]
     out = []
     for target in boxes:
-        d = segment_box_distance(*sampled.flat(), target).reshape(-1, len(segments.ids))
+        lower, upper = segment_box_distance_bounds(sampled.start, sampled.end, target)
+        binding = lower <= upper.min()
+        d = np.full(lower.shape, np.inf)
+        d[binding] = segment_box_distance(sampled.start[binding], sampled.end[binding], target)
         k, j = np.unravel_index(np.argmin(d), d.shape)
         out.append((float(d[k, j]), f"{segments.ids[j].label} at t = {times[window][k]:.3f} s"))
     return out

@@ -155,6 +155,12 @@ class Segments:
         """Start and end points (N S, 3), sample-major."""
         return self.start.reshape(-1, 3), self.end.reshape(-1, 3)
 
+    def of_parts(self, parts: tuple[str, ...]) -> Segments:
+        """The segments of the given parts ("shin", "calf", "thigh", "sole"), in order."""
+        keep = [j for j, i in enumerate(self.ids) if i.part in parts]
+        return Segments(self.start[:, keep], self.end[:, keep],
+                        tuple(self.ids[j] for j in keep))
+
     def of_side(self, side: str) -> np.ndarray:
         """Mask (S,) of the segments of leg ``side``."""
         return np.array([i.side == side for i in self.ids])
@@ -219,14 +225,4 @@ def leg_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:
     xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
                                 + [leg.sole_frame for leg in legs])
     return (shank_segments(robot, xyz[:, :2], rot[:, :2]) + thigh_segments(robot, q, xyz[:, :2])
-            + sole_segments(robot.config.sole, xyz[:, 2:], rot[:, 2:]))
-
-
-def shank_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:
-    """The shanks' leg layout and the sole edges at configurations q (N, nq), one forward
-    kinematics pass for both."""
-    legs = [robot.legs[side] for side in SIDES]
-    xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
-                                + [leg.sole_frame for leg in legs])
-    return (shank_segments(robot, xyz[:, :2], rot[:, :2])
             + sole_segments(robot.config.sole, xyz[:, 2:], rot[:, 2:]))

@@ -9,7 +9,7 @@ import pytest
 from stepover_cli.motion.hrpsys import read_pos, read_waist, read_zmp
 from stepover_cli.planner.collision import safety_box, to_obstacle_frame
 from stepover_cli.planner.footsteps import STEP_OVER_KINDS
-from stepover_cli.robot.geometry import rpy_to_matrix, shank_and_sole_segments
+from stepover_cli.robot.geometry import leg_and_sole_segments, rpy_to_matrix
 from stepover_cli.robot.posture import configuration
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -37,7 +37,7 @@ def test_no_shank_or_sole_point_enters_the_safety_box(planned):
     q = motion_q(result)
     ob = result.plan.obstacle
     box = safety_box(ob.position, ob.yaw, ob.height, ob.width, ob.length, 0.03, 0.03)
-    segments = shank_and_sole_segments(result.robot, q)
+    segments = leg_and_sole_segments(result.robot, q).of_parts(("shin", "calf", "sole"))
     a, b = segments.start, segments.end
     s = np.linspace(0.0, 1.0, 25)[None, None, :, None]
     points = a[:, :, None, :] + s * (b - a)[:, :, None, :]
@@ -146,9 +146,10 @@ def test_clearance_guard_catches_a_leg_inside_the_box(planned):
     over1 = plan.footsteps.step("over1")
     swing_x = plan.double_support.front.x - 0.2
     box = safety_box((swing_x, over1.end.y), 0.0, 0.15, 0.05, 0.2, 0.03, 0.03)
+    shanks_and_soles = leg_and_sole_segments(result.robot, q).of_parts(("shin", "calf", "sole"))
     with pytest.raises(InfeasibleError, match="enters the obstacle's safety box"):
-        motion_clearance(result.robot, q, result.motion.times, [box], plan.footsteps)
-    clear, where = motion_clearance(result.robot, q, result.motion.times, [plan.box],
+        motion_clearance(shanks_and_soles, result.motion.times, [box], plan.footsteps)
+    clear, where = motion_clearance(shanks_and_soles, result.motion.times, [plan.box],
                                     plan.footsteps)[0]
     assert clear >= 0.0 and "at t =" in where
 

@@ -16,7 +16,6 @@ from stepover_cli.robot.geometry import (
     rotate_xy,
     rotation_about,
     rpy_to_matrix,
-    shank_and_sole_segments,
     sole_corners_in_world,
     sole_corners_xy,
     sole_heel_and_toe,
@@ -97,7 +96,7 @@ def test_segments_say_side_part_and_index(hrp2, standing_q):
 
 
 def test_standing_soles_lie_flat_on_the_ground(hrp2, standing_q):
-    segments = shank_and_sole_segments(hrp2, standing_q)
+    segments = leg_and_sole_segments(hrp2, standing_q).of_parts(("shin", "calf", "sole"))
     soles = np.array([i.part == "sole" for i in segments.ids])
     assert soles.sum() == 8
     np.testing.assert_allclose(segments.start[0, soles, 2], 0.0, atol=1e-9)
@@ -114,7 +113,7 @@ def test_standing_soles_lie_flat_on_the_ground(hrp2, standing_q):
 
 
 def test_shanks_stand_above_the_soles(hrp2, standing_q):
-    segments = shank_and_sole_segments(hrp2, standing_q)
+    segments = leg_and_sole_segments(hrp2, standing_q).of_parts(("shin", "calf", "sole"))
     shank = np.array([i.part in ("shin", "calf") for i in segments.ids])
     assert segments.start[0, shank, 2].min() > 0.0
 
