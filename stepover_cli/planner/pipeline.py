@@ -223,16 +223,17 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
     (``settings.second_stage_passes`` times on the remaining error). ``body`` is the
     reference's or a variant of it (the arms held, for Fig. 5)."""
     joints = upper_body_joints(robot, body, len(ref.times))
-    q, legs = solve_whole_body(robot, stage1.com, body.root_height, body.root_yaw, ref.feet,
-                               joints, None)
-    zmp1, com = multibody_zmp(robot, q, settings.dt)
+    solution = solve_whole_body(robot, stage1.com, body.root_height, body.root_yaw, ref.feet,
+                                joints, None)
+    zmp1, com = multibody_zmp(robot, solution.q, settings.dt)
     zmp, target = zmp1, stage1
     for _ in range(settings.second_stage_passes if settings.second_stage else 0):
         previous, target = target, correct(preview, target, zmp - ref.zmp)
-        guess = q[:, :2] + (target.com - previous.com)
-        q, legs = solve_whole_body(robot, target.com, body.root_height, body.root_yaw,
-                                   ref.feet, joints, guess)
-        zmp, com = multibody_zmp(robot, q, settings.dt)
+        solution = solve_whole_body(robot, target.com, body.root_height, body.root_yaw,
+                                    ref.feet, joints,
+                                    solution.q[:, :2] + (target.com - previous.com))
+        zmp, com = multibody_zmp(robot, solution.q, settings.dt)
+    q, legs = solution.q, solution.legs
     return Stages(q=q, legs=legs, zmp1=zmp1, zmp2=zmp, com=com, com_stage1=stage1.com)
 
 

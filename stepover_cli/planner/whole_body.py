@@ -8,6 +8,8 @@ CoM error, vectorized over the whole time series.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..errors import SolverError
@@ -33,21 +35,50 @@ MOVED = 1e-12
 """m: a root that moved less than this gives no secant slope (the previous one is kept)."""
 
 
+@dataclass(frozen=True, eq=False)
+class WholeBody:
+    """A whole-body configuration series: q (N, nq), the leg solutions by side and the
+    whole-body CoM (N, 3) of q, world frame."""
+
+    q: np.ndarray
+    legs: dict[str, LegSolution]
+    com: np.ndarray
+
+
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
-                     root_guess: np.ndarray | None) -> tuple[np.ndarray, dict[str, LegSolution]]:
-    """q (N, nq) whose CoM is above ``com_xy`` (N, 2), world frame, and the leg solutions.
+                     root_guess: np.ndarray | None) -> WholeBody:
+    """The configurations whose CoM is above ``com_xy`` (N, 2), world frame.
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
     error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
     than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
     iterations; without one the root starts above the CoM target.
+
+    Samples asking for the same posture (the same CoM target, root height and yaw, feet,
+    joints and guess: the robot standing still) are solved once: the fit of a sample does not
+    depend on the others, so the result is the same as solving each.
     """
+    key = np.column_stack([com_xy, root_height, root_yaw, joints]
+                          + [feet.position[s] for s in robot.legs]
+                          + [feet.rotation(s).reshape(len(com_xy), -1) for s in robot.legs]
+                          + ([] if root_guess is None else [root_guess]))
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    rows = first[inverse.ravel()]
+    if len(first) < len(com_xy):
+        first = np.sort(first)
+        position = np.empty(len(com_xy), dtype=int)
+        position[first] = np.arange(len(first))
+        part = solve_whole_body(
+            robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
+            joints[first], None if root_guess is None else root_guess[first])
+        return _cropped(part, position[rows])
     root_rot = rotation_about("z", root_yaw)
     root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
     slope = np.full_like(com_xy, INITIAL_SLOPE)
     q = configuration(robot, np.column_stack([root_xy, root_height]), root_rot, joints)
+    com_all = np.empty((len(com_xy), 3))
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
@@ -59,7 +90,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                                  sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
-        com = com_positions(robot, q[active])[:, :2]
+        com_all[active] = com_positions(robot, q[active])
+        com = com_all[active, :2]
         error = com_xy[active] - com
         if previous is not None:
             moved = root_xy[active] - previous[0]
@@ -78,7 +110,14 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         if worst > CONVERGED:
             raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
                               f"after {ITERATIONS} iterations")
-    return q, legs
+    return WholeBody(q=q, legs=legs, com=com_all)
+
+
+def _cropped(solution: WholeBody, keep: np.ndarray) -> WholeBody:
+    """The solution at the samples ``keep`` (an index array)."""
+    return WholeBody(q=solution.q[keep], legs={s: leg.cropped(keep) for s, leg in
+                                                solution.legs.items()},
+                     com=solution.com[keep])
 
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
