@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..robot.geometry import rpy_to_matrix
+from .text_table import format_table
 
 ZMP_DIM = 3
 WAIST_DIM = 6
@@ -157,7 +158,7 @@ def write_sequence(
     samples = _checked_samples(path, times, values, dim)
     formats = [TIME_FORMAT] + [f"%.{precision}g"] * (samples.shape[1] - 1)
     with open(path, "w", encoding="ascii", newline="\n") as stream:
-        np.savetxt(stream, samples, fmt=formats, delimiter=" ", newline="\n")
+        stream.write(format_table(samples, formats, " "))
 
 
 def write_pos(path: str | os.PathLike, times: np.ndarray, q: np.ndarray) -> None:

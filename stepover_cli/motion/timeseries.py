@@ -10,12 +10,12 @@ without the backward arm motion (Fig. 5).
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
 
 from ..planner.motion import Motion
+from .text_table import format_table
 
 SIDES = ("right", "left")
 
@@ -50,9 +50,7 @@ def to_csv(motion: Motion) -> str:
     """The CSV text (deterministic: same motion, same bytes)."""
     cols = columns(motion)
     table = np.column_stack(list(cols.values()))
-    buffer = io.StringIO()
-    np.savetxt(buffer, table, fmt="%.10g", delimiter=",", header=",".join(cols), comments="")
-    return buffer.getvalue()
+    return ",".join(cols) + "\n" + format_table(table, ["%.10g"] * len(cols), ",")
 
 
 def read_timeseries(path: Path) -> dict[str, np.ndarray]:

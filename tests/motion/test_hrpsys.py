@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import numpy as np
@@ -206,3 +207,15 @@ def test_failed_write_leaves_no_file(tmp_path, times, values):
         write_zmp(path, times, values)
     assert path.read_text() == "0 1 2 3\n"
     assert list(tmp_path.iterdir()) == [path]
+
+
+def test_a_sequence_file_holds_numpy_savetxt_text(tmp_path):
+    """The one-pass writer prints what np.savetxt prints, digit for digit, also for values
+    that need an exponent or a sign."""
+    times = np.arange(1, 51) * 0.005
+    values = np.random.default_rng(1).normal(size=(50, 4)) * 10.0 ** np.arange(-9, 11, 5)
+    values[0] = [0.0, -0.0, 1e-300, -123456.789]
+    write_sequence(tmp_path / "m.pos", times, values)
+    expected = io.StringIO()
+    np.savetxt(expected, np.column_stack([times, values]), fmt="%.12g", delimiter=" ")
+    assert (tmp_path / "m.pos").read_text() == expected.getvalue()

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from stepover_cli.errors import InputError
+from stepover_cli.motion import hrpsys
 from stepover_cli.motion.hrpsys import read_sequence, write_sequence
 from stepover_cli.motion.readers import read_motion
 from stepover_cli.motion.writers import write_motion
@@ -74,7 +75,7 @@ def test_a_failed_write_keeps_the_previous_motion(planned, tmp_path, monkeypatch
     def fail(*_args, **_kwargs):
         raise OSError("disk full")
 
-    monkeypatch.setattr(np, "savetxt", fail)
+    monkeypatch.setattr(hrpsys, "format_table", fail)
     with pytest.raises(OSError, match="disk full"):
         write(planned, directory, basename="other")
     assert {p.name: p.read_bytes() for p in directory.iterdir()} == before
