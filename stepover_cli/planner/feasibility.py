@@ -21,7 +21,7 @@ import numpy as np
 from ..config.profile import FeasibilitySettings, WalkingSettings
 from ..config.robot_config import Sole
 from ..errors import InfeasibleError
-from ..robot import Robot, solve_leg
+from ..robot import Robot, root_rotation, solve_leg
 from ..robot.geometry import leg_segments, rotate_xy, rotation_about
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import configuration, half_sitting_joints
@@ -170,7 +170,7 @@ def _configurations(robot: Robot, problem: FeasibilityProblem, lengths: np.ndarr
         xy = np.array([pair[index].xy for pair in pairs])[inverse]
         side = pairs[0][index].side
         sole = np.column_stack([xy, np.zeros(n)])
-        solutions[role] = solve_leg(robot, side, q, sole, sole_rot)
+        solutions[role] = solve_leg(robot, side, q, root_rotation(q), sole, sole_rot)
         q[:, list(robot.legs[side].joint_q)] = solutions[role].angles
     return q, solutions, deltas, waist_yaw
 

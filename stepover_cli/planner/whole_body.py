@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import SolverError
-from ..robot import LegSolution, Robot, check_solution, solve_leg
+from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
 from ..robot.posture import com_positions, configuration
 from .trajectories import FeetMotion
@@ -56,28 +56,26 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
     iterations; without one the root starts above the CoM target.
 
-    Samples asking for the same posture (the same CoM target, root height and yaw, feet,
-    joints and guess: the robot standing still) are solved once: the fit of a sample does not
-    depend on the others, so the result is the same as solving each.
+    A run of samples asking for the same posture (the same CoM target, root height and yaw,
+    feet, joints and guess: the robot standing still) is solved once: the fit of a sample
+    does not depend on the others, so the result is the same as solving each.
     """
     key = np.column_stack([com_xy, root_height, root_yaw, joints]
                           + [feet.position[s] for s in robot.legs]
                           + [feet.rotation(s).reshape(len(com_xy), -1) for s in robot.legs]
                           + ([] if root_guess is None else [root_guess]))
-    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    rows = first[inverse.ravel()]
-    if len(first) < len(com_xy):
-        first = np.sort(first)
-        position = np.empty(len(com_xy), dtype=int)
-        position[first] = np.arange(len(first))
+    new = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
+    if not new.all():
+        first = np.flatnonzero(new)
         part = solve_whole_body(
             robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
             joints[first], None if root_guess is None else root_guess[first])
-        return _cropped(part, position[rows])
-    root_rot = rotation_about("z", root_yaw)
+        return _cropped(part, np.cumsum(new) - 1)
     root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
     slope = np.full_like(com_xy, INITIAL_SLOPE)
-    q = configuration(robot, np.column_stack([root_xy, root_height]), root_rot, joints)
+    q = configuration(robot, np.column_stack([root_xy, root_height]),
+                      rotation_about("z", root_yaw), joints)
+    root_rot = root_rotation(q)
     com_all = np.empty((len(com_xy), 3))
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
@@ -86,8 +84,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     for _ in range(ITERATIONS):
         q[active, :2] = root_xy[active]
         for side, leg in robot.legs.items():
-            solution = solve_leg(robot, side, q[active], feet.position[side][active],
-                                 sole_rot[side][active])
+            solution = solve_leg(robot, side, q[active], root_rot[active],
+                                 feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
         com_all[active] = com_positions(robot, q[active])

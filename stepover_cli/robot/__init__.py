@@ -5,15 +5,17 @@ from .model import LegGeometry, Robot, load_robot
 from .posture import root_rotation
 
 __all__ = ["IKError", "LegGeometry", "LegSolution", "Robot", "check_solution", "load_robot",
-           "solve_closed_form", "solve_numerical", "solve_leg"]
+           "root_rotation", "solve_closed_form", "solve_numerical", "solve_leg"]
 
 
-def solve_leg(robot: Robot, side: str, q, sole_xyz, sole_rot) -> LegSolution:
+def solve_leg(robot: Robot, side: str, q, root_rot, sole_xyz, sole_rot) -> LegSolution:
     """Leg IK for ``side``: closed form where the leg allows it, damped least squares otherwise.
 
-    ``q`` (N, nq) gives the root pose (and the initial guess for the numerical solver).
+    ``q`` (N, nq) gives the root pose (and the initial guess for the numerical solver),
+    ``root_rot`` (N, 3, 3) its root rotations, ``root_rotation(q)`` (a caller moving only the
+    root's position between calls converts the quaternions once).
     """
     leg = robot.legs[side]
     if leg.closed_form:
-        return solve_closed_form(leg, q[:, :3], root_rotation(q), sole_xyz, sole_rot)
+        return solve_closed_form(leg, q[:, :3], root_rot, sole_xyz, sole_rot)
     return solve_numerical(robot, leg, q, sole_xyz, sole_rot)

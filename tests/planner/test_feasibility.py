@@ -15,7 +15,7 @@ from stepover_cli.planner.feasibility import (
     search,
 )
 from stepover_cli.planner.pipeline import crossing_frame, feasibility_problem
-from stepover_cli.robot import solve_leg
+from stepover_cli.robot import root_rotation, solve_leg
 from stepover_cli.robot.geometry import leg_segments, rotation_about
 from stepover_cli.robot.posture import configuration, half_sitting_joints, stand
 
@@ -62,7 +62,7 @@ def test_chosen_double_support_is_collision_free_and_knees_bent(hrp2, yaw_deg):
                       rotation_about("z", np.array([ds.waist_yaw])),
                       half_sitting_joints(hrp2)[None])
     for foot in (ds.rear, ds.front):
-        sol = solve_leg(hrp2, foot.side, q, np.array([[foot.x, foot.y, 0.0]]),
+        sol = solve_leg(hrp2, foot.side, q, root_rotation(q), np.array([[foot.x, foot.y, 0.0]]),
                         rotation_about("z", np.array([foot.yaw])))
         assert sol.reachable.all()
         q[:, list(hrp2.legs[foot.side].joint_q)] = sol.angles

@@ -4,7 +4,14 @@ import numpy as np
 import pytest
 
 from stepover_cli.config import resolve_robot
-from stepover_cli.robot import IKError, check_solution, load_robot, solve_leg, solve_numerical
+from stepover_cli.robot import (
+    IKError,
+    check_solution,
+    load_robot,
+    root_rotation,
+    solve_leg,
+    solve_numerical,
+)
 from stepover_cli.robot.geometry import rpy_to_matrix
 from stepover_cli.robot.posture import configuration, frame_placements, half_sitting_joints, stand
 
@@ -34,7 +41,7 @@ def test_closed_form_round_trip(robot, side):
     leg = robot.legs[side]
     assert leg.closed_form
     xyz, rot = frame_placements(robot, q, [leg.sole_frame])
-    sol = solve_leg(robot, side, q, xyz[:, 0], rot[:, 0])
+    sol = solve_leg(robot, side, q, root_rotation(q), xyz[:, 0], rot[:, 0])
     assert sol.reachable.all()
     q2 = q.copy()
     q2[:, list(leg.joint_q)] = sol.angles
@@ -63,7 +70,7 @@ def test_half_sitting_knee_and_standing_height(robot):
     q = stand(robot, half_sitting_joints(robot))
     leg = robot.legs["right"]
     xyz, rot = frame_placements(robot, q, [leg.sole_frame])
-    sol = solve_leg(robot, "right", q[None], xyz[:, 0], rot[:, 0])
+    sol = solve_leg(robot, "right", q[None], root_rotation(q[None]), xyz[:, 0], rot[:, 0])
     assert np.degrees(sol.knee[0]) == pytest.approx(50.0, abs=1e-9)
     expected = leg.ankle_height + leg.thigh * np.cos(np.radians(26)) + leg.shank * np.cos(
         np.radians(24)) - leg.hip_joint_offset[2]
@@ -75,7 +82,7 @@ def test_unreachable_pose_is_reported_not_nan(robot):
     leg = robot.legs["right"]
     xyz, rot = frame_placements(robot, q, [leg.sole_frame])
     far = xyz[:, 0] - [0.0, 0.0, 0.2]
-    sol = solve_leg(robot, "right", q, far, rot[:, 0])
+    sol = solve_leg(robot, "right", q, root_rotation(q), far, rot[:, 0])
     assert not sol.reachable[0] and np.isfinite(sol.angles).all()
     with pytest.raises(IKError, match="out of reach"):
         check_solution(leg, sol, knee_min=np.radians(15))
@@ -92,7 +99,7 @@ def test_knee_below_bound_is_reported(robot):
     low = xyz[:, 0].copy()
     low[:, :2] = q[0, :2] + leg.hip_joint_offset[:2]
     low[:, 2] = hip_z - leg.ankle_height - reach
-    sol = solve_leg(robot, "right", q, low, rot[:, 0])
+    sol = solve_leg(robot, "right", q, root_rotation(q), low, rot[:, 0])
     assert sol.reachable[0] and reach < target
     assert np.degrees(sol.knee[0]) == pytest.approx(10.0, abs=1e-6)
     with pytest.raises(IKError, match="below q_min"):
