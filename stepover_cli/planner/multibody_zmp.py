@@ -39,16 +39,23 @@ def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, 
 
 
 def multibody_zmp(robot: Robot, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame."""
+    """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame.
+
+    A run of samples with the same q, v and a (the robot standing still) has one centroidal
+    momentum rate, computed once."""
     model = robot.model
     v, a = velocities(model, q, dt)
+    state = np.column_stack([q, v, a])
+    first = np.flatnonzero(np.concatenate([[True], (state[1:] != state[:-1]).any(axis=1)]))
+    run = np.repeat(np.arange(len(first)), np.diff(np.append(first, len(q))))
     data = model.createData()
     mass = robot.mass
-    out = np.empty((len(q), 6))
-    com = np.empty((len(q), 3))
-    for k in range(len(q)):
-        out[k] = pin.computeCentroidalMomentumTimeVariation(model, data, q[k], v[k], a[k]).vector
-        com[k] = data.com[0]
+    out = np.empty((len(first), 6))
+    com = np.empty((len(first), 3))
+    for i, k in enumerate(first):
+        out[i] = pin.computeCentroidalMomentumTimeVariation(model, data, q[k], v[k], a[k]).vector
+        com[i] = data.com[0]
+    out, com = out[run], com[run]
     force = out[:, :3] + mass * np.array([0.0, 0.0, GRAVITY])
     moment = out[:, 3:]
     zmp = np.column_stack([
