@@ -1,11 +1,22 @@
-"""Plan benchmark: wall time of `stepover plan` on each sample and in-process time per stage.
+"""Speed of ``stepover plan``: the planner in-process, its stages, and the whole command.
 
-Targets (issue "stepover plan"): the whole plan of paper-15x5 under 1 s of wall time including
-start-up, the in-process planning under 0.2 s. Prints the measured figures.
+Prints, each beside its target (min and median of several runs; the machine may be shared):
+  - ``plan(sample)`` in-process after the imports (target <= 0.25 s on paper-15x5), and
+    ``plan_motion`` alone (without reading the inputs and loading the robot);
+  - the cumulative time of each public stage of the pipeline in one profiled
+    ``plan(sample, output=...)`` (cProfile, so the stages are found by name in the run
+    itself and the breakdown follows the pipeline as it is);
+  - ``python -m stepover_cli plan SAMPLE -o DIR`` as a subprocess (target <= 1.0 s), its
+    imports (``import stepover_cli.api, stepover_cli.cli``) and ``--help`` (target <= 0.3 s).
+
+Run: python bench/bench_plan.py
 """
 
 from __future__ import annotations
 
+import cProfile
+import pstats
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -13,65 +24,132 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-SAMPLES = ("paper-15x5", "yawed-15x5", "paper-20x5")
+sys.path.insert(0, str(ROOT))
+
+from stepover_cli.api import plan  # noqa: E402
+from stepover_cli.config import (  # noqa: E402
+    load_obstacle,
+    resolve_obstacle,
+    resolve_profile,
+    resolve_robot,
+)
+from stepover_cli.errors import InfeasibleError  # noqa: E402
+from stepover_cli.planner.pipeline import plan_motion  # noqa: E402
+from stepover_cli.robot import load_robot  # noqa: E402
+
+SAMPLE = "paper-15x5"
+OTHER_SAMPLES = ("yawed-15x5", "paper-20x5")
+RUNS = 7
+COMMAND_RUNS = 5
+TARGET_IN_PROCESS = 0.25
+TARGET_COMMAND = 1.0
+TARGET_HELP = 0.3
+STAGES = (
+    ("planner/feasibility.py", "search"),
+    ("planner/pipeline.py", "reference"),
+    ("planner/preview_control.py", "track"),
+    ("planner/pipeline.py", "preview_stages"),
+    ("planner/whole_body.py", "solve_whole_body"),
+    ("robot/posture.py", "com_positions"),
+    ("robot/__init__.py", "solve_leg"),
+    ("planner/multibody_zmp.py", "multibody_zmp"),
+    ("planner/preview_control.py", "correct"),
+    ("planner/pipeline.py", "guards"),
+    ("planner/pipeline.py", "check_joint_limits"),
+    ("robot/geometry.py", "leg_and_sole_segments"),
+    ("planner/pipeline.py", "motion_clearance"),
+    ("planner/leg_clearance.py", "leg_clearance"),
+    ("robot/model.py", "load_robot"),
+    ("motion/writers.py", "write_motion"),
+)
+"""The public stage functions reported, (file in the package, function name)."""
 
 
-def best(fn, repeat=3):
-    times = []
-    for _ in range(repeat):
+def timings(function, runs: int) -> list[float]:
+    """Wall times (s) of ``runs`` calls of ``function``."""
+    out = []
+    for _ in range(runs):
         start = time.perf_counter()
-        value = fn()
-        times.append(time.perf_counter() - start)
-    return min(times), value
+        function()
+        out.append(time.perf_counter() - start)
+    return out
 
 
-def wall_times() -> None:
-    exe = Path(sys.executable).with_name("stepover")
-    for name in SAMPLES:
-        with tempfile.TemporaryDirectory() as out:
-            start = time.perf_counter()
-            proc = subprocess.run([str(exe), "plan", str(ROOT / "samples" / f"{name}.yaml"),
-                                   "-o", out], capture_output=True, text=True)
-            wall = time.perf_counter() - start
-        print(f"stepover plan {name:12s} wall {wall:6.2f} s  exit {proc.returncode}")
+def line(label: str, seconds: list[float], target: float | None = None) -> str:
+    """``label``: min and median of ``seconds``, and the target if any."""
+    text = f"{label:58s} min {min(seconds):6.3f} s  median {statistics.median(seconds):6.3f} s"
+    return text + (f"  (target <= {target:.2f} s)" if target is not None else "")
+
+
+def command(*args: str) -> list[float]:
+    """Wall times of ``python -m stepover_cli ARGS`` run from the repository root."""
+    def run():
+        subprocess.run([sys.executable, "-m", "stepover_cli", *args], cwd=ROOT, check=True,
+                       capture_output=True)
+    return timings(run, COMMAND_RUNS)
+
+
+def in_process() -> None:
+    spec = load_obstacle(resolve_obstacle(SAMPLE))
+    robot = load_robot(resolve_robot(spec.robot))
+    profile = resolve_profile(spec.profile)
+    plan(SAMPLE)
+    print(line(f"plan({SAMPLE!r}) in-process, after the imports",
+               timings(lambda: plan(SAMPLE), RUNS), TARGET_IN_PROCESS))
+    print(line("  of which plan_motion",
+               timings(lambda: plan_motion(robot, spec.obstacle, profile), RUNS)))
+    for name in OTHER_SAMPLES:
+        print(line(f"plan({name!r}) in-process{' (refused)' if refused(name) else ''}",
+                   timings(lambda n=name: refused(n), 2)))
+
+
+def refused(name: str) -> bool:
+    """Plan the sample ``name``; whether the planner refuses it (InfeasibleError, exit 3:
+    paper-20x5 is beyond HRP-2's legs, every candidate double support tried)."""
+    try:
+        plan(name)
+    except InfeasibleError:
+        return True
+    return False
 
 
 def stages() -> None:
-    from stepover_cli.config import load_obstacle, resolve_profile, resolve_robot
-    from stepover_cli.planner import pipeline as P
-    from stepover_cli.planner.preview_control import track
-    from stepover_cli.robot import load_robot
+    with tempfile.TemporaryDirectory() as folder:
+        profiler = cProfile.Profile()
+        profiler.enable()
+        plan(SAMPLE, output=Path(folder) / SAMPLE)
+        profiler.disable()
+    stats = pstats.Stats(profiler).stats
 
-    spec = load_obstacle(ROOT / "samples" / "paper-15x5.yaml")
-    t_load, robot = best(lambda: load_robot(resolve_robot(spec.robot)), 1)
-    profile = resolve_profile(spec.profile)
-    t_total, plan = best(lambda: P.plan_motion(robot, spec.obstacle, profile))
-    ds, crossing = plan.double_support, plan.crossing
-    walking_root_height = P.standing(robot).root_height
-    gains = P.gains(profile.preview)
-    problem = P.feasibility_problem(robot, profile, crossing, walking_root_height,
-                                    plan.delta_table)
-    t_feas, _ = best(lambda: P.search(robot, problem, 1))
-    t_steps, steps = best(lambda: P.footsteps(ds, profile))
-    pad = P.padding(profile.preview, gains)
-    t_ref, ref = best(lambda: P.reference(robot, profile, crossing.box, ds, steps,
-                                          walking_root_height, pad))
-    t_stage1, stage1 = best(lambda: track(gains, ref.zmp))
-    t_stages, result = best(lambda: P.preview_stages(robot, gains, profile.preview, ref, stage1,
-                                                     ref.body), 1)
-    keep = slice(pad, None)
-    t_guards, _ = best(lambda: P.guards(robot, spec.obstacle, crossing.box, result.q[keep],
-                                        ref.times[keep], steps), 1)
-    print(f"in-process plan of paper-15x5 ({plan.motion.duration:.1f} s of motion): "
-          f"{t_total:.3f} s (robot load {t_load:.3f} s, not included)")
-    for label, value in (("feasibility search", t_feas), ("footsteps", t_steps),
-                         ("reference: ZMP, foot splines, body", t_ref),
-                         ("preview stage 1", t_stage1),
-                         ("IK + multibody ZMP + stage 2 passes", t_stages),
-                         ("guards: joint limits, clearance", t_guards)):
-        print(f"  {label:38s} {value * 1000:8.1f} ms")
+    def cumulative(path: str, function: str) -> tuple[int, float] | None:
+        found = [(calls, seconds) for (file, _, name), (_, calls, _, seconds, _)
+                 in stats.items() if name == function and file.endswith(path)]
+        return found[0] if found else None
+
+    print(f"stages of one profiled plan({SAMPLE!r}, output=...), cumulative (profiling slows "
+          f"Python code; the whole call {cumulative('api.py', 'plan')[1]:.3f} s):")
+    for path, function in STAGES:
+        label = f"{path.removesuffix('.py').replace('/', '.')}.{function}"
+        found = cumulative(path, function)
+        print(f"  {label:56s} " + ("(not called)" if found is None else
+                                    f"{found[1] * 1000:7.1f} ms  {found[0]:5d} calls"))
+
+
+def whole_command() -> None:
+    with tempfile.TemporaryDirectory() as folder:
+        print(line(f"python -m stepover_cli plan {SAMPLE} -o DIR",
+                   command("plan", SAMPLE, "-o", str(Path(folder) / SAMPLE)), TARGET_COMMAND))
+    print(line("python -m stepover_cli --help", command("--help"), TARGET_HELP))
+    imports = timings(lambda: subprocess.run(
+        [sys.executable, "-c", "import stepover_cli.api, stepover_cli.cli"], cwd=ROOT,
+        check=True), COMMAND_RUNS)
+    bare = timings(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True),
+                   COMMAND_RUNS)
+    print(line("  imports of the plan command (python -c 'import ...')", imports))
+    print(line("  of which the interpreter's own start-up", bare))
 
 
 if __name__ == "__main__":
-    wall_times()
+    in_process()
     stages()
+    whole_command()
