@@ -37,12 +37,15 @@ MOVED = 1e-12
 
 @dataclass(frozen=True, eq=False)
 class WholeBody:
-    """A whole-body configuration series: q (N, nq), the leg solutions by side and the
-    whole-body CoM (N, 3) of q, world frame."""
+    """A whole-body configuration series: q (N, nq) and the leg solutions by side."""
 
     q: np.ndarray
     legs: dict[str, LegSolution]
-    com: np.ndarray
+
+    def cropped(self, keep) -> WholeBody:
+        """The solution at the samples ``keep`` (a slice or an index array)."""
+        return WholeBody(q=self.q[keep],
+                         legs={side: leg.cropped(keep) for side, leg in self.legs.items()})
 
 
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
@@ -70,13 +73,12 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         part = solve_whole_body(
             robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
             joints[first], None if root_guess is None else root_guess[first])
-        return _cropped(part, np.cumsum(new) - 1)
+        return part.cropped(np.cumsum(new) - 1)
     root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
     slope = np.full_like(com_xy, INITIAL_SLOPE)
     q = configuration(robot, np.column_stack([root_xy, root_height]),
                       rotation_about("z", root_yaw), joints)
     root_rot = root_rotation(q)
-    com_all = np.empty((len(com_xy), 3))
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
@@ -88,8 +90,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                                  feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
-        com_all[active] = com_positions(robot, q[active])
-        com = com_all[active, :2]
+        com = com_positions(robot, q[active])[:, :2]
         error = com_xy[active] - com
         if previous is not None:
             moved = root_xy[active] - previous[0]
@@ -108,14 +109,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         if worst > CONVERGED:
             raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
                               f"after {ITERATIONS} iterations")
-    return WholeBody(q=q, legs=legs, com=com_all)
-
-
-def _cropped(solution: WholeBody, keep: np.ndarray) -> WholeBody:
-    """The solution at the samples ``keep`` (an index array)."""
-    return WholeBody(q=solution.q[keep], legs={s: leg.cropped(keep) for s, leg in
-                                                solution.legs.items()},
-                     com=solution.com[keep])
+    return WholeBody(q=q, legs=legs)
 
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
