@@ -73,6 +73,20 @@ def rotation_about(axis: str, angle) -> np.ndarray:
     return out
 
 
+def turned_about(rot: np.ndarray, axis: str, angle) -> np.ndarray:
+    """rot @ R_axis(angle) (..., 3, 3): frames ``rot`` turned about their own ``axis`` by
+    ``angle`` (rad). The product with an elementary rotation mixes two columns only,
+    c_i' = c_i cos + c_j sin and c_j' = c_j cos - c_i sin, written out as such (a batched
+    3 x 3 matrix product costs several times more)."""
+    angle = np.asarray(angle, dtype=float)[..., None]
+    i, j = AXIS_PLANES[axis]
+    c, s = np.cos(angle), np.sin(angle)
+    out = rot.copy()
+    out[..., i] = rot[..., i] * c + rot[..., j] * s
+    out[..., j] = rot[..., j] * c - rot[..., i] * s
+    return out
+
+
 def rpy_to_matrix(rpy: np.ndarray) -> np.ndarray:
     """R = Rz(yaw) Ry(pitch) Rx(roll) (N, 3, 3) for rows (roll, pitch, yaw) (N, 3), rad:
     ``pin.rpy.rpyToMatrix`` over a time series (see ``rotation_about``)."""

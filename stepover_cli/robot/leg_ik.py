@@ -15,7 +15,7 @@ import pinocchio as pin
 
 from ..config.robot_config import LEG_ROLES
 from ..errors import InfeasibleError
-from .geometry import rotation_about
+from .geometry import turned_about
 from .model import LegGeometry, Robot
 from .posture import root_rotation
 
@@ -93,8 +93,8 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
     up = np.where(r[:, 2] < 0.0, -1.0, 1.0)
     ankle_roll = np.arctan2(up * r[:, 1], up * r[:, 2])
     ankle_pitch = -np.arctan2(r[:, 0], up * np.hypot(r[:, 1], r[:, 2])) - alpha
-    hip_rot = (np.swapaxes(root_rot, 1, 2) @ sole_rot @ rotation_about("x", -ankle_roll)
-               @ rotation_about("y", -(knee + ankle_pitch)))
+    hip_rot = turned_about(turned_about(np.swapaxes(root_rot, 1, 2) @ sole_rot, "x", -ankle_roll),
+                           "y", -(knee + ankle_pitch))
     hip_yaw = np.arctan2(-hip_rot[:, 0, 1], hip_rot[:, 1, 1])
     hip_roll = np.arctan2(hip_rot[:, 2, 1], -hip_rot[:, 0, 1] * np.sin(hip_yaw)
                           + hip_rot[:, 1, 1] * np.cos(hip_yaw))
