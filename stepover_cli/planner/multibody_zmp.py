@@ -28,11 +28,15 @@ def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, 
     v_k = (q_{k+1} - q_{k-1}) / (2 dt) with the differences taken at q_k on the model's
     configuration space, v_k = (log(q_k^-1 q_{k+1}) - log(q_k^-1 q_{k-1})) / (2 dt): the root's
     linear and angular velocities in the root frame (Pinocchio's free-flyer convention), the
-    joint rates plain derivatives; one-sided at the ends.
+    joint rates plain derivatives; one-sided at the ends. Each step's difference is taken
+    once: log(q_k^-1 q_{k-1}) = -log(q_{k-1}^-1 q_k), the logarithm of the inverse motion.
     """
     n = len(q)
-    ahead = np.array([pin.difference(model, q[k], q[min(k + 1, n - 1)]) for k in range(n)])
-    behind = np.array([pin.difference(model, q[k], q[max(k - 1, 0)]) for k in range(n)])
+    steps = np.array([pin.difference(model, q[k], q[k + 1]) for k in range(n - 1)]).reshape(
+        n - 1, model.nv)
+    zero = np.zeros((1, model.nv))
+    ahead = np.concatenate([steps, zero])
+    behind = np.concatenate([zero, -steps])
     span = (np.minimum(np.arange(n) + 1, n - 1) - np.maximum(np.arange(n) - 1, 0)) * dt
     v = (ahead - behind) / span[:, None]
     return v, np.gradient(v, dt, axis=0)
