@@ -1,11 +1,20 @@
 """The ``stepover`` console script: the command line, with Ctrl-C during its own import
 (before the command group handles interrupts) ending in one line and exit code 130."""
 
+import os
 import sys
+
+BLAS_THREADS = "1"
+"""OpenBLAS threads of the command's process, unless the environment sets them: the planner's
+matrix products are small (the preview control's lifted simulation, 132 x 128 by 128 x 232),
+and handing them to a second thread costs more than it saves (on a busy 2-core machine a
+threaded product of that size takes 20 ms instead of 0.2 ms); several plans run side by side
+share the cores better too. Set before numpy is first imported, when the variable is read."""
 
 
 def run() -> None:
     """Import the command line and run it."""
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", BLAS_THREADS)
     try:
         from .cli import main
     except KeyboardInterrupt:
