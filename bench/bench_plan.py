@@ -2,7 +2,8 @@
 
 Prints, each beside its target (min and median of several runs; the machine may be shared):
   - ``plan(sample)`` in-process after the imports (target <= 0.25 s on paper-15x5), and
-    ``plan_motion`` alone (without reading the inputs and loading the robot);
+    ``plan_motion`` alone (without reading the inputs and loading the robot), with one
+    OpenBLAS thread as the command runs, and ``plan_motion`` with OpenBLAS's own default;
   - the cumulative time of each public stage of the pipeline in one profiled
     ``plan(sample, output=...)`` (cProfile, so the stages are found by name in the run
     itself and the breakdown follows the pipeline as it is);
@@ -14,14 +15,18 @@ Run: python bench/bench_plan.py
 
 from __future__ import annotations
 
-import cProfile
-import pstats
-import statistics
-import subprocess
-import sys
-import tempfile
-import time
-from pathlib import Path
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # as the command runs (stepover_cli.entry)
+
+import cProfile  # noqa: E402
+import pstats  # noqa: E402
+import statistics  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -63,6 +68,19 @@ STAGES = (
     ("motion/writers.py", "write_motion"),
 )
 """The public stage functions reported, (file in the package, function name)."""
+DEFAULT_THREADS = f"""
+import time
+from stepover_cli.config import load_obstacle, resolve_obstacle, resolve_profile, resolve_robot
+from stepover_cli.planner.pipeline import plan_motion
+from stepover_cli.robot import load_robot
+spec = load_obstacle(resolve_obstacle({SAMPLE!r}))
+robot, profile = load_robot(resolve_robot(spec.robot)), resolve_profile(spec.profile)
+for run in range({RUNS} + 1):
+    start = time.perf_counter()
+    plan_motion(robot, spec.obstacle, profile)
+    print(time.perf_counter() - start if run else "")
+"""
+"""plan_motion timed in a process of its own, where OpenBLAS picks its thread count."""
 
 
 def timings(function, runs: int) -> list[float]:
@@ -98,6 +116,11 @@ def in_process() -> None:
                timings(lambda: plan(SAMPLE), RUNS), TARGET_IN_PROCESS))
     print(line("  of which plan_motion",
                timings(lambda: plan_motion(robot, spec.obstacle, profile), RUNS)))
+    default = subprocess.run(
+        [sys.executable, "-c", DEFAULT_THREADS], cwd=ROOT, check=True, capture_output=True,
+        text=True, env={k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"})
+    print(line("  plan_motion with OpenBLAS's default threads",
+               [float(v) for v in default.stdout.split()]))
     for name in OTHER_SAMPLES:
         print(line(f"plan({name!r}) in-process{' (refused)' if refused(name) else ''}",
                    timings(lambda n=name: refused(n), 2)))
