@@ -28,27 +28,38 @@ def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, 
     v_k = (q_{k+1} - q_{k-1}) / (2 dt) with the differences taken at q_k on the model's
     configuration space, v_k = (log(q_k^-1 q_{k+1}) - log(q_k^-1 q_{k-1})) / (2 dt): the root's
     linear and angular velocities in the root frame (Pinocchio's free-flyer convention), the
-    joint rates plain derivatives; one-sided at the ends.
+    joint rates plain derivatives; one-sided at the ends. Each step's difference is taken
+    once: log(q_k^-1 q_{k-1}) = -log(q_{k-1}^-1 q_k), the logarithm of the inverse motion.
     """
     n = len(q)
-    ahead = np.array([pin.difference(model, q[k], q[min(k + 1, n - 1)]) for k in range(n)])
-    behind = np.array([pin.difference(model, q[k], q[max(k - 1, 0)]) for k in range(n)])
+    steps = np.array([pin.difference(model, q[k], q[k + 1]) for k in range(n - 1)]).reshape(
+        n - 1, model.nv)
+    zero = np.zeros((1, model.nv))
+    ahead = np.concatenate([steps, zero])
+    behind = np.concatenate([zero, -steps])
     span = (np.minimum(np.arange(n) + 1, n - 1) - np.maximum(np.arange(n) - 1, 0)) * dt
     v = (ahead - behind) / span[:, None]
     return v, np.gradient(v, dt, axis=0)
 
 
 def multibody_zmp(robot: Robot, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame."""
+    """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame.
+
+    A run of samples with the same q, v and a (the robot standing still) has one centroidal
+    momentum rate, computed once."""
     model = robot.model
     v, a = velocities(model, q, dt)
+    state = np.column_stack([q, v, a])
+    first = np.flatnonzero(np.concatenate([[True], (state[1:] != state[:-1]).any(axis=1)]))
+    run = np.repeat(np.arange(len(first)), np.diff(np.append(first, len(q))))
     data = model.createData()
     mass = robot.mass
-    out = np.empty((len(q), 6))
-    com = np.empty((len(q), 3))
-    for k in range(len(q)):
-        out[k] = pin.computeCentroidalMomentumTimeVariation(model, data, q[k], v[k], a[k]).vector
-        com[k] = data.com[0]
+    out = np.empty((len(first), 6))
+    com = np.empty((len(first), 3))
+    for i, k in enumerate(first):
+        out[i] = pin.computeCentroidalMomentumTimeVariation(model, data, q[k], v[k], a[k]).vector
+        com[i] = data.com[0]
+    out, com = out[run], com[run]
     force = out[:, :3] + mass * np.array([0.0, 0.0, GRAVITY])
     moment = out[:, 3:]
     zmp = np.column_stack([

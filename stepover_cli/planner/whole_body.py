@@ -8,10 +8,12 @@ CoM error, vectorized over the whole time series.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..errors import SolverError
-from ..robot import LegSolution, Robot, check_solution, solve_leg
+from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
 from ..robot.posture import com_positions, configuration
 from .trajectories import FeetMotion
@@ -33,21 +35,50 @@ MOVED = 1e-12
 """m: a root that moved less than this gives no secant slope (the previous one is kept)."""
 
 
+@dataclass(frozen=True, eq=False)
+class WholeBody:
+    """A whole-body configuration series: q (N, nq) and the leg solutions by side."""
+
+    q: np.ndarray
+    legs: dict[str, LegSolution]
+
+    def cropped(self, keep) -> WholeBody:
+        """The solution at the samples ``keep`` (a slice or an index array)."""
+        return WholeBody(q=self.q[keep],
+                         legs={side: leg.cropped(keep) for side, leg in self.legs.items()})
+
+
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
-                     root_guess: np.ndarray | None) -> tuple[np.ndarray, dict[str, LegSolution]]:
-    """q (N, nq) whose CoM is above ``com_xy`` (N, 2), world frame, and the leg solutions.
+                     root_guess: np.ndarray | None) -> WholeBody:
+    """The configurations whose CoM is above ``com_xy`` (N, 2), world frame.
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
     error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
     than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
     iterations; without one the root starts above the CoM target.
+
+    A run of samples asking for the same posture (the same CoM target, root height and yaw,
+    feet, joints and guess: the robot standing still) is solved once: the fit of a sample
+    does not depend on the others, so the result is the same as solving each.
     """
-    root_rot = rotation_about("z", root_yaw)
+    key = np.column_stack([com_xy, root_height, root_yaw, joints]
+                          + [feet.position[s] for s in robot.legs]
+                          + [feet.rotation(s).reshape(len(com_xy), -1) for s in robot.legs]
+                          + ([] if root_guess is None else [root_guess]))
+    new = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
+    if not new.all():
+        first = np.flatnonzero(new)
+        part = solve_whole_body(
+            robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
+            joints[first], None if root_guess is None else root_guess[first])
+        return part.cropped(np.cumsum(new) - 1)
     root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
     slope = np.full_like(com_xy, INITIAL_SLOPE)
-    q = configuration(robot, np.column_stack([root_xy, root_height]), root_rot, joints)
+    q = configuration(robot, np.column_stack([root_xy, root_height]),
+                      rotation_about("z", root_yaw), joints)
+    root_rot = root_rotation(q)
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
@@ -55,8 +86,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     for _ in range(ITERATIONS):
         q[active, :2] = root_xy[active]
         for side, leg in robot.legs.items():
-            solution = solve_leg(robot, side, q[active], feet.position[side][active],
-                                 sole_rot[side][active])
+            solution = solve_leg(robot, side, q[active], root_rot[active],
+                                 feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
         com = com_positions(robot, q[active])[:, :2]
@@ -78,7 +109,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         if worst > CONVERGED:
             raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
                               f"after {ITERATIONS} iterations")
-    return q, legs
+    return WholeBody(q=q, legs=legs)
 
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:

@@ -73,6 +73,20 @@ def rotation_about(axis: str, angle) -> np.ndarray:
     return out
 
 
+def turned_about(rot: np.ndarray, axis: str, angle) -> np.ndarray:
+    """rot @ R_axis(angle) (..., 3, 3): frames ``rot`` turned about their own ``axis`` by
+    ``angle`` (rad). The product with an elementary rotation mixes two columns only,
+    c_i' = c_i cos + c_j sin and c_j' = c_j cos - c_i sin, written out as such (a batched
+    3 x 3 matrix product costs several times more)."""
+    angle = np.asarray(angle, dtype=float)[..., None]
+    i, j = AXIS_PLANES[axis]
+    c, s = np.cos(angle), np.sin(angle)
+    out = rot.copy()
+    out[..., i] = rot[..., i] * c + rot[..., j] * s
+    out[..., j] = rot[..., j] * c - rot[..., i] * s
+    return out
+
+
 def rpy_to_matrix(rpy: np.ndarray) -> np.ndarray:
     """R = Rz(yaw) Ry(pitch) Rx(roll) (N, 3, 3) for rows (roll, pitch, yaw) (N, 3), rad:
     ``pin.rpy.rpyToMatrix`` over a time series (see ``rotation_about``)."""
@@ -155,6 +169,12 @@ class Segments:
         """Start and end points (N S, 3), sample-major."""
         return self.start.reshape(-1, 3), self.end.reshape(-1, 3)
 
+    def of_parts(self, parts: tuple[str, ...]) -> Segments:
+        """The segments of the given parts ("shin", "calf", "thigh", "sole"), in order."""
+        keep = [j for j, i in enumerate(self.ids) if i.part in parts]
+        return Segments(self.start[:, keep], self.end[:, keep],
+                        tuple(self.ids[j] for j in keep))
+
     def of_side(self, side: str) -> np.ndarray:
         """Mask (S,) of the segments of leg ``side``."""
         return np.array([i.side == side for i in self.ids])
@@ -219,14 +239,4 @@ def leg_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:
     xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
                                 + [leg.sole_frame for leg in legs])
     return (shank_segments(robot, xyz[:, :2], rot[:, :2]) + thigh_segments(robot, q, xyz[:, :2])
-            + sole_segments(robot.config.sole, xyz[:, 2:], rot[:, 2:]))
-
-
-def shank_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:
-    """The shanks' leg layout and the sole edges at configurations q (N, nq), one forward
-    kinematics pass for both."""
-    legs = [robot.legs[side] for side in SIDES]
-    xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
-                                + [leg.sole_frame for leg in legs])
-    return (shank_segments(robot, xyz[:, :2], rot[:, :2])
             + sole_segments(robot.config.sole, xyz[:, 2:], rot[:, 2:]))

@@ -12,12 +12,12 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import LEG_ROLES
 from ..errors import InfeasibleError
-from .geometry import rotation_about
+from .geometry import turned_about
 from .model import LegGeometry, Robot
+from .posture import root_rotation
 
 REACH_TOLERANCE = 1e-12
 """m: a hip-to-ankle distance this much over the straight leg still counts as reachable."""
@@ -93,8 +93,8 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
     up = np.where(r[:, 2] < 0.0, -1.0, 1.0)
     ankle_roll = np.arctan2(up * r[:, 1], up * r[:, 2])
     ankle_pitch = -np.arctan2(r[:, 0], up * np.hypot(r[:, 1], r[:, 2])) - alpha
-    hip_rot = (np.swapaxes(root_rot, 1, 2) @ sole_rot @ rotation_about("x", -ankle_roll)
-               @ rotation_about("y", -(knee + ankle_pitch)))
+    hip_rot = turned_about(turned_about(np.swapaxes(root_rot, 1, 2) @ sole_rot, "x", -ankle_roll),
+                           "y", -(knee + ankle_pitch))
     hip_yaw = np.arctan2(-hip_rot[:, 0, 1], hip_rot[:, 1, 1])
     hip_roll = np.arctan2(hip_rot[:, 2, 1], -hip_rot[:, 0, 1] * np.sin(hip_yaw)
                           + hip_rot[:, 1, 1] * np.cos(hip_yaw))
@@ -131,8 +131,7 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
         ok[k] = np.linalg.norm(err) < NUMERICAL_REACHED
         out[k] = qk[rows]
     straight = leg.thigh + leg.shank
-    hip = q[:, :3] + np.einsum("nij,j->ni", Rotation.from_quat(q[:, 3:7]).as_matrix(),
-                               leg.hip_joint_offset)
+    hip = q[:, :3] + np.einsum("nij,j->ni", root_rotation(q), leg.hip_joint_offset)
     ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
     return LegSolution(angles=out, reachable=ok,
                        reach=np.linalg.norm(hip - ankle, axis=1) / straight)
