@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+import scipy.linalg
 from numpy.lib.stride_tricks import sliding_window_view
 
 from ..constants import GRAVITY
@@ -36,10 +37,6 @@ from ..errors import InputError
 
 SETTINGS = "the profile"
 """The source named by an InputError on a preview setting."""
-RICCATI_TOLERANCE = 1e-15
-"""Relative change of the Riccati iterate at which the doubling stops (double precision)."""
-RICCATI_ITERATIONS = 60
-"""Doubling steps at most (each squares the closed loop's contraction; HRP-2 needs 11)."""
 
 @dataclass(frozen=True, eq=False)
 class PreviewGains:
@@ -121,34 +118,6 @@ def _matrix_powers(M: np.ndarray, count: int) -> np.ndarray:
     return powers[:count]
 
 
-def riccati_solution(A: np.ndarray, B: np.ndarray, Q: np.ndarray, r: float) -> np.ndarray:
-    """The stabilising solution P of the discrete algebraic Riccati equation
-    P = A^T P A - A^T P B (r + B^T P B)^-1 B^T P A + Q, single input B (n,), weight r > 0.
-
-    Structure-preserving doubling (Chu, Fan, Lin and Wang 2004): from A_0 = A,
-    G_0 = B B^T / r, H_0 = Q, with W = I + G_k H_k,
-
-        A_{k+1} = A_k W^-1 A_k,  G_{k+1} = G_k + A_k W^-1 G_k A_k^T,
-        H_{k+1} = H_k + A_k^T H_k W^-1 A_k,
-
-    H_k converges quadratically to P for a stabilisable and detectable pair (the preview
-    system's integrators included: its closed loop is stable); stopped when an iteration
-    changes H by under RICCATI_TOLERANCE of its size. A few 4 x 4 products; scipy.linalg's
-    Schur solver would add a fifth of a second to every start-up.
-    """
-    n = A.shape[0]
-    a, g, h = A.copy(), np.outer(B, B) / r, Q.astype(float)
-    for _ in range(RICCATI_ITERATIONS):
-        w = np.eye(n) + g @ h
-        w_a, w_g = np.linalg.solve(w, a), np.linalg.solve(w, g)
-        change = a.T @ h @ w_a
-        g, a, h = g + a @ w_g @ a.T, a @ w_a, h + change
-        if np.abs(change).max() <= RICCATI_TOLERANCE * np.abs(h).max():
-            return 0.5 * (h + h.T)
-    raise InputError(SETTINGS, "preview", "preview weights with a stabilising Riccati solution",
-                     f"no convergence in {RICCATI_ITERATIONS} doubling steps")
-
-
 @lru_cache(maxsize=32)
 def _cached_gains(
     com_height: float, dt: float, preview_time: float, q_error: float, r_input: float
@@ -157,7 +126,7 @@ def _cached_gains(
     A_aug, B_aug = augmented_system(A, B, C)
     Q_aug = np.zeros((4, 4))
     Q_aug[0, 0] = q_error
-    P = riccati_solution(A_aug, B_aug, Q_aug, r_input)
+    P = scipy.linalg.solve_discrete_are(A_aug, B_aug[:, None], Q_aug, np.array([[r_input]]))
     inv_gain = 1.0 / (r_input + B_aug @ P @ B_aug)
     K = inv_gain * (B_aug @ P @ A_aug)
     closed_loop = A_aug - np.outer(B_aug, K)
