@@ -15,7 +15,7 @@ With the foot pitched, its toe tip is at p + d_at (cos omega, sin omega) and its
 p - d_ah (cos omega, sin omega) in the (x, z) plane, p being the tracked sole point.
 
 Each coordinate (x, y, z, pitch, yaw) is a cubic spline of time through its knots with zero
-velocity at lift-off and touch-down (``cubic_splines.spline`` with zero end slopes).
+velocity at lift-off and touch-down (scipy's ``CubicSpline(bc_type="clamped")``).
 """
 
 from __future__ import annotations
@@ -25,10 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
+from scipy.interpolate import CubicSpline
 
 from ..config.profile import LegSwingSettings
 from ..errors import InfeasibleError, InputError
-from .cubic_splines import PiecewiseCubic, spline
 from .polynomials import cubic_transition
 
 Point2 = tuple[float, float]
@@ -197,8 +197,8 @@ class SwingKnots:
                              self.times)
 
 
-def _clamped(times: ArrayLike, values: ArrayLike) -> PiecewiseCubic:
-    return spline(times, values, 0.0, 0.0)
+def _clamped(times: ArrayLike, values: ArrayLike) -> CubicSpline:
+    return CubicSpline(np.asarray(times, float), np.asarray(values, float), bc_type="clamped")
 
 
 def split_times(t0: float, t3: float, time_factors: Sequence[float]) -> tuple[float, float, float]:
@@ -230,7 +230,7 @@ def _spaced_knots(
     return times[distinct], values[distinct]
 
 
-def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: PiecewiseCubic,
+def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: CubicSpline,
              geometry: StepOverGeometry, heel_on_far_face: bool) -> np.ndarray:
     """x at the knot times: data set (7a), the descent on [t2, t3] kept off the box.
 
@@ -251,7 +251,8 @@ def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: P
                               f"not {x_end} m")
     d = geometry.heel_to_ankle
     speed = -d * np.sin(pitch(t2)) * pitch(t2, 1)
-    approach = spline(t[:4], x[:4], 0.0, float(speed))
+    approach = CubicSpline(np.asarray(t[:4], float), np.asarray(x[:4], float),
+                           bc_type=((1, 0.0), (1, float(speed))))
     descent = x_end - d * (1.0 - np.cos(pitch(times)))
     return np.where(times <= t2, approach(times), descent)
 
@@ -396,9 +397,9 @@ class SwingTrajectory:
         yaw: spline of the foot yaw about +z, rad.
     """
 
-    position: PiecewiseCubic
-    pitch: PiecewiseCubic
-    yaw: PiecewiseCubic
+    position: CubicSpline
+    pitch: CubicSpline
+    yaw: CubicSpline
 
     @property
     def t_start(self) -> float:

@@ -17,9 +17,9 @@ from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
+from scipy.interpolate import CubicHermiteSpline
 
 from ..errors import InputError
-from .cubic_splines import PiecewiseCubic, hermite
 
 SETTINGS = "the profile"
 """The source named by an InputError on a transition's timing (its durations come from the
@@ -33,12 +33,14 @@ def _hermite(
     value_end: ArrayLike,
     velocity_start: ArrayLike,
     velocity_end: ArrayLike,
-) -> PiecewiseCubic:
+) -> CubicHermiteSpline:
     if not t_end > t_start:
         raise InputError(SETTINGS, "single_support", "a transition with t_end > t_start",
                          (t_start, t_end))
     p0, p1, v0, v1 = np.broadcast_arrays(value_start, value_end, velocity_start, velocity_end)
-    return hermite([t_start, t_end], np.stack((p0, p1)), np.stack((v0, v1)))
+    return CubicHermiteSpline(
+        [t_start, t_end], np.stack((p0, p1)).astype(float), np.stack((v0, v1)).astype(float)
+    )
 
 
 def cubic_transition(
