@@ -17,11 +17,22 @@ from stepover_cli.robot.geometry import (
     SIDES,
     leg_and_sole_segments,
     rpy_to_matrix,
-    shank_and_sole_segments,
 )
-from stepover_cli.robot.posture import configuration, frame_placements, half_sitting_joints, stand
+from stepover_cli.robot.posture import (
+    configuration,
+    frame_placements,
+    half_sitting_joints,
+    root_rotation,
+    stand,
+)
 
 DT = 0.005
+
+
+def legs_of(robot, q, feet):
+    """Both legs' IK at configurations q with the feet of ``feet``."""
+    return {s: solve_leg(robot, s, q, root_rotation(q), feet.position[s], feet.rotation(s))
+            for s in SIDES}
 RESERVE = 0.95
 """Verify's joint_utilisation_max of the paper profile."""
 
@@ -87,7 +98,7 @@ def test_standing_still_keeps_every_margin_large(hrp2, still):
     q, v, a, times, standing = still
     feet = standing_feet(hrp2, q)
     zmp = multibody_zmp(hrp2, q, DT)[0]
-    legs = {s: solve_leg(hrp2, s, q, feet.position[s], feet.rotation(s)) for s in SIDES}
+    legs = legs_of(hrp2, q, feet)
     dynamics = bounds.inverse_dynamics(hrp2, q, v, a, standing, zmp)
     assessment = bounds.Assessment(
         bounds.joint_range_margins(hrp2, q, times)
@@ -212,11 +223,10 @@ def test_a_straightened_leg_breaks_the_knee_and_reach_bounds(hrp2, still):
     raised = q.copy()
     raised[:, 2] += 0.1
     for config, sign in ((q, 1.0), (raised, -1.0)):
-        legs = {s: solve_leg(hrp2, s, config, feet.position[s], feet.rotation(s))
-                for s in SIDES}
+        legs = legs_of(hrp2, config, feet)
         for m in bounds.knee_margins(hrp2, legs, times) + bounds.reach_margins(hrp2, legs, times):
             assert np.sign(m.margin) == sign
-    legs = {s: solve_leg(hrp2, s, raised, feet.position[s], feet.rotation(s)) for s in SIDES}
+    legs = legs_of(hrp2, raised, feet)
     knee = bounds.knee_margins(hrp2, legs, times)[0]
     assert knee.value == 0.0 and knee.limit == hrp2.config.knee_min
     assert re.fullmatch(r"the right knee bends to 0\.0 deg \(q_min 15\.0 deg\), at t = \d\.\d{3} s",
@@ -227,7 +237,7 @@ def test_the_paper_knees_keep_above_q_min(paper):
     """The worst knee margin is the planned knee's smallest angle (plan.json's min knee)."""
     result, q, _, _, _ = paper
     robot, feet, m = result.robot, result.plan.feet, result.motion
-    legs = {s: solve_leg(robot, s, q, feet.position[s], feet.rotation(s)) for s in SIDES}
+    legs = legs_of(robot, q, feet)
     for margin, side in zip(bounds.knee_margins(robot, legs, m.times), SIDES, strict=True):
         assert margin.value == pytest.approx(m.knee[side].min(), abs=1e-9)
         assert margin.margin > 0.0
@@ -243,7 +253,8 @@ def test_the_safety_box_margin_is_negative_exactly_where_a_body_enters_the_box(p
                      0.03, 0.03)
     obstacle = safety_box(box.position_xy, 0.0, 0.15, 0.05, 0.2, 0.0, 0.0)
     window = (times >= over1.t_start) & (times <= over1.t_end)
-    segments = shank_and_sole_segments(result.robot, q)[window]
+    segments = leg_and_sole_segments(result.robot, q).of_parts(
+        ("shin", "calf", "sole"))[window]
     start, end = segments.flat()
     clearance = bounds.signed_box_clearance(segment_box_distance(start, end, box),
                                             segment_box_distance(start, end, obstacle), 0.03)
@@ -297,8 +308,7 @@ def test_one_assessment_of_the_paper_motion(paper):
     result, q, v, a, standing = paper
     robot, plan, m = result.robot, result.plan, result.motion
     dynamics = bounds.inverse_dynamics(robot, q, v, a, standing, m.zmp_multibody_stage2)
-    legs = {s: solve_leg(robot, s, q, plan.feet.position[s], plan.feet.rotation(s))
-            for s in SIDES}
+    legs = legs_of(robot, q, plan.feet)
     margins = (bounds.joint_range_margins(robot, q, m.times)
                + bounds.joint_speed_margins(robot, v, m.times, RESERVE)
                + bounds.joint_torque_margins(robot, dynamics.torques, m.times, RESERVE)
