@@ -126,28 +126,6 @@ def test_robot_build_regenerates_the_committed_urdf(tmp_path):
     assert bad.exit_code == 2 and "model.yaml" in bad.stderr and "Traceback" not in bad.output
 
 
-def test_verify_exits_1_naming_the_failed_check(paper_plan, tmp_path):
-    import shutil
-
-    _, motion_dir = paper_plan
-    broken = tmp_path / "moved"
-    shutil.copytree(motion_dir, broken, ignore=shutil.ignore_patterns("verify", "plots"))
-    plan_file = broken / "plan.json"
-    document = json.loads(plan_file.read_text())
-    for key in ("urdf", "config"):
-        document["robot"][key] = str((motion_dir / document["robot"][key]).resolve())
-    document["obstacle"]["position"][0] -= 0.10
-    plan_file.write_text(json.dumps(document))
-    result = run("verify", broken, "--json")
-    assert result.exit_code == 1
-    info = json.loads(result.stdout)
-    assert set(info) == {"passed", "checks", "failed", "report"}
-    assert info["passed"] is False and "obstacle contact" in info["failed"]
-    for check in info["checks"]:
-        assert {"name", "value", "threshold", "unit", "passed", "bound", "detail"} <= set(check)
-    assert Path(info["report"]).is_file()
-
-
 def test_samples_lists_the_bundled_obstacles():
     info = json.loads(run("samples", "--json").stdout)
     rows = {row["name"]: row for row in info["samples"]}

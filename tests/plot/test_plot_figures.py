@@ -14,7 +14,7 @@ from matplotlib import image, rc_context
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.transforms import Bbox
 
-from stepover_cli import InputError, plan, read_motion
+from stepover_cli import InputError, read_motion
 from stepover_cli.config import load_robot_config
 from stepover_cli.motion.readers import read_record
 from stepover_cli.motion.timeseries import read_timeseries
@@ -32,10 +32,9 @@ FIGURES = ("fig4_zmp_com", "fig5_arm_cog", "side_view", "joints_legs", "zmp_erro
 
 
 @pytest.fixture(scope="module")
-def motion_dir(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("paper-15x5")
-    plan(SAMPLES / "paper-15x5.yaml", output=out)
-    return out
+def motion_dir(paper_plan) -> Path:
+    """The paper's sample as planned once for the test run."""
+    return paper_plan[1]
 
 
 @pytest.fixture(scope="module")
@@ -54,9 +53,8 @@ def paper(motion, plotted):
 
 
 @pytest.fixture(scope="module")
-def yawed(tmp_path_factory):
-    out = tmp_path_factory.mktemp("yawed-15x5")
-    plan(SAMPLES / "yawed-15x5.yaml", output=out)
+def yawed(yawed_plan):
+    _, out = yawed_plan
     return read_motion(out), plot_motion(out)
 
 

@@ -9,21 +9,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stepover_cli import plan
 from stepover_cli.motion.hrpsys import read_sequence, write_sequence
 from stepover_cli.motion.readers import read_record
 from stepover_cli.motion.record import PlanRecord
 
-ROOT = Path(__file__).resolve().parents[2]
-SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
 
-
-@pytest.fixture(scope="module")
-def sample_motion(tmp_path_factory) -> Path:
-    """The paper-15x5 sample planned into a fresh motion directory."""
-    directory = tmp_path_factory.mktemp("motions") / "paper-15x5"
-    plan(SAMPLE, output=directory)
-    return directory
+@pytest.fixture(scope="session")
+def sample_motion(paper_plan) -> Path:
+    """The paper-15x5 sample as planned once for the test run (copy it before changing it)."""
+    return paper_plan[1]
 
 
 def copy_motion(directory: Path, name: str) -> Path:

@@ -1,7 +1,12 @@
 """Motions broken on purpose fail verification, on the check that names the fault."""
 
-import pytest
+import json
+from pathlib import Path
 
+import pytest
+from click.testing import CliRunner
+
+from stepover_cli.cli import main
 from stepover_cli.verification import verify_motion
 
 from .conftest import (
@@ -22,9 +27,10 @@ def failed(directory) -> set[str]:
 
 @pytest.fixture(scope="module")
 def twice_as_fast(sample_motion):
+    """The sample played twice as fast, verified through the command line."""
     directory = copy_motion(sample_motion, "twice-as-fast")
     speed_up(directory, 2.0)
-    return failed(directory)
+    return CliRunner().invoke(main, ["verify", str(directory), "--json"])
 
 
 @pytest.fixture(scope="module")
@@ -60,8 +66,14 @@ def feet_crossed(sample_motion):
     return verify_motion(directory, progress=False)
 
 
-def test_twice_as_fast_falls(twice_as_fast):
-    assert FALL <= twice_as_fast
+def test_twice_as_fast_falls_and_verify_exits_1_naming_the_checks(twice_as_fast):
+    assert twice_as_fast.exit_code == 1
+    info = json.loads(twice_as_fast.stdout)
+    assert set(info) == {"passed", "checks", "failed", "report"}
+    assert info["passed"] is False and FALL <= set(info["failed"])
+    for check in info["checks"]:
+        assert {"name", "value", "threshold", "unit", "passed", "bound", "detail"} <= set(check)
+    assert Path(info["report"]).is_file()
 
 
 def test_obstacle_moved_towards_the_robot_is_hit(obstacle_closer):

@@ -19,8 +19,14 @@ STANDING = 1.5
 
 
 @pytest.fixture(scope="module")
-def sample_report(sample_motion):
-    return verify_motion(sample_motion, progress=False)
+def verified_motion(sample_motion):
+    """A copy of the sample, verified: the one simulation of the sample in the test run."""
+    return copy_motion(sample_motion, "verified")
+
+
+@pytest.fixture(scope="module")
+def sample_report(verified_motion):
+    return verify_motion(verified_motion, progress=False)
 
 
 @pytest.fixture(scope="module")
@@ -49,8 +55,8 @@ def test_sample_stays_up_clear_of_the_obstacle_and_on_its_plan(sample_report):
     assert sample_report.run["fell_at"] is None
 
 
-def test_report_json_lists_every_check_with_its_figures(sample_motion, sample_report):
-    document = json.loads((sample_motion / "verify" / "report.json").read_text())
+def test_report_json_lists_every_check_with_its_figures(verified_motion, sample_report):
+    document = json.loads((verified_motion / "verify" / "report.json").read_text())
     assert document == sample_report.to_dict()
     assert len(document["checks"]) == len(sample_report.checks) >= 20
     for check in document["checks"]:
@@ -65,29 +71,29 @@ def test_report_json_lists_every_check_with_its_figures(sample_motion, sample_re
     assert {"pybullet_api", "pybullet", "stepover"} <= set(settings["versions"])
 
 
-def test_report_files_are_written_and_linked(sample_motion, sample_report):
-    folder = sample_motion / "verify"
+def test_report_files_are_written_and_linked(verified_motion, sample_report):
+    folder = verified_motion / "verify"
     names = {p.name for p in sample_report.files}
     assert names == {p.name for p in folder.iterdir()}
     assert {"report.json", "report.md", "timeseries.csv", "zmp.png", "snapshots.png"} <= names
     markdown = (folder / "report.md").read_text()
     for name in names - {"report.md"}:
         assert f"({name})" in markdown
-    assert not [p for p in sample_motion.iterdir() if p.name.startswith(".verify")]
+    assert not [p for p in verified_motion.iterdir() if p.name.startswith(".verify")]
 
 
-def test_snapshots_are_taken_every_064_s_over_the_step_over(sample_motion, sample_report):
-    record = read_record(sample_motion)
+def test_snapshots_are_taken_every_064_s_over_the_step_over(verified_motion, sample_report):
+    record = read_record(verified_motion)
     times = np.array(sample_report.run["snapshots"])
     assert times[0] == pytest.approx(record.footstep("pre").t_start)
     np.testing.assert_allclose(np.diff(times), 0.64)
     assert times[-1] <= record.footstep("post").t_end < times[-1] + 0.64
 
 
-def test_contact_forces_move_the_centre_of_mass(sample_motion, sample_report):
+def test_contact_forces_move_the_centre_of_mass(verified_motion, sample_report):
     """Newton on the measured signals: the contact forces equal m (a_com - g); a wrong sign of
     the friction forces or of the normal would break it."""
-    series = read_timeseries(sample_motion / "verify" / "timeseries.csv")
+    series = read_timeseries(verified_motion / "verify" / "timeseries.csv")
     mass = sample_report.run["robot_weight"] / 9.81
     dt = series["t"][1] - series["t"][0]
     force = np.column_stack([series[f"right_force_{a}"] + series[f"left_force_{a}"]
