@@ -47,15 +47,18 @@ class InfeasibleError(StepoverError):
 
     ``bound`` (the kind of bound, e.g. "joint speed") and ``joint`` (the joint or body it
     concerns) name the binding bound for callers that show it apart from the message; None
-    when the raiser does not say.
+    when the raiser does not say. ``margin`` is the normalised margin of the worst violation
+    when the whole motion was assessed (below 0; planner/bounds.py), else None.
     """
 
     exit_code = 3
 
-    def __init__(self, *args: object, bound: str | None = None, joint: str | None = None):
+    def __init__(self, *args: object, bound: str | None = None, joint: str | None = None,
+                 margin: float | None = None):
         super().__init__(*args)
         self.bound = bound
         self.joint = joint
+        self.margin = margin
 
 
 class SolverError(StepoverError):

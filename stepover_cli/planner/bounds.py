@@ -36,7 +36,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.spatial import ConvexHull
 
 from ..config.robot_config import Sole
 from ..errors import InfeasibleError
@@ -325,6 +324,7 @@ def support_margin(sole: Sole, zmp: np.ndarray, feet: FeetMotion, standing: np.n
                    times: np.ndarray) -> Margin:
     """The ZMP (N, 2) inside the support polygon: the convex hull of the standing soles
     (``standing`` (N, 2), the soles flat at the planned feet), over half the sole width."""
+    from scipy.spatial import ConvexHull  # qhull: only when the support polygon is asked
     xy = np.stack([feet.position[side][:, :2] for side in SIDES], axis=1)
     yaw = np.stack([feet.yaw[side] for side in SIDES], axis=1)
     key = np.column_stack([standing, (xy * standing[..., None]).reshape(len(zmp), -1),

@@ -210,6 +210,9 @@ def _side_of(problem: FeasibilityProblem, role: str) -> str:
 class Infeasible(InfeasibleError):
     """No configuration of the search passes; the message is the binding reason."""
 
+    def __init__(self, reason: str):
+        super().__init__(reason, bound="double support")
+
 
 def search(robot: Robot, problem: FeasibilityProblem, limit: int) -> list[DoubleSupport]:
     """Search step lengths (increasing) and root heights (decreasing) for feasible double

@@ -109,7 +109,8 @@ def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width
     distance = float(np.hypot(*goal))
     if goal @ heading(rear.yaw) <= 0.0:
         raise InfeasibleError("the obstacle is too close to the start pose to step over it: "
-                              "the rear foot would have to stand behind the start")
+                              "the rear foot would have to stand behind the start",
+                              bound="start pose")
     strides = max(1, math.ceil(distance / step_length - WHOLE_STRIDE))
     initial = {s: _placement(np.zeros(2), 0.0, s, step_width) for s in ("right", "left")}
     # Approach: leading feet at fractions k / strides of the way, the last two side by side;

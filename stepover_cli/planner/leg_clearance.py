@@ -100,7 +100,8 @@ def check_leg_clearance(clearance: LegClearance, minimum: float) -> None:
         raise InfeasibleError(
             f"the {clearance.right.label} comes within {1000 * clearance.distance:.1f} mm of "
             f"the {clearance.left.label} at t = {clearance.time:.3f} s (the legs must keep "
-            f"{1000 * minimum:.1f} mm apart, margins.leg_clearance)")
+            f"{1000 * minimum:.1f} mm apart, margins.leg_clearance)", bound="leg clearance",
+            joint=f"{clearance.right.label} / {clearance.left.label}")
 
 
 def check_stance_width(sole: Sole, step_width: float, minimum: float, source: object) -> None:

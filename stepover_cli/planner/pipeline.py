@@ -10,17 +10,25 @@ function; ``plan_motion`` chains them. Pure: no file I/O.
 from __future__ import annotations
 
 import dataclasses
+from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..config import Obstacle, Profile
 from ..config.profile import PreviewSettings
-from ..errors import InfeasibleError, SolverError
+from ..errors import InfeasibleError, SolverError, StepoverError
 from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
+from .bounds import (
+    Assessment,
+    joint_range_margins,
+    joint_speed_margins,
+    knee_margins,
+    reach_margins,
+)
 from .collision import (
     SafetyBox,
     safety_box,
@@ -40,7 +48,7 @@ from .feasibility import (
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
 from .leg_clearance import check_leg_clearance, check_stance_width, leg_clearance
 from .motion import Motion
-from .multibody_zmp import multibody_zmp
+from .multibody_zmp import multibody_zmp, velocities
 from .preview_control import PreviewGains, PreviewResult, correct, preview_gains, track
 from .trajectories import BodyMotion, FeetMotion, body_motion, feet_motion
 from .walking_path import check_on_path
@@ -275,12 +283,25 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
             return _plan_over(robot, obstacle, profile, crossing, table, ds, preview,
                               still.root_height)
         except (InfeasibleError, SolverError) as exc:
-            failures.append((exc, f"step {ds.step_length:.3f} m, root {ds.root_height:.3f} m: "
-                                  f"{exc}"))
-    error = SolverError if all(isinstance(e, SolverError) for e, _ in failures) else \
-        InfeasibleError
-    raise error(f"no feasible double support gives a feasible motion ({len(failures)} tried); "
-                + "; ".join(text for _, text in failures[-2:]))
+            failures.append((ds, exc))
+    raise _no_motion(failures)
+
+
+def _no_motion(failures: list[tuple[DoubleSupport, StepoverError]]) -> StepoverError:
+    """The error of a search whose every double support failed: the failures counted by
+    the bound they broke, and the attempt that came closest (the largest normalised margin
+    of its worst violation, planner/bounds.py; else the last one)."""
+    counts = Counter(getattr(exc, "bound", None) or "solver failure" for _, exc in failures)
+    assessed = [(ds, exc) for ds, exc in failures if getattr(exc, "margin", None) is not None]
+    ds, exc = max(assessed, key=lambda f: f[1].margin) if assessed else failures[-1]
+    tally = ", ".join(f"{n} {kind}" for kind, n in counts.most_common())
+    text = (f"no feasible double support gives a feasible motion ({len(failures)} tried: "
+            f"{tally}); the closest, step {ds.step_length:.3f} m, root {ds.root_height:.3f} m: "
+            f"{exc}")
+    if all(isinstance(e, SolverError) for _, e in failures):
+        return SolverError(text)
+    return InfeasibleError(text, bound=getattr(exc, "bound", None),
+                           joint=getattr(exc, "joint", None), margin=getattr(exc, "margin", None))
 
 
 def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: CrossingFrame,
@@ -293,15 +314,21 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     ref = reference(robot, profile, crossing.box, ds, steps, walking_root_height, pad)
     stage1 = track(preview, ref.zmp)
     stages = preview_stages(robot, preview, pre, ref, stage1, ref.body)
-    check_legs(robot, stages.legs, ref.times)
     keep = slice(pad, None)
+    try:
+        check_legs(robot, stages.legs, ref.times)
+    except InfeasibleError as exc:
+        raise assessed(robot, ref.cropped(keep), stages.cropped(keep), exc) from None
     no_arms = None
     if over.record_without_arms and over.arm_motion:
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
         no_arms = preview_stages(robot, preview, pre, ref, stage1, held).q[keep, :2]
     ref, stages = ref.cropped(keep), stages.cropped(keep)
-    clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps,
-                        profile.margins.leg_clearance)
+    try:
+        clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps,
+                            profile.margins.leg_clearance)
+    except InfeasibleError as exc:
+        raise assessed(robot, ref, stages, exc) from None
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=ref.feet,
                 body=ref.body, motion=motion_record(robot, ref, stages, no_arms),
@@ -309,6 +336,25 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                 min_clearance_obstacle=clearances.obstacle,
                 min_clearance_obstacle_where=clearances.obstacle_where,
                 min_leg_clearance=clearances.legs, min_leg_clearance_where=clearances.legs_where)
+
+
+def assessed(robot: Robot, ref: Reference, stages: Stages,
+             exc: InfeasibleError) -> InfeasibleError:
+    """The error of a motion a guard refused (``exc``), as the worst violation over the
+    whole motion of the bounds assessed here (joint ranges and speeds, knees, leg reach:
+    planner/bounds.py), with its normalised margin; ``exc`` itself when none of those is
+    broken (the guard's bound is another), else noted beside the worst."""
+    times, q = ref.times, stages.q
+    v, _ = velocities(robot.model, q, float(times[1] - times[0]))
+    assessment = Assessment(
+        joint_range_margins(robot, q, times) + joint_speed_margins(robot, v, times, 1.0)
+        + knee_margins(robot, stages.legs, times) + reach_margins(robot, stages.legs, times))
+    if not assessment.violations:
+        return exc
+    worst = assessment.worst
+    also = "" if exc.bound in {m.kind for m in assessment.violations} else f" (also: {exc})"
+    return InfeasibleError(assessment.reason() + also, bound=worst.kind, joint=worst.subject,
+                           margin=worst.margin)
 
 
 def motion_record(robot: Robot, ref: Reference, stages: Stages,
@@ -350,14 +396,16 @@ def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
     if bad.any():
         k, j = np.argwhere(bad)[0]
         raise InfeasibleError(f"{robot.joint_names[j]} leaves its range at t = {times[k]:.3f} s "
-                              f"({np.degrees(angles[k, j]):.1f} deg)")
+                              f"({np.degrees(angles[k, j]):.1f} deg)", bound="joint range",
+                              joint=robot.joint_names[j])
     limit = model.velocityLimit[robot.v_index]
     speed = np.abs(np.gradient(angles, times, axis=0))
     bad = speed > limit
     if bad.any():
         k, j = np.unravel_index(np.argmax(speed / limit), speed.shape)
         raise InfeasibleError(f"{robot.joint_names[j]} turns at {speed[k, j]:.2f} rad/s, over "
-                              f"its {limit[j]:.2f} rad/s limit, at t = {times[k]:.3f} s")
+                              f"its {limit[j]:.2f} rad/s limit, at t = {times[k]:.3f} s",
+                              bound="joint speed", joint=robot.joint_names[j])
 
 
 def check_soles_above_ground(segments: Segments, times: np.ndarray, tolerance: float) -> None:
@@ -370,7 +418,8 @@ def check_soles_above_ground(segments: Segments, times: np.ndarray, tolerance: f
     if z[k, j] < -tolerance:
         side, index = segments.ids[soles[j]].side, segments.ids[soles[j]].index
         raise InfeasibleError(f"the {side} sole's {SOLE_CORNERS[side][index - 1]} corner goes "
-                              f"{-1000 * z[k, j]:.1f} mm below the ground at t = {times[k]:.3f} s")
+                              f"{-1000 * z[k, j]:.1f} mm below the ground at t = {times[k]:.3f} s",
+                              bound="ground", joint=f"{side} sole")
 
 
 def motion_clearance(segments: Segments, times: np.ndarray, boxes: list[SafetyBox],
@@ -396,7 +445,8 @@ def motion_clearance(segments: Segments, times: np.ndarray, boxes: list[SafetyBo
     if hits.any():
         k, j = np.argwhere(hits)[0]
         raise InfeasibleError(f"the {segments.ids[j].label} enters the obstacle's safety box at "
-                              f"t = {times[k]:.3f} s")
+                              f"t = {times[k]:.3f} s", bound="safety box",
+                              joint=segments.ids[j].label)
     stride = max(1, int(round(CLEARANCE_PERIOD / (times[1] - times[0]))))
     window = (times >= steps.step("over1").t_start) & (times <= steps.step("over2").t_end)
     window &= np.arange(len(times)) % stride == 0

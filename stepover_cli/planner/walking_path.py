@@ -33,9 +33,10 @@ def check_on_path(obstacle: Obstacle, step_width: float) -> None:
     if x_max <= 0.0:
         raise InfeasibleError(
             f"the obstacle is behind the start pose (its footprint spans x = {x_min:.3f}.."
-            f"{x_max:.3f} m; the robot starts at x = 0 and walks towards +x)")
+            f"{x_max:.3f} m; the robot starts at x = 0 and walks towards +x)",
+            bound="walking path")
     if y_min > half or y_max < -half:
         raise InfeasibleError(
             f"the obstacle does not cross the walking path (its footprint spans y = "
             f"{y_min:.3f}..{y_max:.3f} m, the path is y = 0 within +-{half:.3f} m, half the "
-            f"step width)")
+            f"step width)", bound="walking path")

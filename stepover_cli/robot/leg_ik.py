@@ -146,12 +146,14 @@ def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,
     if bad.size:
         k = bad[0]
         raise IKError(f"{leg.side} sole out of reach at {unit} {t[k]:.3f} "
-                      f"(hip-ankle distance {solution.reach[k]:.3f} of the straight leg)")
+                      f"(hip-ankle distance {solution.reach[k]:.3f} of the straight leg)",
+                      bound="leg reach", joint=f"{leg.side} leg")
     bad = np.flatnonzero(solution.knee < knee_min - BOUND_TOLERANCE)
     if bad.size:
         k = bad[np.argmin(solution.knee[bad])]
         raise IKError(f"{leg.side} knee straightens to {np.degrees(solution.knee[k]):.1f} deg "
-                      f"(below q_min {np.degrees(knee_min):.1f} deg) at {unit} {t[k]:.3f}")
+                      f"(below q_min {np.degrees(knee_min):.1f} deg) at {unit} {t[k]:.3f}",
+                      bound="knee", joint=f"{leg.side} knee")
     low = solution.angles < leg.lower - BOUND_TOLERANCE
     high = solution.angles > leg.upper + BOUND_TOLERANCE
     bad = np.flatnonzero((low | high).any(axis=1))
@@ -161,4 +163,5 @@ def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,
         raise IKError(f"{leg.side} {LEG_ROLES[j].replace('_', ' ')} at "
                       f"{np.degrees(solution.angles[k, j]):.1f} deg "
                       f"is outside its range [{np.degrees(leg.lower[j]):.1f}, "
-                      f"{np.degrees(leg.upper[j]):.1f}] at {unit} {t[k]:.3f}")
+                      f"{np.degrees(leg.upper[j]):.1f}] at {unit} {t[k]:.3f}",
+                      bound="joint range", joint=f"{leg.side} {LEG_ROLES[j]}")

@@ -231,3 +231,28 @@ def test_a_step_width_narrower_than_the_soles_is_refused(hrp2):
     obstacle = Obstacle(height=0.15, width=0.05, length=1.0, position=(0.8, 0.0))
     with pytest.raises(InputError, match="walking.step_width"):
         plan_motion(hrp2, obstacle, narrow)
+
+
+def test_a_too_quick_step_over_names_its_worst_violation_over_every_attempt(hrp2):
+    """Step-over steps of 0.8 s (the paper's take 1.5 s) turn the knees too fast in every
+    attempt; the error counts the attempts by bound and names the closest one's worst joint,
+    past its limit, with its normalised margin."""
+    import dataclasses
+
+    from stepover_cli.config import Obstacle, resolve_profile
+    from stepover_cli.errors import InfeasibleError
+    from stepover_cli.planner.pipeline import plan_motion
+
+    paper = resolve_profile("paper")
+    quick = dataclasses.replace(paper, step_over=dataclasses.replace(paper.step_over,
+                                                                     single_support=0.8))
+    obstacle = Obstacle(height=0.15, width=0.05, length=1.0, position=(0.8, 0.0))
+    with pytest.raises(InfeasibleError) as caught:
+        plan_motion(hrp2, obstacle, quick)
+    error = caught.value
+    attempts = paper.feasibility.motion_attempts
+    assert f"({attempts} tried: {attempts} joint speed)" in str(error)
+    assert error.bound == "joint speed" and error.joint in hrp2.joint_names
+    assert error.margin < 0
+    limit = hrp2.model.velocityLimit[hrp2.v_index][list(hrp2.joint_names).index(error.joint)]
+    assert f"of its {limit:.2f} rad/s limit" in str(error)
