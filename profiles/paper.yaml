@@ -92,3 +92,9 @@ verify:                       # stepover verify: PyBullet dynamics and the bound
   joint_utilisation_max: 0.95 # fraction of the URDF's velocity and effort limits a joint may use:
                               # a motor saturates at 1 (chosen: 5 % reserve); positions may use
                               # their whole range
+search:                       # section VI: automatic choice of the step-over parameters
+  budget: 0                   # trials when the profile's motion breaks a bound (0: none; the
+                              # paper's parameters are fixed; --search-budget N sets it)
+  seed: 0                     # Optuna sampler seed: the same input gives the same motion
+  sampler: tpe                # tpe or cmaes
+  attempts: 3                 # feasible double supports tried in each trial (chosen)

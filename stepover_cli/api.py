@@ -6,7 +6,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -24,17 +26,21 @@ from .errors import InputError
 
 if TYPE_CHECKING:
     from .planner.pipeline import Plan
+    from .planner.search.optimise import SearchResult
     from .robot import Robot
 
 
 @dataclass(frozen=True, eq=False)
 class PlanResult:
-    """A planned motion: the Plan (motion and decisions), the summary, and where it went."""
+    """A planned motion: the Plan (motion and decisions), the summary, where it went, the
+    profile it was planned with (the effective one) and the parameter search (or None)."""
 
     plan: Plan
     robot: Robot
     summary: dict
-    files: tuple[Path, ...] = ()
+    files: tuple[Path, ...]
+    profile: Profile
+    search: SearchResult | None
 
     @property
     def motion(self):
@@ -43,7 +49,8 @@ class PlanResult:
 
 def plan(obstacle_file: str | Path, output: str | Path | None = None,
          robot: str | RobotConfig | None = None, profile: str | Profile | None = None,
-         name: str | None = None) -> PlanResult:
+         name: str | None = None, search_budget: int | None = None,
+         progress: Callable[[float], None] | None = None) -> PlanResult:
     """Plan the step over the obstacle of ``obstacle_file`` (a path, or the name of a bundled
     sample); write it to ``output`` if given.
 
@@ -53,7 +60,7 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     """
     from .motion.plan_file import summary
     from .motion.writers import check_replaceable, write_motion
-    from .planner.pipeline import plan_motion
+    from .planner.search.choose import plan_choosing
     from .robot import load_robot
 
     obstacle_file = resolve_obstacle(obstacle_file)
@@ -63,19 +70,34 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     profile_given = profile if profile is not None else _beside(obstacle_file, spec.profile)
     profile_values = (profile_given if isinstance(profile_given, Profile)
                       else resolve_profile(profile_given))
+    if search_budget is not None:
+        profile_values = with_search_budget(profile_values, search_budget)
     if output is not None:
         basename = motion_name(name, spec.name, obstacle_file)
         check_replaceable(Path(output))
         check_writable(output)
     loaded = load_robot(robot_config)
-    result = plan_motion(loaded, spec.obstacle, profile_values)
+    chosen = plan_choosing(loaded, spec.obstacle, profile_values, progress)
     files: tuple[Path, ...] = ()
     if output is not None:
         inputs = {"obstacle_file": Path(obstacle_file).name, "robot": robot_config.name,
                   "profile": profile_values.name if isinstance(profile_given, Profile | None)
                   else str(profile_given)}
-        files = tuple(write_motion(result, loaded, Path(output), basename, inputs))
-    return PlanResult(plan=result, robot=loaded, summary=summary(result), files=files)
+        files = tuple(write_motion(chosen, loaded, Path(output), basename, inputs))
+    return PlanResult(plan=chosen.plan, robot=loaded, summary=summary(chosen.plan),
+                      files=files, profile=chosen.profile, search=chosen.search)
+
+
+def with_search_budget(profile: Profile, budget: int) -> Profile:
+    """``profile`` with ``search.budget`` = ``budget`` (``--search-budget``), checked as the
+    profile's own field is."""
+    from .config.profile import MAX_SEARCH_BUDGET
+
+    if isinstance(budget, bool) or not 0 <= budget <= MAX_SEARCH_BUDGET:
+        raise InputError("--search-budget", "", f"a number of trials from 0 to "
+                         f"{MAX_SEARCH_BUDGET}", budget)
+    return dataclasses.replace(profile, search=dataclasses.replace(profile.search,
+                                                                   budget=budget))
 
 
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")

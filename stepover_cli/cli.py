@@ -126,16 +126,24 @@ def _figure(value) -> str:
 @click.option("--robot", help="Bundled robot name, or path to a robot.yaml or its folder.")
 @click.option("--profile", help="Bundled profile name, or path to a profile YAML.")
 @click.option("--name", "basename", help="Basename of the .pos/.zmp/.waist files.")
+@click.option("--search-budget", type=int, help="Trials of the parameter search when the "
+              "profile's motion breaks a bound (default: the profile's search.budget).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
-def plan(obstacle, output, robot, profile, basename, as_json):
+def plan(obstacle, output, robot, profile, basename, search_budget, as_json):
     """Plan the step over OBSTACLE (a YAML file, or a bundled sample's name: see `stepover
     samples`) and write the motion directory."""
-    preload(".api", ".planner.pipeline", ".motion.writers")
+    preload(".api", ".planner.pipeline", ".planner.search.choose", ".motion.writers")
     from .api import plan as plan_api
+    from .progress import progress_bar
 
-    result = plan_api(obstacle, output=output, robot=robot, profile=profile, name=basename)
-    info = dict(result.summary, output=str(output),
-                files=sorted(p.name for p in result.files))
+    with progress_bar(None, "search") as update:
+        result = plan_api(obstacle, output=output, robot=robot, profile=profile,
+                          name=basename, search_budget=search_budget, progress=update)
+    searched = result.search
+    info = dict(result.summary, output=str(output), files=sorted(p.name for p in result.files),
+                search=None if searched is None else {
+                    "trials": len(searched.trials), "objective": searched.best_objective,
+                    "seed": searched.seed, "sampler": searched.sampler})
     if as_json:
         emit_json(info)
         return
@@ -146,6 +154,9 @@ def plan(obstacle, output, robot, profile, basename, as_json):
     click.echo(f"min knee {info['min_knee_deg']:.1f} deg; min clearance "
                f"{info['min_clearance'] * 1000:.1f} mm to the obstacle "
                f"({info['min_clearance_safety_box'] * 1000:.1f} mm to its safety box)")
+    if searched is not None:
+        click.echo(f"parameters searched: {len(searched.trials)} trials ({searched.sampler}, "
+                   f"seed {searched.seed}); the effective profile is {output}/profile.yaml")
     click.echo(f"wrote {output}/")
 
 

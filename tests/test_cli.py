@@ -171,3 +171,14 @@ def test_an_unwritable_output_is_one_line_exit_2():
     result = run("gains", "-o", "/proc/no/gains.ini")
     assert result.exit_code == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("budget", ["-1", "1001", "many"])
+def test_a_search_budget_out_of_range_is_exit_2(budget, tmp_path):
+    result = run("plan", "paper-15x5", "--search-budget", budget, "-o", tmp_path / "m", "--json")
+    assert result.exit_code == 2 and "--search-budget" in json.loads(result.stdout)["error"]
+
+
+def test_plan_json_says_whether_a_search_ran(paper_plan, tmp_path):
+    info = json.loads(run("plan", "paper-15x5", "-o", tmp_path / "m", "--json").stdout)
+    assert info["search"] is None and "profile.yaml" in info["files"]

@@ -21,6 +21,8 @@ MAX_DURATION = 60.0
 """s: no phase of a step-over motion is longer (bounds the samples a profile can ask for)."""
 MAX_SIM_RATE = 20_000.0
 """Hz: the finest simulation step of `stepover verify` (the convergence reference is 2 kHz)."""
+MAX_SEARCH_BUDGET = 1000
+"""Trials of one parameter search at most."""
 MAX_PREVIEW_SAMPLES = 10_000
 """The longest preview window, in samples (jrl-walkgen's HRP-2 window is 320)."""
 
@@ -164,6 +166,21 @@ class VerifySettings:
 
 
 @dataclass(frozen=True)
+class SearchSettings:
+    """The automatic choice of the step-over parameters (the paper's section VI): when the
+    profile's own motion breaks a bound, up to ``budget`` trials of Optuna's ``sampler``
+    (seeded: the same input gives the same motion) over the parameters of
+    planner/search/space.py, each trial planned with ``attempts`` double supports, until a
+    motion keeps every bound."""
+
+    budget: int = spec(0, maximum=MAX_SEARCH_BUDGET,
+                       doc=f"a number of trials from 0 (no search) to {MAX_SEARCH_BUDGET}")
+    seed: int = spec(0, maximum=2**31 - 1, doc="a seed from 0 to 2**31 - 1")
+    sampler: Literal["tpe", "cmaes"] = spec("tpe")
+    attempts: int = spec(3, minimum=1, maximum=100)
+
+
+@dataclass(frozen=True)
 class Profile:
     """A complete planner profile."""
 
@@ -174,6 +191,7 @@ class Profile:
     step_over: StepOverSettings = field(default_factory=StepOverSettings)
     feasibility: FeasibilitySettings = field(default_factory=FeasibilitySettings)
     verify: VerifySettings = field(default_factory=VerifySettings)
+    search: SearchSettings = field(default_factory=SearchSettings)
     path: str = field(default="", compare=False,
                       metadata={"doc": "(set by the loader: the file the profile was read from)"})
 

@@ -118,14 +118,14 @@ def motion_dir(setup: Setup, cell: Cell) -> Path:
 
 def _plan(cell: Cell, setup: Setup):
     from ..motion.writers import write_motion
-    from ..planner.pipeline import plan_motion
+    from ..planner.search.choose import plan_choosing
 
     robot = _robot(setup.robot)
-    plan = plan_motion(robot, cell.obstacle(), setup.profile)
+    chosen = plan_choosing(robot, cell.obstacle(), setup.profile)
     inputs = {"obstacle_file": f"{cell.name}.yaml", "robot": setup.robot.name,
               "profile": setup.profile.name}
-    write_motion(plan, robot, motion_dir(setup, cell), cell.name, inputs)
-    return plan
+    write_motion(chosen, robot, motion_dir(setup, cell), cell.name, inputs)
+    return chosen.plan
 
 
 def _verify(cell: Cell, setup: Setup):

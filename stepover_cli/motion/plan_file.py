@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..planner.search.sources import parameter_sources
 from .record import (
     FORMAT,
     ControlPoint,
@@ -25,16 +26,20 @@ from .record import (
     InputsRecord,
     KnotsRecord,
     ObstacleRecord,
+    ParameterRecord,
     PlanRecord,
     RobotRef,
     SafetyBoxRecord,
     SafetyMargin,
+    SearchRecord,
     SummaryRecord,
     SwingRecord,
 )
 
 if TYPE_CHECKING:
     from ..planner.pipeline import Plan
+    from ..planner.search.choose import Chosen
+    from ..planner.search.optimise import SearchResult
     from ..robot import Robot
 
 TIMESERIES = "timeseries.csv"
@@ -115,10 +120,12 @@ def _feasibility(plan: Plan) -> FeasibilityRecord:
                                         delta_ds=_rs(plan.delta_table.deltas)))
 
 
-def plan_record(plan: Plan, robot: Robot, directory: Path, basename: str,
+def plan_record(chosen: Chosen, robot: Robot, directory: Path, basename: str,
                 inputs: dict[str, str]) -> PlanRecord:
-    """The record of ``plan`` written to ``directory`` as ``basename``.* (the robot's files
-    referred to relative to ``directory``); ``inputs`` the InputsRecord's fields."""
+    """The record of ``chosen.plan`` written to ``directory`` as ``basename``.* (the robot's
+    files referred to relative to ``directory``); ``inputs`` the InputsRecord's fields; every
+    parameter of the effective profile with its source, and the search when one ran."""
+    plan = chosen.plan
     ob, box, margins = plan.obstacle, plan.box, plan.profile.margins
     config = robot.config
     return PlanRecord(
@@ -139,7 +146,23 @@ def plan_record(plan: Plan, robot: Robot, directory: Path, basename: str,
                                    half_length_y=_r(box.half_length_y), height=_r(box.height_z),
                                    crossing_lateral=_r(plan.crossing.lateral)),
         feasibility=_feasibility(plan), footsteps=_footsteps(plan), swings=_swings(plan),
-        summary=summary_record(plan))
+        summary=summary_record(plan), parameters=_parameters(chosen),
+        search=_search(chosen.search))
+
+
+def _parameters(chosen: Chosen) -> dict[str, ParameterRecord]:
+    sources = parameter_sources(chosen.given, chosen.start, chosen.profile)
+    return {name: ParameterRecord(value=tuple(p["value"]) if isinstance(p["value"], list)
+                                  else p["value"], source=p["source"])
+            for name, p in sources.items()}
+
+
+def _search(result: SearchResult | None) -> SearchRecord | None:
+    if result is None:
+        return None
+    return SearchRecord(trials=len(result.trials), objective=_r(result.best_objective),
+                        best_trial=result.best_trial, budget=result.budget, seed=result.seed,
+                        sampler=result.sampler)
 
 
 def _relative(target: Path, start: Path) -> str:

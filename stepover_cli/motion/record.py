@@ -215,6 +215,29 @@ class SummaryRecord:
 
 
 @dataclass(frozen=True)
+class ParameterRecord:
+    """A parameter of the effective profile (profile.yaml beside plan.json): its value (SI:
+    radians, m, s; a list for a tuple) and where it came from: "profile" (as given),
+    "adapted" (set by the planner before any search) or "searched" (chosen by the search)."""
+
+    value: bool | int | float | str | tuple[float, ...]
+    source: str
+
+
+@dataclass(frozen=True)
+class SearchRecord:
+    """The parameter search behind the motion (planner/search): trials run, the objective of
+    the one kept (>= 0: every bound holds), which trial it was, the budget, seed and sampler."""
+
+    trials: int
+    objective: float
+    best_trial: int
+    budget: int
+    seed: int
+    sampler: str
+
+
+@dataclass(frozen=True)
 class PlanRecord:
     """The content of plan.json. ``joint_names`` is the column order of the .pos file, ``dt``
     its sampling period and ``duration`` the motion's length (s)."""
@@ -232,6 +255,8 @@ class PlanRecord:
     footsteps: tuple[FootstepRecord, ...]
     swings: tuple[SwingRecord, ...]
     summary: SummaryRecord
+    parameters: Mapping[str, ParameterRecord]
+    search: SearchRecord | None
 
     @classmethod
     def from_dict(cls, data: object, source: object = SOURCE) -> PlanRecord:
@@ -365,7 +390,12 @@ def _decode(kind, value, path: str, source):
     if origin in (typing.Union, types.UnionType):
         if value is None and type(None) in args:
             return None
-        return _decode(next(a for a in args if a is not type(None)), value, path, source)
+        for option in (a for a in args if a is not type(None)):
+            try:
+                return _decode(option, value, path, source)
+            except InputError:
+                continue
+        raise wrong()
     if dataclasses.is_dataclass(kind):
         if not isinstance(value, Mapping):
             raise wrong()

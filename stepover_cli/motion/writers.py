@@ -1,4 +1,5 @@
-"""Writing a motion directory: <name>.pos/.zmp/.waist (hrpsys), plan.json, timeseries.csv.
+"""Writing a motion directory: <name>.pos/.zmp/.waist (hrpsys), plan.json, profile.yaml (the
+effective profile), timeseries.csv.
 
 The directory is written whole: every file goes into a staging directory that then replaces
 the previous motion directory with everything in it (its verify/ and plots/ included, which
@@ -15,13 +16,17 @@ from pathlib import Path
 import numpy as np
 
 from ..atomic import replaced_directory
+from ..config.profile_yaml import profile_to_yaml
 from ..errors import InputError
-from ..planner.pipeline import Plan
+from ..planner.search.choose import Chosen
 from ..robot import Robot
 from .hrpsys import write_pos, write_waist, write_zmp, zmp_in_root_frame
 from .plan_file import plan_record
 from .readers import PLAN_FILE
 from .timeseries import to_csv
+
+PROFILE_FILE = "profile.yaml"
+"""The effective profile beside plan.json."""
 
 
 def check_replaceable(directory: Path) -> None:
@@ -35,14 +40,16 @@ def check_replaceable(directory: Path) -> None:
                          f"{PLAN_FILE}) to replace", "a directory of other files")
 
 
-def write_motion(plan: Plan, robot: Robot, directory: Path, basename: str,
+def write_motion(chosen: Chosen, robot: Robot, directory: Path, basename: str,
                  inputs: dict[str, str]) -> list[Path]:
-    """Write the motion directory, replacing any previous one whole; returns the files
-    written (sorted). ``inputs``: obstacle_file, robot and profile, as given to the planner."""
+    """Write the motion directory of ``chosen.plan``, replacing any previous one whole, with
+    profile.yaml, the effective profile (planning the obstacle with it gives the same files
+    without a search); returns the files written (sorted). ``inputs``: obstacle_file, robot
+    and profile, as given to the planner."""
     directory = Path(directory)
     check_replaceable(directory)
-    record = plan_record(plan, robot, directory, basename, inputs)
-    m, files = plan.motion, record.files
+    record = plan_record(chosen, robot, directory, basename, inputs)
+    m, files = chosen.plan.motion, record.files
     zmp_world = np.column_stack([m.zmp_ref, np.zeros(len(m.times))])
     with replaced_directory(directory) as staging:
         write_pos(staging / files.pos, m.times, m.joints)
@@ -50,6 +57,7 @@ def write_motion(plan: Plan, robot: Robot, directory: Path, basename: str,
                   zmp_in_root_frame(zmp_world, m.root_xyz, m.root_rpy))
         write_waist(staging / files.waist, m.times, np.column_stack([m.root_xyz, m.root_rpy]))
         (staging / files.timeseries).write_text(to_csv(m), encoding="utf-8")
+        (staging / PROFILE_FILE).write_text(profile_to_yaml(chosen.profile), encoding="utf-8")
         (staging / PLAN_FILE).write_text(
             json.dumps(record.to_dict(), indent=1, sort_keys=True) + "\n", encoding="utf-8")
         names = sorted(p.name for p in staging.iterdir())

@@ -36,7 +36,8 @@ def test_replanning_removes_the_old_motion_and_its_derived_output(stepover, pape
     result = stepover("plan", "paper-15x5", "-o", motion, "--name", "other")
     assert result.exit_code == 0
     assert sorted(p.name for p in motion.iterdir()) == [
-        "other.pos", "other.waist", "other.zmp", "plan.json", "timeseries.csv"]
+        "other.pos", "other.waist", "other.zmp", "plan.json", "profile.yaml",
+        "timeseries.csv"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m"]
 
 
@@ -69,7 +70,8 @@ def test_sigterm_leaves_no_debris_and_the_previous_output(tmp_path, delay):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m"]
     after = {p.name: p.read_bytes() for p in motion.iterdir()}
     assert after == before or sorted(after) == [
-        "plan.json", "second.pos", "second.waist", "second.zmp", "timeseries.csv"]
+        "plan.json", "profile.yaml", "second.pos", "second.waist", "second.zmp",
+        "timeseries.csv"]
 
 
 def test_a_second_writer_of_the_same_folder_gets_exit_2(tmp_path):

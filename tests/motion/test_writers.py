@@ -2,6 +2,7 @@
 the previous motion, a folder of other files is never replaced, files that disagree are
 refused."""
 
+import dataclasses
 import json
 import shutil
 
@@ -13,6 +14,7 @@ from stepover_cli.motion import hrpsys
 from stepover_cli.motion.hrpsys import read_sequence, write_sequence
 from stepover_cli.motion.readers import read_motion
 from stepover_cli.motion.writers import write_motion
+from stepover_cli.planner.search.choose import Chosen
 
 INPUTS = {"obstacle_file": "paper-15x5.yaml", "robot": "hrp2", "profile": "paper"}
 
@@ -23,7 +25,8 @@ def planned(paper_plan):
 
 
 def write(planned, directory, basename="m"):
-    return write_motion(planned.plan, planned.robot, directory, basename, INPUTS)
+    return write_motion(Chosen.unsearched(planned.plan), planned.robot, directory, basename,
+                        INPUTS)
 
 
 def test_the_written_directory_reads_back_as_the_planned_motion(planned, tmp_path):
@@ -50,7 +53,7 @@ def test_a_re_plan_replaces_the_directory_as_a_whole(planned, tmp_path):
     (directory / "plots").mkdir()
     files = write(planned, directory, basename="new")
     assert sorted(p.name for p in directory.iterdir()) == sorted(p.name for p in files) == [
-        "new.pos", "new.waist", "new.zmp", "plan.json", "timeseries.csv"]
+        "new.pos", "new.waist", "new.zmp", "plan.json", "profile.yaml", "timeseries.csv"]
     assert [p.name for p in tmp_path.iterdir()] == ["motion"], "staging left behind"
 
 
@@ -110,3 +113,29 @@ def test_files_that_disagree_on_their_samples_are_refused(copy):
     with pytest.raises(InputError, match=document["files"]["zmp"]) as caught:
         read_motion(directory)
     assert f"{len(times) - 1} samples" in str(caught.value)
+
+
+def test_the_effective_profile_and_each_parameters_source_are_written(planned, tmp_path):
+    from stepover_cli.config import load_profile
+    from stepover_cli.motion.readers import read_record
+    from stepover_cli.planner.search.optimise import SearchResult
+
+    given = planned.plan.profile
+    start = dataclasses.replace(given, feasibility=dataclasses.replace(given.feasibility,
+                                                                      motion_attempts=3))
+    searched = dataclasses.replace(start, step_over=dataclasses.replace(
+        start.step_over, single_support=1.7))
+    result = SearchResult(best_profile=searched, best_objective=0.0, best_payload=planned.plan,
+                          best_trial=4, trials=(), seed=7, sampler="tpe", until="feasible",
+                          budget=9)
+    directory = tmp_path / "m"
+    write_motion(Chosen(planned.plan, given, start, searched, result), planned.robot,
+                 directory, "m", INPUTS)
+    assert load_profile(directory / "profile.yaml") == searched
+    record = read_record(directory)
+    parameters = record.parameters
+    assert parameters["step_over.single_support"].source == "searched"
+    assert parameters["step_over.single_support"].value == 1.7
+    assert parameters["feasibility.motion_attempts"].source == "adapted"
+    assert parameters["preview.dt"].source == "profile"
+    assert (record.search.best_trial, record.search.seed, record.search.budget) == (4, 7, 9)

@@ -102,12 +102,12 @@ def test_rotated_foot_keeps_toe_on_o2_and_heel_on_o3(omega1, omega2):
     assert heel == pytest.approx((FIRST_LEG.x_far, FIRST_LEG.top), abs=1e-12)
 
 
-@given(
-    v_start=st.floats(0.0, 2.0),
-    v_end=st.floats(0.0, 2.0),
-    n=st.integers(2, 30),
-    sign=st.sampled_from([1.0, -1.0]),
-)
+SWING_SPEED = st.one_of(st.just(0.0), st.floats(1e-6, 2.0))
+"""m/s: at rest, or a speed a swing can have (not a subnormal number whose thirds round)."""
+
+
+@given(v_start=SWING_SPEED, v_end=SWING_SPEED, n=st.integers(2, 30),
+       sign=st.sampled_from([1.0, -1.0]))
 def test_speed_weights_sum_to_one_and_are_linear(v_start, v_end, n, sign):
     if v_start == 0.0 and v_end == 0.0:
         return

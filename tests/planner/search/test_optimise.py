@@ -14,8 +14,8 @@ from stepover_cli.config import load_obstacle, load_profile
 from stepover_cli.config.profile import Profile
 from stepover_cli.errors import InfeasibleError, SolverError
 from stepover_cli.planner.pipeline import plan_motion
-from stepover_cli.planner.search import STEP_OVER_SPACE, Choice, search
-from stepover_cli.planner.search.space import value_of
+from stepover_cli.planner.search.optimise import search
+from stepover_cli.planner.search.space import STEP_OVER_SPACE, Choice, value_of
 
 ROOT = Path(__file__).resolve().parents[3]
 PAPER = load_profile(ROOT / "profiles" / "paper.yaml")
@@ -140,7 +140,8 @@ def test_the_real_planner_takes_every_profile_the_search_makes(hrp2):
 
 SEARCH_IN_A_PROCESS = """
 from stepover_cli.config import load_profile
-from stepover_cli.planner.search import STEP_OVER_SPACE, search
+from stepover_cli.planner.search.optimise import search
+from stepover_cli.planner.search.space import STEP_OVER_SPACE
 start = load_profile({profile!r})
 def evaluate(profile):
     over = profile.step_over

@@ -6,7 +6,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from stepover_cli.config import load_profile
-from stepover_cli.planner.search import parameter_sources
+from stepover_cli.planner.search.sources import parameter_sources
 
 ROOT = Path(__file__).resolve().parents[3]
 PAPER = load_profile(ROOT / "profiles" / "paper.yaml")

@@ -7,8 +7,8 @@ import pytest
 
 from stepover_cli.config import load_profile
 from stepover_cli.config.profile import Profile
-from stepover_cli.planner.search import STEP_OVER_SPACE, Choice, apply, parameter_sources
-from stepover_cli.planner.search.space import value_of
+from stepover_cli.planner.search.sources import parameter_sources
+from stepover_cli.planner.search.space import STEP_OVER_SPACE, Choice, apply, value_of
 from stepover_cli.robot.posture import half_sitting_joints
 
 ROOT = Path(__file__).resolve().parents[3]

@@ -1,0 +1,81 @@
+"""Planning with the automatic parameter choice: the profile's own motion first; when it
+breaks a bound and the profile allows a search, the search of optimise.py over the step-over
+parameters, each trial a planned motion scored by the normalised margin of its worst
+violation (planner/bounds.py), until a motion keeps every bound (Fig. 1's feedback, made
+automatic as the paper's section VI proposes)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
+
+from ...config import Obstacle, Profile
+from ...errors import InfeasibleError, SolverError
+from ...robot import Robot
+from ..pipeline import Plan, plan_motion
+from .space import STEP_OVER_SPACE
+
+if TYPE_CHECKING:
+    from .optimise import SearchResult
+
+UNSEARCHABLE = ("walking path", "start pose")
+"""Refusals no step-over parameter can change: the obstacle's place, not the motion."""
+
+
+@dataclass(frozen=True, eq=False)
+class Chosen:
+    """The plan; the profile given, the one the search started from and the one the plan was
+    made with (all three the same when no search ran); the search's record, or None."""
+
+    plan: Plan
+    given: Profile
+    start: Profile
+    profile: Profile
+    search: SearchResult | None
+
+    @classmethod
+    def unsearched(cls, plan: Plan) -> Chosen:
+        """A plan of its own profile, no search."""
+        return cls(plan, plan.profile, plan.profile, plan.profile, None)
+
+
+def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
+                  progress: Callable[[float], None] | None = None) -> Chosen:
+    """``plan_motion`` with ``profile``; when it is refused for a bound a parameter can move
+    and ``profile.search.budget`` > 0, the search. InfeasibleError naming the profile's own
+    refusal and the search's closest attempt when no trial keeps every bound."""
+    try:
+        return Chosen.unsearched(plan_motion(robot, obstacle, profile))
+    except InfeasibleError as exc:
+        if profile.search.budget == 0 or exc.bound in UNSEARCHABLE:
+            raise
+        refused = exc
+    from .optimise import search
+
+    settings = profile.search
+    start = replace(profile, feasibility=replace(profile.feasibility,
+                                                 motion_attempts=settings.attempts))
+    result = search(lambda candidate: _evaluate(robot, obstacle, candidate), start,
+                    STEP_OVER_SPACE, settings.budget, settings.seed, settings.sampler,
+                    "feasible", progress)
+    if not result.feasible:
+        raise InfeasibleError(
+            f"{refused}; a search of {len(result.trials)} trials ({settings.sampler}, seed "
+            f"{settings.seed}) found no motion inside every bound, the closest: "
+            f"{result.best_payload}", bound=refused.bound, joint=refused.joint,
+            margin=refused.margin)
+    return Chosen(result.best_payload, profile, start, result.best_profile, result)
+
+
+def _evaluate(robot: Robot, obstacle: Obstacle, profile: Profile) -> tuple[float, object]:
+    """A trial: (0, the plan) for a motion inside every bound; (the normalised margin of
+    its worst violation, the reason) for a refused one; (-inf, the reason) when the
+    refusal has no margin (no double support, a solver failure)."""
+    try:
+        return 0.0, plan_motion(robot, obstacle, profile)
+    except InfeasibleError as exc:
+        return (exc.margin if exc.margin is not None else -math.inf), str(exc)
+    except SolverError as exc:
+        return -math.inf, str(exc)
