@@ -246,11 +246,13 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
 
 
 def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, times: np.ndarray,
-           steps: FootstepPlan, leg_clearance_min: float) -> Clearances:
-    """The bounds of the final motion: every joint in range and under its speed limit, no
-    shank or sole segment inside the safety box, no sole corner below the ground and the legs
-    ``leg_clearance_min`` (m) apart at every sample; InfeasibleError naming the first broken."""
-    check_joint_limits(robot, q, times)
+           steps: FootstepPlan, profile: Profile) -> Clearances:
+    """The bounds of the final motion: every joint in range and under its speed limit with
+    the reserve verify demands (``profile.verify.joint_utilisation_max``), no shank or sole
+    segment inside the safety box, no sole corner below the ground and the legs
+    ``profile.margins.leg_clearance`` (m) apart at every sample; InfeasibleError naming the
+    first broken."""
+    check_joint_limits(robot, q, times, profile.verify.joint_utilisation_max)
     obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                               obstacle.length, 0.0, 0.0)
     bodies = leg_and_sole_segments(robot, q)
@@ -258,7 +260,7 @@ def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, time
         bodies.of_parts(("shin", "calf", "sole")), times, [box, obstacle_box], steps)
     check_soles_above_ground(bodies, times, GROUND_TOLERANCE)
     legs = leg_clearance(bodies, times)
-    check_leg_clearance(legs, leg_clearance_min)
+    check_leg_clearance(legs, profile.margins.leg_clearance)
     return Clearances(to_box, box_where, to_obstacle, obstacle_where, legs.distance, legs.where)
 
 
@@ -318,17 +320,17 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     try:
         check_legs(robot, stages.legs, ref.times)
     except InfeasibleError as exc:
-        raise assessed(robot, ref.cropped(keep), stages.cropped(keep), exc) from None
+        raise assessed(robot, ref.cropped(keep), stages.cropped(keep), exc,
+                       profile.verify.joint_utilisation_max) from None
     no_arms = None
     if over.record_without_arms and over.arm_motion:
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
         no_arms = preview_stages(robot, preview, pre, ref, stage1, held).q[keep, :2]
     ref, stages = ref.cropped(keep), stages.cropped(keep)
     try:
-        clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps,
-                            profile.margins.leg_clearance)
+        clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps, profile)
     except InfeasibleError as exc:
-        raise assessed(robot, ref, stages, exc) from None
+        raise assessed(robot, ref, stages, exc, profile.verify.joint_utilisation_max) from None
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=ref.feet,
                 body=ref.body, motion=motion_record(robot, ref, stages, no_arms),
@@ -338,16 +340,17 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                 min_leg_clearance=clearances.legs, min_leg_clearance_where=clearances.legs_where)
 
 
-def assessed(robot: Robot, ref: Reference, stages: Stages,
-             exc: InfeasibleError) -> InfeasibleError:
+def assessed(robot: Robot, ref: Reference, stages: Stages, exc: InfeasibleError,
+             speed_reserve: float) -> InfeasibleError:
     """The error of a motion a guard refused (``exc``), as the worst violation over the
-    whole motion of the bounds assessed here (joint ranges and speeds, knees, leg reach:
-    planner/bounds.py), with its normalised margin; ``exc`` itself when none of those is
-    broken (the guard's bound is another), else noted beside the worst."""
+    whole motion of the bounds assessed here (joint ranges, joint speeds with
+    ``speed_reserve``, knees, leg reach: planner/bounds.py), with its normalised margin;
+    ``exc`` itself when none of those is broken (the guard's bound is another), else noted
+    beside the worst."""
     times, q = ref.times, stages.q
     v, _ = velocities(robot.model, q, float(times[1] - times[0]))
     assessment = Assessment(
-        joint_range_margins(robot, q, times) + joint_speed_margins(robot, v, times, 1.0)
+        joint_range_margins(robot, q, times) + joint_speed_margins(robot, v, times, speed_reserve)
         + knee_margins(robot, stages.legs, times) + reach_margins(robot, stages.legs, times))
     if not assessment.violations:
         return exc
@@ -385,9 +388,10 @@ def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
     return joints
 
 
-def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
-    """Every joint inside its URDF range and under its URDF velocity limit (the paper's HRP-2
-    reached its motors' speed limits at 0.20 m); InfeasibleError naming the first that is not."""
+def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray, reserve: float) -> None:
+    """Every joint inside its URDF range and under ``reserve`` (a fraction) of its URDF
+    velocity limit (the paper's HRP-2 reached its motors' speed limits at 0.20 m; verify
+    demands the same reserve); InfeasibleError naming the first that is not."""
     idx = robot.pos_index
     model = robot.model
     angles = q[:, idx]
@@ -400,12 +404,13 @@ def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray) -> None:
                               joint=robot.joint_names[j])
     limit = model.velocityLimit[robot.v_index]
     speed = np.abs(np.gradient(angles, times, axis=0))
-    bad = speed > limit
+    bad = speed > reserve * limit
     if bad.any():
         k, j = np.unravel_index(np.argmax(speed / limit), speed.shape)
         raise InfeasibleError(f"{robot.joint_names[j]} turns at {speed[k, j]:.2f} rad/s, over "
-                              f"its {limit[j]:.2f} rad/s limit, at t = {times[k]:.3f} s",
-                              bound="joint speed", joint=robot.joint_names[j])
+                              f"{100 * reserve:.0f} % of its {limit[j]:.2f} rad/s limit, at "
+                              f"t = {times[k]:.3f} s", bound="joint speed",
+                              joint=robot.joint_names[j])
 
 
 def check_soles_above_ground(segments: Segments, times: np.ndarray, tolerance: float) -> None:

@@ -1,5 +1,6 @@
 """End to end on the paper's obstacle: geometry, bounds and ZMP of the planned motion."""
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -172,8 +173,10 @@ def test_leg_guard_names_both_bodies_and_the_time(planned):
     plan = result.plan
     with pytest.raises(InfeasibleError, match=r"the right sole .* comes within 50\.0 mm of the "
                                               r"left sole .* at t = \d+\.\d{3} s"):
+        wider = dataclasses.replace(plan.profile, margins=dataclasses.replace(
+            plan.profile.margins, leg_clearance=0.06))
         guards(result.robot, plan.obstacle, plan.box, motion_q(result), result.motion.times,
-               plan.footsteps, 0.06)
+               plan.footsteps, wider)
 
 
 def test_ground_guard_catches_a_sole_corner_below_the_ground(planned):
