@@ -151,7 +151,7 @@ class EnvelopeResult:
     summary: dict
 
 
-def envelope(output: str | Path, heights=None, widths=None, yaws_deg=(0.0,), laterals=(0.0,),
+def envelope(output: str | Path, heights=None, widths=None, yaws_deg=None, laterals=None,
              robot: str | None = None, profile: str | None = None, verify: bool = False,
              workers: int | None = None, scheduler: str | None = None,
              progress: bool | None = None) -> EnvelopeResult:
@@ -162,7 +162,7 @@ def envelope(output: str | Path, heights=None, widths=None, yaws_deg=(0.0,), lat
     import os
 
     from .envelope.cells import Setup
-    from .envelope.grid import DEFAULT_HEIGHTS, DEFAULT_WIDTHS, cells
+    from .envelope.grid import cells
     from .envelope.map import write_map
     from .envelope.run import run_envelope
     from .envelope.table import summary, write_tables
@@ -171,7 +171,7 @@ def envelope(output: str | Path, heights=None, widths=None, yaws_deg=(0.0,), lat
         raise InputError("--workers", "", "a number of workers >= 1", workers)
     setup = Setup(robot=resolve_robot(robot), profile=resolve_profile(profile), verify=verify,
                   output=str(Path(output)))
-    grid = cells(heights or DEFAULT_HEIGHTS, widths or DEFAULT_WIDTHS, yaws_deg, laterals)
+    grid = cells(heights, widths, yaws_deg, laterals)
     result = run_envelope(grid, setup, workers or os.cpu_count() or 1, scheduler, progress)
     files = (*write_tables(Path(output), result, setup),
              write_map(Path(output) / "envelope.png", result.results))

@@ -309,13 +309,13 @@ def envelope(heights, widths, yaws, laterals, robot, profile, verify, workers, s
     """Plan (and verify) a grid of obstacles on Dask; a table and a map in OUTPUT."""
     preload(".api", ".envelope.run", ".planner.pipeline", "distributed")
     from .api import envelope as envelope_api
-    from .envelope.grid import DEFAULT_HEIGHTS, DEFAULT_WIDTHS, parse_list
+    from .envelope.grid import parse_list
 
     result = envelope_api(
-        output, heights=parse_list(heights, "--heights", DEFAULT_HEIGHTS, positive=True),
-        widths=parse_list(widths, "--widths", DEFAULT_WIDTHS, positive=True),
-        yaws_deg=parse_list(yaws, "--yaw-deg", (0.0,), positive=False),
-        laterals=parse_list(laterals, "--lateral", (0.0,), positive=False),
+        output, heights=parse_list(heights, "--heights", positive=True),
+        widths=parse_list(widths, "--widths", positive=True),
+        yaws_deg=parse_list(yaws, "--yaw-deg", positive=False),
+        laterals=parse_list(laterals, "--lateral", positive=False),
         robot=robot, profile=profile, verify=verify, workers=workers, scheduler=scheduler)
     info = dict(result.summary, files=[str(p) for p in result.files])
     if as_json:

@@ -1,7 +1,12 @@
 """One error base; messages quote values as a person reads them, briefly."""
 
-import numpy as np
+import json
 
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from stepover_cli.cli import main
 from stepover_cli.errors import (
     MAX_QUOTED,
     InfeasibleError,
@@ -12,10 +17,24 @@ from stepover_cli.errors import (
 )
 
 
-def test_every_error_has_its_exit_code():
-    codes = {cls: cls.exit_code for cls in (InputError, InfeasibleError, SolverError)}
-    assert codes == {InputError: 2, InfeasibleError: 3, SolverError: 4}
-    assert all(issubclass(cls, StepoverError) for cls in codes)
+@pytest.mark.parametrize("error, code", [
+    (InputError("o.yaml", "height", "a positive length", -1), 2),
+    (InfeasibleError("the knee straightens"), 3),
+    (SolverError("the whole-body CoM fit did not converge"), 4),
+])
+def test_each_error_leaves_the_command_with_its_exit_code_and_one_line(error, code,
+                                                                       monkeypatch):
+    """Wherever the planner raises it, the command line turns it into its exit code."""
+    import stepover_cli.api
+
+    def fail(*args, **kwargs):
+        raise error
+
+    monkeypatch.setattr(stepover_cli.api, "plan", fail)
+    result = CliRunner().invoke(main, ["plan", "paper-15x5", "--json"])
+    assert result.exit_code == code and isinstance(error, StepoverError)
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert json.loads(result.stdout)["exit_code"] == code
 
 
 def test_numpy_numbers_are_quoted_as_plain_numbers():

@@ -44,11 +44,11 @@ class Cell:
                         position=(OBSTACLE_X, self.lateral), yaw=math.radians(self.yaw_deg))
 
 
-def parse_list(text: str | None, option: str, default: tuple[float, ...],
-               positive: bool) -> tuple[float, ...]:
-    """A comma-separated list of numbers (``option``'s value); InputError naming the option."""
+def parse_list(text: str | None, option: str, positive: bool) -> tuple[float, ...] | None:
+    """A comma-separated list of numbers (``option``'s value), None when the option is not
+    given (the grid's default then); InputError naming the option."""
     if text is None:
-        return default
+        return None
     try:
         values = tuple(float(item) for item in text.split(",") if item.strip())
     except ValueError:
@@ -59,8 +59,11 @@ def parse_list(text: str | None, option: str, default: tuple[float, ...],
     return values
 
 
-def cells(heights, widths, yaws_deg=(0.0,), laterals=(0.0,)) -> tuple[Cell, ...]:
-    """Every combination, heights slowest (the rows of the table)."""
+def cells(heights=None, widths=None, yaws_deg=None, laterals=None) -> tuple[Cell, ...]:
+    """Every combination, heights slowest (the rows of the table); a list not given takes its
+    default (DEFAULT_HEIGHTS, DEFAULT_WIDTHS, yaw 0, offset 0)."""
+    heights, widths = heights or DEFAULT_HEIGHTS, widths or DEFAULT_WIDTHS
+    yaws_deg, laterals = yaws_deg or (0.0,), laterals or (0.0,)
     grid = tuple(Cell(h, w, y, lat) for y, lat, h, w in product(yaws_deg, laterals, heights,
                                                                   widths))
     if len(grid) > MAX_CELLS:

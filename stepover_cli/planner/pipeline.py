@@ -24,10 +24,15 @@ from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
 from .bounds import (
     Assessment,
+    clearance_margin,
+    ground_margins,
+    inverse_dynamics,
     joint_range_margins,
     joint_speed_margins,
+    joint_torque_margins,
     knee_margins,
     reach_margins,
+    stance,
 )
 from .collision import (
     SafetyBox,
@@ -320,8 +325,8 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     try:
         check_legs(robot, stages.legs, ref.times)
     except InfeasibleError as exc:
-        raise assessed(robot, ref.cropped(keep), stages.cropped(keep), exc,
-                       profile.verify.joint_utilisation_max) from None
+        raise assessed(robot, profile, ref.cropped(keep), stages.cropped(keep), steps,
+                       exc) from None
     no_arms = None
     if over.record_without_arms and over.arm_motion:
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
@@ -330,7 +335,7 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     try:
         clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps, profile)
     except InfeasibleError as exc:
-        raise assessed(robot, ref, stages, exc, profile.verify.joint_utilisation_max) from None
+        raise assessed(robot, profile, ref, stages, steps, exc) from None
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=ref.feet,
                 body=ref.body, motion=motion_record(robot, ref, stages, no_arms),
@@ -340,24 +345,38 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                 min_leg_clearance=clearances.legs, min_leg_clearance_where=clearances.legs_where)
 
 
-def assessed(robot: Robot, ref: Reference, stages: Stages, exc: InfeasibleError,
-             speed_reserve: float) -> InfeasibleError:
+def assessed(robot: Robot, profile: Profile, ref: Reference, stages: Stages,
+             steps: FootstepPlan, exc: InfeasibleError) -> InfeasibleError:
     """The error of a motion a guard refused (``exc``), as the worst violation over the
-    whole motion of the bounds assessed here (joint ranges, joint speeds with
-    ``speed_reserve``, knees, leg reach: planner/bounds.py), with its normalised margin;
-    ``exc`` itself when none of those is broken (the guard's bound is another), else noted
-    beside the worst."""
+    whole motion (planner/bounds.py: joint ranges; joint speeds and torques, from inverse
+    dynamics, with the reserve verify demands; knees; leg reach; soles above the ground;
+    the legs' clearance), with its normalised margin; ``exc`` itself when none of those is
+    broken (the guard's bound is another, the safety box), else noted beside the worst."""
     times, q = ref.times, stages.q
-    v, _ = velocities(robot.model, q, float(times[1] - times[0]))
+    reserve = profile.verify.joint_utilisation_max
+    v, a = velocities(robot.model, q, float(times[1] - times[0]))
+    torques = inverse_dynamics(robot, q, v, a, stance(steps, times), stages.zmp2).torques
+    bodies = leg_and_sole_segments(robot, q)
+    legs = leg_clearance(bodies, times)
     assessment = Assessment(
-        joint_range_margins(robot, q, times) + joint_speed_margins(robot, v, times, speed_reserve)
-        + knee_margins(robot, stages.legs, times) + reach_margins(robot, stages.legs, times))
+        joint_range_margins(robot, q, times) + joint_speed_margins(robot, v, times, reserve)
+        + joint_torque_margins(robot, torques, times, reserve)
+        + knee_margins(robot, stages.legs, times) + reach_margins(robot, stages.legs, times)
+        + ground_margins(bodies, times, GROUND_TOLERANCE)
+        + (clearance_margin("leg clearance", [legs.distance], [legs.where], [legs.time],
+                            profile.margins.leg_clearance, _clearance_scale(robot, profile)),))
     if not assessment.violations:
         return exc
     worst = assessment.worst
     also = "" if exc.bound in {m.kind for m in assessment.violations} else f" (also: {exc})"
     return InfeasibleError(assessment.reason() + also, bound=worst.kind, joint=worst.subject,
                            margin=worst.margin)
+
+
+def _clearance_scale(robot: Robot, profile: Profile) -> float:
+    """m: what normalises the legs' clearance: the profile's minimum, or half the sole's width
+    when the profile asks for none."""
+    return profile.margins.leg_clearance or 0.5 * robot.config.sole.width
 
 
 def motion_record(robot: Robot, ref: Reference, stages: Stages,

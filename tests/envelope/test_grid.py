@@ -4,7 +4,14 @@ import math
 
 import pytest
 
-from stepover_cli.envelope.grid import MAX_CELLS, Cell, cells, parse_list
+from stepover_cli.envelope.grid import (
+    DEFAULT_HEIGHTS,
+    DEFAULT_WIDTHS,
+    MAX_CELLS,
+    Cell,
+    cells,
+    parse_list,
+)
 from stepover_cli.errors import InputError
 
 
@@ -28,16 +35,19 @@ def test_a_cell_is_the_obstacle_it_names():
                                             ("nan", False), ("1,,inf", False)])
 def test_bad_lists_name_the_option(text, positive):
     with pytest.raises(InputError, match="--heights"):
-        parse_list(text, "--heights", (0.1,), positive)
+        parse_list(text, "--heights", positive)
 
 
 def test_lists_and_defaults():
-    assert parse_list("0.05, 0.10,0.2", "--widths", (1.0,), True) == (0.05, 0.10, 0.2)
-    assert parse_list(None, "--widths", (1.0,), True) == (1.0,)
-    assert parse_list("-30,0,30", "--yaw-deg", (0.0,), False) == (-30.0, 0.0, 30.0)
+    assert parse_list("0.05, 0.10,0.2", "--widths", True) == (0.05, 0.10, 0.2)
+    assert parse_list(None, "--widths", True) is None
+    assert parse_list("-30,0,30", "--yaw-deg", False) == (-30.0, 0.0, 30.0)
+    default = cells()
+    assert {c.height for c in default} == set(DEFAULT_HEIGHTS)
+    assert {c.width for c in default} == set(DEFAULT_WIDTHS)
+    assert {(c.yaw_deg, c.lateral) for c in default} == {(0.0, 0.0)}
 
 
 def test_a_grid_too_large_is_refused():
     with pytest.raises(InputError, match="cells"):
-        cells(tuple(range(1, 102)), tuple(range(1, 101)))
-    assert MAX_CELLS < 101 * 100
+        cells(tuple(range(1, MAX_CELLS + 2)), (0.05,))

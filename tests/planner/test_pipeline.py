@@ -259,3 +259,47 @@ def test_a_too_quick_step_over_names_its_worst_violation_over_every_attempt(hrp2
     assert error.margin < 0
     limit = hrp2.model.velocityLimit[hrp2.v_index][list(hrp2.joint_names).index(error.joint)]
     assert f"of its {limit:.2f} rad/s limit" in str(error)
+
+
+def test_a_refused_motion_is_assessed_whole_torques_included(planned):
+    """The assessment of a refused motion covers every bound: the paper's own motion, with a
+    guard's refusal standing in, holds them all (its knee margin 23.5 deg against 15, torques
+    well under the efforts), so the guard's error stands; the same motion played four times
+    faster breaks the joint speeds, and the worst of them is reported with its margin."""
+    import dataclasses as dc
+
+    from stepover_cli.errors import InfeasibleError
+    from stepover_cli.planner.pipeline import assessed
+
+    result, _ = planned
+    plan = result.plan
+    stages = _stages_of(result)
+    ref = _reference_of(result)
+    guard = InfeasibleError("the right shin enters the safety box", bound="safety box")
+    assert assessed(result.robot, plan.profile, ref, stages, plan.footsteps, guard) is guard
+    quick = dc.replace(ref, times=ref.times / 4.0)
+    error = assessed(result.robot, plan.profile, quick, stages, plan.footsteps, guard)
+    assert error.bound in ("joint speed", "joint torque") and error.margin < 0
+    assert "(also: the right shin enters the safety box)" in str(error)
+
+
+def _stages_of(result):
+    """The preview stages' outcome of a planned motion, rebuilt from what it recorded."""
+    from stepover_cli.planner.pipeline import Stages
+    from stepover_cli.robot import solve_leg
+    from stepover_cli.robot.posture import root_rotation
+
+    q, plan, m = motion_q(result), result.plan, result.motion
+    legs = {s: solve_leg(result.robot, s, q, root_rotation(q), plan.feet.position[s],
+                         plan.feet.rotation(s)) for s in ("right", "left")}
+    return Stages(q=q, legs=legs, zmp1=m.zmp_multibody_stage1, zmp2=m.zmp_multibody_stage2,
+                  com=m.com, com_stage1=m.com_stage1)
+
+
+def _reference_of(result):
+    """The reference a planned motion tracked."""
+    from stepover_cli.planner.pipeline import Reference
+
+    plan = result.plan
+    return Reference(times=result.motion.times, zmp=result.motion.zmp_ref, feet=plan.feet,
+                     body=plan.body)
