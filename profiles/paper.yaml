@@ -51,6 +51,19 @@ step_over:                    # sections III-B and IV
   arm_motion: true            # Fig. 5: arms to the back to shift the CoG forward
   arm_pitch_back_deg: 30.0    # shoulder pitch added during the step-over (chosen)
   record_without_arms: false  # also plan the hip without the arm motion, for Fig. 5
+  root_drop: 0.0              # m the root goes below Z_hDS through the step-over steps (the
+                              # adaptive motion sets it where a landing leg overstretches)
+  adapt_rotations: true       # the adaptive motion: a foot rotation of eq. (6) that would
+                              # bring the swing sole's lowest corner under sole_lift times the
+                              # ankle's height is scaled towards flat (planner/adaptation.py;
+                              # over 0.05 m the paper's 20 deg swings the heel 11 mm deep)
+  sole_lift: 0.5              # fraction (chosen: the paper's swings keep 0.70; a heel that
+                              # grazes the ground drags the measured ZMP off the stance foot)
+  adaptation_rounds: 4        # the adaptive motion: a step-over swing whose leg joints turn
+                              # faster than verify's reserve gets time factors from the speeds
+                              # its parts need, and one whose ankle pitch leaves its range a
+                              # foot rotation that brings it back; then it is planned again,
+                              # up to this many times (0: the profile's own swings; chosen)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m
   step_length_increments: 10
@@ -60,6 +73,9 @@ feasibility:                  # section III-A
   delta_ds_table: true        # build the delta_DS look-up table with the preview controller
   motion_attempts: 12         # feasible double supports tried until the motion keeps every
                               # bound (Fig. 1's feedback to the planner; chosen)
+  step_length: null           # m: X_aDS pinned (null: searched); the profile.yaml beside a
+                              # motion pins the double support the planner chose
+  root_height: null           # m: Z_hDS pinned (null: searched)
 verify:                       # stepover verify: PyBullet dynamics and the bounds of its checks
   friction: 0.8               # ground friction coefficient (chosen)
   sim_rate: 1000.0            # Hz: the simulation step; the 5 ms samples are interpolated

@@ -115,6 +115,11 @@ class StepOverSettings:
     arm_motion: bool = spec(True)
     arm_pitch_back: float = spec(30.0, deg=True, doc="an angle in degrees")
     record_without_arms: bool = spec(False)
+    root_drop: float = spec(0.0, check="non_negative", maximum=MAX_LENGTH,
+                            doc="a length >= 0 in metres")
+    adapt_rotations: bool = spec(True)
+    sole_lift: float = spec(0.5, check="fraction", doc="a fraction from 0 to 1")
+    adaptation_rounds: int = spec(4, maximum=20, doc="a number of rounds from 0 to 20")
 
 
 @dataclass(frozen=True)
@@ -128,6 +133,12 @@ class FeasibilitySettings:
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
     motion_attempts: int = spec(12, minimum=1, maximum=1000)
+    step_length: float | None = spec(None, check="positive", maximum=MAX_LENGTH,
+                                     doc=f"null, or a positive length in metres, at most "
+                                         f"{MAX_LENGTH:g}")
+    root_height: float | None = spec(None, check="positive", maximum=MAX_LENGTH,
+                                     doc=f"null, or a positive length in metres, at most "
+                                         f"{MAX_LENGTH:g}")
 
 
 @dataclass(frozen=True)
@@ -226,6 +237,11 @@ def check_consistent(profile: Profile, source: str) -> None:
         if value < 2 * pre.dt - 1e-12:
             raise InputError(source, where, f"at least two sampling periods of preview.dt "
                              f"({2 * pre.dt:g} s)", value)
+    feas = profile.feasibility
+    if feas.step_length is not None and feas.step_length > feas.step_length_max:
+        raise InputError(source, "feasibility.step_length", "a pinned step no longer than "
+                         f"feasibility.step_length_max ({feas.step_length_max:g} m)",
+                         feas.step_length)
     for side in ("leading", "trailing"):
         factors = getattr(over, side).time_factors
         shortest = min(factors) / sum(factors) * over.single_support

@@ -103,6 +103,10 @@ class RobotConfig:
         """The URDF's path: ``urdf`` resolved against the folder of robot.yaml."""
         return (Path(self.path).parent / self.urdf).resolve()
 
+    def leg(self, side: str) -> Leg:
+        """The ``side`` ("right" or "left") leg."""
+        return self.right_leg if side == "right" else self.left_leg
+
     def chest_joint(self, role: str) -> str:
         """The name of the chest joint of ``role`` (one of ``CHEST_ROLES``)."""
         return self.chest[CHEST_ROLES.index(role)]

@@ -151,7 +151,7 @@ def plan_record(chosen: Chosen, robot: Robot, directory: Path, basename: str,
 
 
 def _parameters(chosen: Chosen) -> dict[str, ParameterRecord]:
-    sources = parameter_sources(chosen.given, chosen.start, chosen.profile)
+    sources = parameter_sources(chosen.given, chosen.searched, chosen.profile)
     return {name: ParameterRecord(value=tuple(p["value"]) if isinstance(p["value"], list)
                                   else p["value"], source=p["source"])
             for name, p in sources.items()}

@@ -140,6 +140,11 @@ def _limited(limit: np.ndarray) -> np.ndarray:
     return np.isfinite(limit) & (limit > 0.0)
 
 
+def joint_speeds(robot: Robot, q: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """|joint speed| (N, joints in .pos order), rad/s, of the motion ``q`` at ``times``."""
+    return np.abs(np.gradient(q[:, robot.pos_index], times, axis=0))
+
+
 def joint_range_margins(robot: Robot, q: np.ndarray, times: np.ndarray) -> tuple[Margin, ...]:
     """The joints (.pos order) of configurations q (N, nq) against their URDF ranges (rad)."""
     lower = robot.model.lowerPositionLimit[robot.pos_index]

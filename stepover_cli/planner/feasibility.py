@@ -27,6 +27,9 @@ from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import configuration, half_sitting_joints
 from .collision import SafetyBox, segment_box_distance, segments_hit_box
 
+PINNED_TOLERANCE = 1e-9
+"""m: a pinned step this little under the minimal one is the minimal one (its text rounds)."""
+
 
 @dataclass(frozen=True)
 class Foothold:
@@ -120,11 +123,17 @@ def minimal_step_length(box: SafetyBox, sole: Sole) -> float:
 
 
 def _grid(problem: FeasibilityProblem) -> tuple[np.ndarray, np.ndarray]:
+    """The step lengths and root heights searched: a pinned one alone (``settings.step_length``,
+    ``settings.root_height``), else the section III-A grid."""
     settings = problem.settings
     lengths = np.linspace(problem.minimal_step_length, settings.step_length_max,
                           settings.step_length_increments + 1)
     heights = problem.walking_root_height - np.linspace(0.0, settings.root_height_span,
                                                         settings.root_height_increments + 1)
+    if settings.step_length is not None:
+        lengths = np.array([settings.step_length])
+    if settings.root_height is not None:
+        heights = np.array([settings.root_height])
     return lengths, heights
 
 
@@ -223,6 +232,10 @@ def search(robot: Robot, problem: FeasibilityProblem, limit: int) -> list[Double
         raise Infeasible(f"the obstacle with its margins needs a step of at least "
                          f"{problem.minimal_step_length:.3f} m, longer than the "
                          f"{problem.settings.step_length_max:.2f} m allowed")
+    if lengths[0] < problem.minimal_step_length - PINNED_TOLERANCE:
+        raise Infeasible(f"the pinned step of {lengths[0]:.3f} m is shorter than the "
+                         f"{problem.minimal_step_length:.3f} m the obstacle with its margins "
+                         "needs")
     ll, hh = (g.ravel() for g in np.meshgrid(lengths, heights, indexing="ij"))
     q, solutions, deltas, waist_yaw = _configurations(robot, problem, ll, hh)
     failures = _failures(robot, problem, q, solutions)

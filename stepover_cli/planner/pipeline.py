@@ -22,6 +22,7 @@ from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
+from .adaptation import adapted_rotations, refined
 from .bounds import (
     Assessment,
     clearance_margin,
@@ -29,6 +30,7 @@ from .bounds import (
     inverse_dynamics,
     joint_range_margins,
     joint_speed_margins,
+    joint_speeds,
     joint_torque_margins,
     knee_margins,
     reach_margins,
@@ -213,16 +215,21 @@ def padding(settings: PreviewSettings, preview: PreviewGains) -> int:
     return stages * preview.preview_steps
 
 
+def sample_times(steps: FootstepPlan, settings: PreviewSettings, pad: int) -> np.ndarray:
+    """The sample times (s) from ``pad`` samples before t = 0 to the end of ``steps``."""
+    n = int(round(steps.duration / settings.dt)) + 1
+    return np.round(np.arange(-pad, n) * settings.dt, 9)
+
+
 def reference(robot: Robot, profile: Profile, box: SafetyBox, ds: DoubleSupport,
               steps: FootstepPlan, walking_root_height: float, pad: int) -> Reference:
     """The ZMP reference, the feet and the body on the samples from ``pad`` samples before
     t = 0 to the end of ``steps`` (sections III-B and IV)."""
     pre, walk, over, sole = profile.preview, profile.walking, profile.step_over, robot.config.sole
-    n = int(round(steps.duration / pre.dt)) + 1
-    times = np.round(np.arange(-pad, n) * pre.dt, 9)
+    times = sample_times(steps, pre, pad)
     zmp = zmp_reference(steps, times, sole.centre_x, over.zmp_at_sole_centre, walk.zmp_shift)
     feet = feet_motion(steps, times, box, sole, walk.step_height, over)
-    body = body_motion(steps, times, feet, walking_root_height, ds.root_height,
+    body = body_motion(steps, times, feet, walking_root_height, ds.root_height - over.root_drop,
                        ds.waist_yaw - box.yaw, over.chest_pitch,
                        over.arm_pitch_back if over.arm_motion else 0.0)
     return Reference(times=times, zmp=zmp, feet=feet, body=body)
@@ -314,19 +321,39 @@ def _no_motion(failures: list[tuple[DoubleSupport, StepoverError]]) -> StepoverE
 def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: CrossingFrame,
                table: DeltaTable, ds: DoubleSupport, preview: PreviewGains,
                walking_root_height: float) -> Plan:
-    """The motion over the double support ``ds``, every stage in turn."""
-    pre, over = profile.preview, profile.step_over
-    steps = footsteps(ds, profile)
-    pad = padding(pre, preview)
-    ref = reference(robot, profile, crossing.box, ds, steps, walking_root_height, pad)
-    stage1 = track(preview, ref.zmp)
-    stages = preview_stages(robot, preview, pre, ref, stage1, ref.body)
+    """The motion over the double support ``ds``, every stage in turn, with the adaptive
+    motion (planner/adaptation.py): the foot rotations kept above the ground, and the swings
+    re-timed from their joint speeds up to ``step_over.adaptation_rounds`` times. The Plan's
+    profile is the effective one: adapted, with ``ds`` pinned."""
+    pad = padding(profile.preview, preview)
     keep = slice(pad, None)
-    try:
-        check_legs(robot, stages.legs, ref.times)
-    except InfeasibleError as exc:
-        raise assessed(robot, profile, ref.cropped(keep), stages.cropped(keep), steps,
-                       exc) from None
+    rounds = profile.step_over.adaptation_rounds
+    for round_ in range(rounds + 1):
+        steps = footsteps(ds, profile)
+        profile = adapted_rotations(steps, crossing.box, robot.config.sole,
+                                    sample_times(steps, profile.preview, pad), profile,
+                                    GROUND_TOLERANCE)
+        ref = reference(robot, profile, crossing.box, ds, steps, walking_root_height, pad)
+        stage1 = track(preview, ref.zmp)
+        stages = preview_stages(robot, preview, profile.preview, ref, stage1, ref.body)
+        try:
+            check_legs(robot, stages.legs, ref.times)
+            refused = None
+        except InfeasibleError as exc:
+            refused = exc
+        times = ref.times[keep]
+        better = (refined(robot, steps, crossing.box, ref.feet.cropped(keep), times,
+                           stages.q[keep], profile, BOUND_TOLERANCE)
+                  if round_ < rounds else None)
+        if better is not None:
+            profile = better
+        elif refused is not None:
+            raise assessed(robot, profile, ref.cropped(keep), stages.cropped(keep), steps,
+                           refused) from None
+        else:
+            break
+    profile = pinned(profile, ds)
+    pre, over = profile.preview, profile.step_over
     no_arms = None
     if over.record_without_arms and over.arm_motion:
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
@@ -407,6 +434,12 @@ def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
     return joints
 
 
+def pinned(profile: Profile, ds: DoubleSupport) -> Profile:
+    """``profile`` with the double support ``ds`` pinned: planning with it tries ``ds`` alone."""
+    return dataclasses.replace(profile, feasibility=dataclasses.replace(
+        profile.feasibility, step_length=ds.step_length, root_height=ds.root_height))
+
+
 def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray, reserve: float) -> None:
     """Every joint inside its URDF range and under ``reserve`` (a fraction) of its URDF
     velocity limit (the paper's HRP-2 reached its motors' speed limits at 0.20 m; verify
@@ -422,7 +455,7 @@ def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray, reserve: 
                               f"({np.degrees(angles[k, j]):.1f} deg)", bound="joint range",
                               joint=robot.joint_names[j])
     limit = model.velocityLimit[robot.v_index]
-    speed = np.abs(np.gradient(angles, times, axis=0))
+    speed = joint_speeds(robot, q, times)
     bad = speed > reserve * limit
     if bad.any():
         k, j = np.unravel_index(np.argmax(speed / limit), speed.shape)

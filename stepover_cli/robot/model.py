@@ -97,7 +97,7 @@ def _frame(model: pin.Model, name: str, source: str, field_name: str) -> int:
 
 
 def _leg_geometry(model: pin.Model, config: RobotConfig, side: str) -> LegGeometry:
-    leg = config.right_leg if side == "right" else config.left_leg
+    leg = config.leg(side)
     data = model.createData()
     q0 = pin.neutral(model)
     pin.framesForwardKinematics(model, data, q0)

@@ -25,8 +25,9 @@ def planned(paper_plan):
 
 
 def write(planned, directory, basename="m"):
-    return write_motion(Chosen.unsearched(planned.plan), planned.robot, directory, basename,
-                        INPUTS)
+    plan = planned.plan
+    return write_motion(Chosen(plan, plan.profile, plan.profile, None), planned.robot,
+                        directory, basename, INPUTS)
 
 
 def test_the_written_directory_reads_back_as_the_planned_motion(planned, tmp_path):
@@ -120,22 +121,24 @@ def test_the_effective_profile_and_each_parameters_source_are_written(planned, t
     from stepover_cli.motion.readers import read_record
     from stepover_cli.planner.search.optimise import SearchResult
 
-    given = planned.plan.profile
-    start = dataclasses.replace(given, feasibility=dataclasses.replace(given.feasibility,
-                                                                      motion_attempts=3))
-    searched = dataclasses.replace(start, step_over=dataclasses.replace(
-        start.step_over, single_support=1.7))
-    result = SearchResult(best_profile=searched, best_objective=0.0, best_payload=planned.plan,
+    effective = planned.plan.profile
+    given = dataclasses.replace(effective, feasibility=dataclasses.replace(
+        effective.feasibility, step_length=None, root_height=None))
+    searched = dataclasses.replace(given, feasibility=dataclasses.replace(
+        given.feasibility, motion_attempts=3))
+    plan = dataclasses.replace(planned.plan, profile=dataclasses.replace(
+        effective, feasibility=dataclasses.replace(effective.feasibility, motion_attempts=3)))
+    result = SearchResult(best_profile=searched, best_objective=0.0, best_payload=plan,
                           best_trial=4, trials=(), seed=7, sampler="tpe", until="feasible",
                           budget=9)
     directory = tmp_path / "m"
-    write_motion(Chosen(planned.plan, given, start, searched, result), planned.robot,
-                 directory, "m", INPUTS)
-    assert load_profile(directory / "profile.yaml") == searched
+    write_motion(Chosen(plan, given, searched, result), planned.robot, directory, "m", INPUTS)
+    assert load_profile(directory / "profile.yaml") == plan.profile
     record = read_record(directory)
     parameters = record.parameters
-    assert parameters["step_over.single_support"].source == "searched"
-    assert parameters["step_over.single_support"].value == 1.7
-    assert parameters["feasibility.motion_attempts"].source == "adapted"
+    assert parameters["feasibility.motion_attempts"].source == "searched"
+    assert parameters["feasibility.motion_attempts"].value == 3
+    assert parameters["feasibility.step_length"].source == "adapted"
+    assert parameters["feasibility.step_length"].value == plan.double_support.step_length
     assert parameters["preview.dt"].source == "profile"
     assert (record.search.best_trial, record.search.seed, record.search.budget) == (4, 7, 9)

@@ -26,19 +26,19 @@ UNSEARCHABLE = ("walking path", "start pose")
 
 @dataclass(frozen=True, eq=False)
 class Chosen:
-    """The plan; the profile given, the one the search started from and the one the plan was
-    made with (all three the same when no search ran); the search's record, or None."""
+    """The plan; the profile given and the one the plan was asked for (the search's choice,
+    else the one given); the search's record, or None. The plan's own profile is the
+    effective one: the adaptive motion's and the double support's choices made in it."""
 
     plan: Plan
     given: Profile
-    start: Profile
-    profile: Profile
+    searched: Profile
     search: SearchResult | None
 
-    @classmethod
-    def unsearched(cls, plan: Plan) -> Chosen:
-        """A plan of its own profile, no search."""
-        return cls(plan, plan.profile, plan.profile, plan.profile, None)
+    @property
+    def profile(self) -> Profile:
+        """The effective profile: planning with it reproduces the motion."""
+        return self.plan.profile
 
 
 def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
@@ -47,7 +47,7 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
     and ``profile.search.budget`` > 0, the search. InfeasibleError naming the profile's own
     refusal and the search's closest attempt when no trial keeps every bound."""
     try:
-        return Chosen.unsearched(plan_motion(robot, obstacle, profile))
+        return Chosen(plan_motion(robot, obstacle, profile), profile, profile, None)
     except InfeasibleError as exc:
         if profile.search.budget == 0 or exc.bound in UNSEARCHABLE:
             raise
@@ -66,7 +66,7 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
             f"{settings.seed}) found no motion inside every bound, the closest: "
             f"{result.best_payload}", bound=refused.bound, joint=refused.joint,
             margin=refused.margin)
-    return Chosen(result.best_payload, profile, start, result.best_profile, result)
+    return Chosen(result.best_payload, profile, result.best_profile, result)
 
 
 def _evaluate(robot: Robot, obstacle: Obstacle, profile: Profile) -> tuple[float, object]:

@@ -1,8 +1,9 @@
 """Where each parameter of the effective profile came from: plan.json's ``parameters``.
 
-Three profiles in turn: the one given, the one the adaptive motion made of it and the one
-the search chose (the adapted one again when no search ran). A field's source is the last
-of them to change it: ``"searched"``, else ``"adapted"``, else ``"profile"``.
+Three profiles in turn: the one given, the one the search chose (the one given again when
+no search ran) and the effective one the planner made of it (the adaptive motion and the
+chosen double support, planner/adaptation.py and pipeline.py). A field's source is the last
+of them to change it: ``"adapted"``, else ``"searched"``, else ``"profile"``.
 """
 
 from __future__ import annotations
@@ -13,15 +14,15 @@ from typing import Any
 from ...config.profile import Profile
 
 
-def parameter_sources(profile_given: Profile, adapted: Profile, searched: Profile
+def parameter_sources(profile_given: Profile, searched: Profile, effective: Profile
                       ) -> dict[str, dict[str, Any]]:
-    """Every field of the effective profile ``searched`` by dotted name (``step_over.leading.
-    omega1``): its value in SI units (radians; a tuple as a list) and its source."""
-    given, made = dict(_fields(profile_given, "")), dict(_fields(adapted, ""))
+    """Every field of the ``effective`` profile by dotted name (``step_over.leading.omega1``):
+    its value in SI units (radians; a tuple as a list) and its source."""
+    given, chosen = dict(_fields(profile_given, "")), dict(_fields(searched, ""))
     out = {}
-    for name, value in _fields(searched, ""):
-        source = ("searched" if value != made[name] else
-                  "adapted" if made[name] != given[name] else "profile")
+    for name, value in _fields(effective, ""):
+        source = ("adapted" if value != chosen[name] else
+                  "searched" if chosen[name] != given[name] else "profile")
         out[name] = {"value": list(value) if isinstance(value, tuple) else value,
                      "source": source}
     return out

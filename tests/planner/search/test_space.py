@@ -71,7 +71,7 @@ def test_apply_changes_exactly_the_named_fields():
               BY_NAME["step_over.leading.omega1"]: 30.0,
               BY_NAME["step_over.zmp_at_sole_centre"]: False}
     searched = apply(PAPER, values)
-    sources = parameter_sources(PAPER, PAPER, searched)
+    sources = parameter_sources(PAPER, searched, searched)
     changed = {name for name, entry in sources.items() if entry["source"] == "searched"}
     assert changed == {field_of(d.name) for d in values}
     assert searched.step_over.trailing.time_factors == (3.0, 4.0, 1.0, 3.0)

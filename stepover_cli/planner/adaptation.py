@@ -1,0 +1,265 @@
+"""The adaptive step-over: the profile's swing settings shaped by the obstacle and the robot.
+
+The paper tunes its step-over parameters by hand around one obstacle ("fine tuning of several
+parameters and some online adaptation of trajectories", section IV). Two adaptations make the
+same settings fit other obstacles; each leaves alone a swing it does not need to change, so
+the effective profile written beside a motion plans the same motion again:
+
+- **Foot rotations clear of the ground** (``step_over.adapt_rotations``). The rotations
+  omega_1, omega_2 of eq. (6) put the toe tip on the near top corner at P1 and the heel on
+  the far one at P2; over a low obstacle a toe-up foot then swings its heel through the
+  ground (the paper's 20 deg over a 0.05 m obstacle: 10.8 mm deep), and a heel that only
+  grazes it drags the measured ZMP off the stance foot. The rotation on the side of the
+  swing where the lowest sole corner comes below ``step_over.sole_lift`` times the ankle
+  point's height is scaled towards flat (bisection), then the other one if that is not
+  enough, until none does (the paper's own swings keep 0.70).
+- **The root through the landing from the legs' reach** (``step_over.root_drop``). The root
+  goes down to Z_hDS over the first step-over step and back up over the second (section IV);
+  while the front foot lands and carries the robot, the hip, following the CoM, is still
+  behind it, and the leg overstretches. Where a knee comes within 5 deg of q_min, the root
+  of both step-over steps is lowered by what that leg needs, eq. (H).
+- **Swing timing from the joint speeds, foot pitch from the ankle range**
+  (``step_over.adaptation_rounds``). The time factors of
+  section III-B are fixed ratios, while the joint travel of each part of the swing changes
+  with the obstacle (over a low obstacle the trailing knee unfolds near the straight leg,
+  where a little foot height takes a large knee angle). When a leg joint turns faster than the
+  reserve verify demands during a step-over step, each of the four parts of that swing gets
+  the duration its fastest leg joint needs, eq. (R): T_i' = T_i u_i / u_aim, with u_i the
+  part's peak speed as a fraction of the joint's limit; the time left is shared in proportion
+  to the old durations. When the swinging leg's ankle pitch leaves its range (over 0.20 m
+  the trailing ankle passes HRP-2's -75 deg behind the obstacle), a foot rotation takes a
+  Newton step on it, eq. (A). Then the
+  motion is planned again, up to that many times.
+
+Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
+above the ground z = 0.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..config.profile import LegSwingSettings, Profile
+from ..config.robot_config import LEG_ROLES, Sole
+from ..robot import Robot, root_rotation, solve_leg
+from ..robot.geometry import sole_corners_in_world, sole_rotation
+from .bounds import joint_speeds
+from .collision import SafetyBox
+from .foot_splines import split_times, swing_trajectory
+from .footsteps import FootstepPlan, Step
+from .trajectories import FeetMotion, swing_knots_in_world
+
+LEGS = {"over1": "leading", "over2": "trailing"}
+"""The step-over steps and the profile's settings of the leg each one swings."""
+BISECTION_STEPS = 30
+"""Halvings of the rotation scale: 2**-30 of the profile's rotation."""
+ANKLE_MARGIN = 0.2
+"""Eq. (A) aims 20 % past the ankle's excess: the preview-controlled root also moves a
+little with the new swing (chosen)."""
+ANKLE_STEP = np.radians(15.0)
+"""rad: the largest change of a foot rotation in one round of eq. (A) (chosen)."""
+DELTA = 1e-4
+"""rad: the finite difference of eq. (A)."""
+MIN_SLOPE = 1e-3
+"""d q_ankle / d omega below which no rotation moves the ankle (eq. (A) gives up)."""
+KNEE_MARGIN = np.radians(5.0)
+"""rad: eq. (H) lowers the root until every knee stays this far above q_min (chosen: the
+preview-controlled root moves a little with the new height)."""
+DROP_STEP = 0.03
+"""m: the most eq. (H) lowers the root in one round (chosen: a leg the IK cannot reach gives
+no reliable geometry, so one round moves by little more than the last centimetres)."""
+OVERUSE_STEP = 2.0
+"""The most eq. (R) lengthens a part in one round (chosen, for the same reason)."""
+SPEED_AIM = 0.97
+"""u_aim / reserve of eq. (R): a retimed part aims a little under the reserve, since its
+neighbours' new durations also change its spline (chosen)."""
+
+
+def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,
+                      profile: Profile, tolerance: float) -> Profile:
+    """``profile`` with each step-over leg's omega_1 (or omega_2) scaled towards flat where,
+    on the sample ``times`` (s) of its swing, its lowest sole corner comes more than
+    ``tolerance`` (m) below ``step_over.sole_lift`` times the height of the ankle point:
+    omega_1 when the worst sample is before the cap point, omega_2 after it; unchanged when
+    none is."""
+    over = profile.step_over
+    if not over.adapt_rotations:
+        return profile
+    for kind, name in LEGS.items():
+        step, leg = steps.step(kind), getattr(over, name)
+        short, when = _shortfall(step, box, sole, times, over, name, leg)
+        if short <= tolerance:
+            continue
+        cap = split_times(step.t_start, step.t_end, leg.time_factors)[1]
+        for which in ("omega1", "omega2") if when < cap else ("omega2", "omega1"):
+            over = _with_leg(over, name, _scaled_rotation(step, box, sole, times, over, name,
+                                                          which, tolerance))
+            if _shortfall(step, box, sole, times, over, name, getattr(over, name))[0] <= tolerance:
+                break
+    return dataclasses.replace(profile, step_over=over)
+
+
+def _shortfall(step: Step, box: SafetyBox, sole: Sole, times: np.ndarray, over, name: str,
+               leg: LegSwingSettings) -> tuple[float, float]:
+    """How far (m) the lowest sole corner of ``step``'s swing with ``leg``'s settings comes
+    below ``over.sole_lift`` times the ankle point's height at worst, and when (s)."""
+    knots, _ = swing_knots_in_world(step, box, sole, 0.0, _with_leg(over, name, leg))
+    inside = times[(times >= step.t_start) & (times <= step.t_end)]
+    position, pitch, yaw = swing_trajectory(knots).evaluate(inside)
+    lowest = sole_corners_in_world(sole, position, sole_rotation(pitch, yaw))[..., 2].min(1)
+    short = over.sole_lift * position[:, 2] - lowest
+    k = int(np.argmax(short))
+    return float(short[k]), float(inside[k])
+
+
+def _scaled_rotation(step: Step, box: SafetyBox, sole: Sole, times: np.ndarray, over,
+                     name: str, which: str, tolerance: float) -> LegSwingSettings:
+    """The leg's settings with its rotation ``which`` at the largest scale in [0, 1] (to
+    2**-BISECTION_STEPS) at which the sole keeps its lift; flat if none does (then the
+    other rotation is the cause too: eq. (7c)'s clamped spline through a large omega_1
+    overshoots past P2)."""
+    leg = getattr(over, name)
+
+    def scaled(scale: float) -> LegSwingSettings:
+        return dataclasses.replace(leg, **{which: scale * getattr(leg, which)})
+
+    low, high = 0.0, 1.0
+    for _ in range(BISECTION_STEPS):
+        middle = 0.5 * (low + high)
+        short, _ = _shortfall(step, box, sole, times, over, name, scaled(middle))
+        low, high = (middle, high) if short <= tolerance else (low, middle)
+    return scaled(low)
+
+
+def _with_leg(over, name: str, leg: LegSwingSettings):
+    return dataclasses.replace(over, **{name: leg})
+
+
+def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
+            times: np.ndarray, q: np.ndarray, profile: Profile, tolerance: float
+            ) -> Profile | None:
+    """``profile`` with the root lowered where the planned motion ``q`` (N, nq) at ``times``
+    (s), with the ``feet``, overstretches a leg (eq. (H)), the step-over swings it shows too
+    fast re-timed (eq. (R)) and those whose ankle pitch leaves its range re-rotated (eq. (A));
+    None when the motion needs none of them."""
+    over = profile.step_over
+    drop = min(_reach_drop(robot, steps, times, q, feet, tolerance), DROP_STEP)
+    over = dataclasses.replace(over, root_drop=over.root_drop + drop)
+    speed = joint_speeds(robot, q, times)
+    for kind, name in LEGS.items():
+        step = steps.step(kind)
+        leg = getattr(over, name)
+        timed = _retimed(robot, step, leg, times, speed, profile) or leg
+        turned = _rerotated(robot, step, box, over, name, times, q, tolerance)
+        if turned is not None:
+            timed = dataclasses.replace(timed, omega1=turned.omega1, omega2=turned.omega2)
+        over = _with_leg(over, name, timed)
+    return None if over == profile.step_over else dataclasses.replace(profile, step_over=over)
+
+
+def _reach_drop(robot: Robot, steps: FootstepPlan, times: np.ndarray, q: np.ndarray,
+                feet: FeetMotion, tolerance: float) -> float:
+    """Eq. (H): how much lower (m) the root must go through the step-over steps for every
+    leg's knee to stay KNEE_MARGIN above q_min, 0 when it does.
+
+    A leg with thigh L1 and shank L2 bent at q_k spans d(q_k) = sqrt(L1^2 + L2^2 + 2 L1 L2
+    cos q_k) from hip to ankle. Lowering the root (its rotation is a yaw) by delta takes the
+    hip-to-ankle vector (d_xy, d_z) to (d_xy, d_z - delta), so a leg over d(q_min + margin)
+    needs delta = d_z - sqrt(d(q_min + margin)^2 - |d_xy|^2); the largest over the samples
+    of over1 and over2 (world frame)."""
+    window = (times >= steps.step("over1").t_start) & (times <= steps.step("over2").t_end)
+    knee = robot.config.knee_min + KNEE_MARGIN
+    drop = 0.0
+    for side, leg in robot.legs.items():
+        span = np.sqrt(leg.thigh**2 + leg.shank**2 + 2 * leg.thigh * leg.shank * np.cos(knee))
+        hip = q[window, :3] + np.einsum("nij,j->ni", root_rotation(q[window]),
+                                        leg.hip_joint_offset)
+        rot = feet.rotation(side)[window]
+        ankle = feet.position[side][window] + rot[:, :, 2] * leg.ankle_height
+        d = hip - ankle
+        flat = np.linalg.norm(d[:, :2], axis=1)
+        over = np.linalg.norm(d, axis=1) > span + tolerance
+        if over.any():
+            reachable = np.sqrt(np.maximum(span**2 - flat[over]**2, 0.0))
+            drop = max(drop, float((d[over, 2] - reachable).max()))
+    return drop
+
+
+def _leg_columns(robot: Robot) -> np.ndarray:
+    """The .pos columns of both legs' joints."""
+    return np.flatnonzero(np.isin(robot.pos_index,
+                                  [i for leg in robot.legs.values() for i in leg.joint_q]))
+
+
+def _retimed(robot: Robot, step: Step, leg: LegSwingSettings, times: np.ndarray,
+             speed: np.ndarray, profile: Profile) -> LegSwingSettings | None:
+    """``leg`` with its time factors from eq. (R) when a leg joint turns faster than
+    ``profile.verify.joint_utilisation_max`` of its limit during ``step``'s swing, else None.
+    ``speed``: |joint speed| (N, .pos order), rad/s."""
+    reserve = profile.verify.joint_utilisation_max
+    legs = _leg_columns(robot)
+    use = speed[:, legs] / robot.model.velocityLimit[robot.v_index][legs]
+    bounds = (step.t_start, *split_times(step.t_start, step.t_end, leg.time_factors),
+              step.t_end)
+    peaks = np.array([use[(times >= a) & (times <= b)].max(initial=0.0)
+                      for a, b in zip(bounds[:-1], bounds[1:])])
+    if peaks.max() <= reserve:
+        return None
+    overuse = np.minimum(peaks / (SPEED_AIM * reserve), OVERUSE_STEP)
+    factors = _factors(np.diff(bounds), overuse, 2 * profile.preview.dt, sum(leg.time_factors))
+    return dataclasses.replace(leg, time_factors=factors)
+
+
+def _factors(durations: np.ndarray, overuse: np.ndarray, shortest: float,
+             total: float) -> tuple[float, float, float, float]:
+    """Eq. (R): the parts' durations (s) scaled by their over-use (peak / aimed speed), no
+    part under ``shortest`` s, the time left shared in proportion to the old durations;
+    in proportion to the needs when they exceed the swing. As factors summing to ``total``."""
+    swing = durations.sum()
+    need = np.maximum(durations * overuse, shortest)
+    spare = swing - need.sum()
+    new = need + spare * durations / swing if spare > 0.0 else need * swing / need.sum()
+    return tuple(float(f) for f in new * total / swing)
+
+
+def _rerotated(robot: Robot, step: Step, box: SafetyBox, over, name: str, times: np.ndarray,
+               q: np.ndarray, tolerance: float) -> LegSwingSettings | None:
+    """The leg's settings with one foot rotation moved by eq. (A) when the swinging leg's
+    ankle pitch leaves its range by more than ``tolerance`` (rad) during ``step``'s swing,
+    else None.
+
+    Eq. (A): a Newton step on the ankle angle at the worst sample t*, the root held where the
+    motion ``q`` has it: omega += e (1 + ANKLE_MARGIN) / (d q_ankle / d omega), e the excess
+    and the derivative a finite difference through the swing's knots and the leg's IK (the
+    rotation also moves P1 or P2, eq. (6), so the shank turns with the foot); the rotation
+    of the larger derivative moves, by at most ANKLE_STEP."""
+    leg = getattr(over, name)
+    column = robot.joint_names.index(robot.config.leg(step.side).joint("ankle_pitch"))
+    index = robot.pos_index[column]
+    low, high = robot.model.lowerPositionLimit[index], robot.model.upperPositionLimit[index]
+    inside = np.flatnonzero((times >= step.t_start) & (times <= step.t_end))
+    angle = q[inside, index]
+    below, above = low - angle.min(), angle.max() - high
+    if max(below, above) <= tolerance:
+        return None
+    k = inside[np.argmax(low - angle) if below >= above else np.argmax(angle - high)]
+    wanted = (below if below >= above else -above) * (1.0 + ANKLE_MARGIN)
+
+    def ankle(settings: LegSwingSettings) -> float:
+        knots, _ = swing_knots_in_world(step, box, robot.config.sole, 0.0,
+                                        _with_leg(over, name, settings))
+        position, pitch, yaw = swing_trajectory(knots).evaluate(times[k:k + 1])
+        solution = solve_leg(robot, step.side, q[k:k + 1], root_rotation(q[k:k + 1]),
+                             position, sole_rotation(pitch, yaw))
+        return float(solution.angles[0, LEG_ROLES.index("ankle_pitch")])
+
+    here = ankle(leg)
+    slopes = {which: (ankle(dataclasses.replace(leg, **{which: getattr(leg, which) + DELTA}))
+                      - here) / DELTA for which in ("omega1", "omega2")}
+    which = max(slopes, key=lambda w: abs(slopes[w]))
+    if abs(slopes[which]) < MIN_SLOPE:
+        return None
+    change = float(np.clip(wanted / slopes[which], -ANKLE_STEP, ANKLE_STEP))
+    return dataclasses.replace(leg, **{which: getattr(leg, which) + change})

@@ -1,0 +1,157 @@
+"""The adaptive step-over: feet clear of the ground, swings timed by their joint speeds, the
+root lowered where a leg overstretches; each adaptation idempotent, so the effective profile
+plans the same motion again."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from stepover_cli import plan
+from stepover_cli.config import Obstacle, resolve_profile
+from stepover_cli.errors import InfeasibleError
+from stepover_cli.planner import pipeline
+from stepover_cli.planner.adaptation import _factors, adapted_rotations
+from stepover_cli.planner.feasibility import search
+from stepover_cli.planner.foot_splines import swing_trajectory
+from stepover_cli.planner.trajectories import swing_knots_in_world
+from stepover_cli.robot.geometry import sole_corners_in_world, sole_rotation
+
+PAPER = resolve_profile("paper")
+GROUND = pipeline.GROUND_TOLERANCE
+LOW = Obstacle(height=0.05, width=0.05, length=1.0, position=(0.8, 0.0))
+
+
+def fixed(profile):
+    """The profile with the adaptive motion off: the paper's own swings."""
+    return dataclasses.replace(profile, step_over=dataclasses.replace(
+        profile.step_over, adapt_rotations=False, adaptation_rounds=0))
+
+
+def first_double_support(robot, obstacle, profile):
+    crossing = pipeline.crossing_frame(obstacle, profile, robot.config.sole.width)
+    still = pipeline.standing(robot)
+    table = pipeline.delta_ds_table(robot, profile, pipeline.gains(profile.preview),
+                                    crossing.box, still.com_ahead_of_root)
+    problem = pipeline.feasibility_problem(robot, profile, crossing, still.root_height, table)
+    return crossing.box, search(robot, problem, 1)[0]
+
+
+def sole_heights(robot, box, steps, times, profile):
+    """Per step-over swing: the lowest sole corner and the ankle point's height (m) on the
+    samples of the swing."""
+    out = {}
+    for kind in ("over1", "over2"):
+        step = steps.step(kind)
+        knots, _ = swing_knots_in_world(step, box, robot.config.sole, 0.0, profile.step_over)
+        inside = times[(times >= step.t_start) & (times <= step.t_end)]
+        position, pitch, yaw = swing_trajectory(knots).evaluate(inside)
+        corners = sole_corners_in_world(robot.config.sole, position, sole_rotation(pitch, yaw))
+        out[kind] = corners[..., 2].min(1), position[:, 2]
+    return out
+
+
+@pytest.fixture(scope="module")
+def low_swings(hrp2):
+    box, ds = first_double_support(hrp2, LOW, PAPER)
+    steps = pipeline.footsteps(ds, PAPER)
+    times = pipeline.sample_times(steps, PAPER.preview, 0)
+    adapted = adapted_rotations(steps, box, hrp2.config.sole, times, PAPER, GROUND)
+    return box, steps, times, adapted
+
+
+def test_the_papers_rotations_swing_the_heel_through_a_low_obstacles_ground(hrp2, low_swings):
+    box, steps, times, _ = low_swings
+    lowest, _ = sole_heights(hrp2, box, steps, times, PAPER)["over1"]
+    assert lowest.min() < -0.005
+
+
+def test_adapted_rotations_keep_every_sole_corner_lifted_with_the_ankle(hrp2, low_swings):
+    box, steps, times, adapted = low_swings
+    for lowest, ankle in sole_heights(hrp2, box, steps, times, adapted).values():
+        assert np.all(lowest >= adapted.step_over.sole_lift * ankle - GROUND)
+    for leg in ("leading", "trailing"):
+        given, made = getattr(PAPER.step_over, leg), getattr(adapted.step_over, leg)
+        for omega in ("omega1", "omega2"):
+            before, after = getattr(given, omega), getattr(made, omega)
+            assert abs(after) <= abs(before) and after * before >= 0.0
+    assert adapted.step_over.leading.omega1 < PAPER.step_over.leading.omega1
+
+
+def test_adapted_rotations_are_idempotent(hrp2, low_swings):
+    box, steps, times, adapted = low_swings
+    assert adapted_rotations(steps, box, hrp2.config.sole, times, adapted, GROUND) == adapted
+
+
+def test_the_papers_swings_over_its_own_obstacle_need_no_rotation_change(hrp2):
+    paper_box = Obstacle(height=0.15, width=0.05, length=1.0, position=(0.8, 0.0))
+    box, ds = first_double_support(hrp2, paper_box, PAPER)
+    steps = pipeline.footsteps(ds, PAPER)
+    times = pipeline.sample_times(steps, PAPER.preview, 0)
+    assert adapted_rotations(steps, box, hrp2.config.sole, times, PAPER, GROUND) == PAPER
+
+
+def test_retiming_gives_an_overused_part_the_time_it_needs_and_keeps_the_swing():
+    durations = np.array([0.3, 0.5, 0.2, 0.5])
+    factors = np.array(_factors(durations, np.array([0.5, 0.8, 1.5, 0.9]), 0.01, 9.7))
+    new = factors / factors.sum() * durations.sum()
+    assert factors.sum() == pytest.approx(9.7)
+    assert new[2] >= 1.5 * durations[2] - 1e-12
+    assert np.all(new >= np.array([0.5, 0.8, 1.5, 0.9]) * durations - 1e-12)
+
+
+def test_when_the_needs_exceed_the_swing_the_parts_share_it_in_their_proportion():
+    durations = np.array([0.3, 0.5, 0.2, 0.5])
+    need = np.array([2.0, 1.0, 3.0, 1.0]) * durations
+    factors = np.array(_factors(durations, need / durations, 0.01, 1.0))
+    assert np.allclose(factors, need / need.sum())
+
+
+def test_a_low_obstacle_the_fixed_swings_refuse_is_planned_inside_every_bound(hrp2):
+    with pytest.raises(InfeasibleError):
+        pipeline.plan_motion(hrp2, LOW, dataclasses.replace(
+            fixed(PAPER), feasibility=dataclasses.replace(PAPER.feasibility,
+                                                          motion_attempts=2)))
+    made = pipeline.plan_motion(hrp2, LOW, PAPER)
+    m = made.motion
+    reserve = PAPER.verify.joint_utilisation_max
+    speed = np.abs(np.gradient(m.joints, m.times, axis=0))
+    assert np.all(speed <= reserve * hrp2.model.velocityLimit[hrp2.v_index] + 1e-9)
+    assert made.profile.feasibility.step_length == made.double_support.step_length
+
+
+def test_the_effective_profile_of_an_adapted_motion_plans_the_same_files(tmp_path):
+    obstacle = tmp_path / "low.yaml"
+    obstacle.write_text("obstacle:\n  height: 0.05\n  width: 0.05\n  length: 1.0\n"
+                        "  position: [0.8, 0.0]\n")
+    first = plan(obstacle, output=tmp_path / "a", name="m")
+    record = json.loads((tmp_path / "a" / "plan.json").read_text())
+    adapted = {k for k, v in record["parameters"].items() if v["source"] == "adapted"}
+    assert {"feasibility.step_length", "feasibility.root_height",
+            "step_over.leading.omega1"} <= adapted
+    again = plan(obstacle, output=tmp_path / "b", name="m",
+                 profile=tmp_path / "a" / "profile.yaml")
+    assert again.plan.double_support.step_length == first.plan.double_support.step_length
+    for f in ("m.pos", "m.zmp", "m.waist", "timeseries.csv", "profile.yaml"):
+        assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
+
+
+@settings(max_examples=3, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(height=st.floats(0.02, 0.15), width=st.floats(0.02, 0.10),
+       shrink_h=st.floats(0.3, 1.0), shrink_w=st.floats(0.3, 1.0))
+def test_an_obstacle_no_larger_than_one_that_plans_plans_too(hrp2, height, width, shrink_h,
+                                                              shrink_w):
+    def plans(h, w):
+        try:
+            pipeline.plan_motion(hrp2, Obstacle(height=h, width=w, length=1.0,
+                                                position=(0.8, 0.0)), PAPER)
+            return True
+        except InfeasibleError:
+            return False
+
+    if plans(height, width):
+        assert plans(height * shrink_h, width * shrink_w)
