@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import SolverError
 from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
-from ..robot.posture import com_positions, configuration
+from ..robot.posture import configuration, kinematic_tree, mass_moment
 from .trajectories import FeetMotion
 
 ITERATIONS = 12
@@ -57,7 +57,9 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     root's horizontal position is updated by a secant step per sample and axis on the CoM
     error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
     than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
-    iterations; without one the root starts above the CoM target.
+    iterations; without one the root starts above the CoM target. The CoM is the batched
+    forward kinematics of robot/posture.py: the bodies the legs do not carry once per call
+    (they move rigidly with the root's translation), the legs at each iteration.
 
     A run of samples asking for the same posture (the same CoM target, root height and yaw,
     feet, joints and guess: the robot standing still) is solved once: the fit of a sample
@@ -79,6 +81,12 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     q = configuration(robot, np.column_stack([root_xy, root_height]),
                       rotation_about("z", root_yaw), joints)
     root_rot = root_rotation(q)
+    carried = _carried_by_legs(robot)
+    others = [j for j in range(1, robot.model.njoints) if j not in carried]
+    others_mass = float(kinematic_tree(robot).mass[others].sum())
+    # The bodies the legs do not carry move with the root, rigidly (its rotation and their
+    # joints are fixed here): their mass moment about the root's position is computed once.
+    others_about_root = mass_moment(robot, q, others) - others_mass * q[:, :3]
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
@@ -90,7 +98,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                                  feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
-        com = com_positions(robot, q[active])[:, :2]
+        com = (others_about_root[active] + others_mass * q[active, :3]
+               + mass_moment(robot, q[active], carried))[:, :2] / robot.mass
         error = com_xy[active] - com
         if previous is not None:
             moved = root_xy[active] - previous[0]
@@ -110,6 +119,13 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
             raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
                               f"after {ITERATIONS} iterations")
     return WholeBody(q=q, legs=legs)
+
+
+def _carried_by_legs(robot: Robot) -> tuple[int, ...]:
+    """The model's joints (ids) from each hip's first joint down to the foot."""
+    tree = kinematic_tree(robot)
+    return tuple(j for leg in robot.legs.values()
+                 for j in tree.subtree(tree.idx_q.index(leg.joint_q[0])))
 
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:

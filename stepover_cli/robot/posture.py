@@ -2,14 +2,120 @@
 
 Joint angles are given in the .pos column order of robot.yaml; q follows Pinocchio's
 free-flyer convention (see model.py). Every series has a leading time axis N.
+
+The forward kinematics of a series is batched over N with numpy on the model's kinematic
+tree (Pinocchio's joint placements, axes and body inertias): world placement of joint j,
+oMj = oM(parent j) * jointPlacement_j * R_axis(q_j), one array operation per joint for the
+whole series instead of one Pinocchio call per sample. It is Pinocchio's forward kinematics
+to rounding (about 1e-15 m).
 """
 
 from __future__ import annotations
 
-import numpy as np
-import pinocchio as pin
+import functools
+from dataclasses import dataclass
 
+import numpy as np
+
+from ..errors import InputError
 from .model import Robot
+
+REVOLUTE_AXES = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}
+"""The revolute joints of the batched kinematics, by the axis (x, y, z) of their own frame."""
+
+
+@dataclass(frozen=True, eq=False)
+class KinematicTree:
+    """A Pinocchio model's joint tree as arrays, for joints j = 1 ... J - 1 (joint 1 the
+    free-flyer root; index 0 is the universe): the parent joint (J,), the joint placement in
+    the parent joint's frame (rotation (J, 3, 3), translation (J, 3), m), the axis of each
+    revolute joint (J,), 0/1/2 for x/y/z, its index in q (J,), and the body each joint carries:
+    mass (J,), kg, and centre of mass in the joint's frame (J, 3), m."""
+
+    parent: tuple[int, ...]
+    placement_rot: np.ndarray
+    placement_xyz: np.ndarray
+    axis: tuple[int, ...]
+    idx_q: tuple[int, ...]
+    mass: np.ndarray
+    lever: np.ndarray
+
+    def subtree(self, joint: int) -> tuple[int, ...]:
+        """``joint`` and every joint it carries."""
+        out = [joint]
+        for j in range(joint + 1, len(self.parent)):
+            if self.parent[j] in out:
+                out.append(j)
+        return tuple(out)
+
+
+@functools.lru_cache(maxsize=8)
+def kinematic_tree(robot: Robot) -> KinematicTree:
+    """The kinematic tree of ``robot``'s model (a Robot is immutable, so the tree is made
+    once per robot); InputError for a joint other than the free-flyer root or a revolute
+    joint about an axis of its frame."""
+    model = robot.model
+    kinds = [joint.shortname() for joint in model.joints]
+    for j in range(2, model.njoints):
+        if kinds[j] not in REVOLUTE_AXES:
+            raise InputError(robot.config.urdf_path, model.names[j],
+                             "a revolute joint about the x, y or z axis of its frame", kinds[j])
+    return KinematicTree(
+        parent=tuple(model.parents), idx_q=tuple(joint.idx_q for joint in model.joints),
+        placement_rot=np.array([m.rotation for m in model.jointPlacements]),
+        placement_xyz=np.array([m.translation for m in model.jointPlacements]),
+        axis=tuple(REVOLUTE_AXES.get(kind, -1) for kind in kinds),
+        mass=np.array([inertia.mass for inertia in model.inertias]),
+        lever=np.array([inertia.lever for inertia in model.inertias]))
+
+
+def joint_placements(robot: Robot, q: np.ndarray, joints
+                     ) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """World rotations (N, 3, 3) and positions (N, 3) of the model's ``joints`` (ids) and of
+    the joints between them and the root, by joint id, at the configurations q (N, nq)."""
+    tree = kinematic_tree(robot)
+    needed = set()
+    for j in joints:
+        while j > 0 and j not in needed:
+            needed.add(j)
+            j = tree.parent[j]
+    out = {}
+    for j in sorted(needed):
+        rot_in, xyz_in, i = tree.placement_rot[j], tree.placement_xyz[j], tree.idx_q[j]
+        if j == 1:
+            out[j] = (rot_in @ matrix_from_quaternion(q[:, i + 3:i + 7]),
+                      xyz_in + q[:, i:i + 3] @ rot_in.T)
+            continue
+        parent_rot, parent_xyz = out[tree.parent[j]]
+        rot = times_matrix(parent_rot, rot_in)
+        a, b = (tree.axis[j] + 1) % 3, (tree.axis[j] + 2) % 3
+        c, s = np.cos(q[:, i])[:, None], np.sin(q[:, i])[:, None]
+        col_a, col_b = rot[:, :, a].copy(), rot[:, :, b].copy()
+        rot[:, :, a] = c * col_a + s * col_b
+        rot[:, :, b] = c * col_b - s * col_a
+        out[j] = (rot, parent_xyz + times_vector(parent_rot, xyz_in))
+    return out
+
+
+def times_matrix(rot: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """rot_k @ matrix (N, 3, 3) for a series of rotations (N, 3, 3) and one matrix (3, 3), as
+    one (3N, 3) by (3, 3) product (a stacked product of small matrices is several times
+    slower)."""
+    return (rot.reshape(-1, 3) @ matrix).reshape(rot.shape)
+
+
+def times_vector(rot: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    """rot_k @ vector (N, 3) for a series of rotations (N, 3, 3) and one vector (3,)."""
+    return (rot.reshape(-1, 3) @ vector).reshape(-1, 3)
+
+
+def mass_moment(robot: Robot, q: np.ndarray, joints) -> np.ndarray:
+    """sum_j m_j c_j (N, 3), kg m: the first mass moment, world frame, of the bodies that the
+    model's ``joints`` (ids) carry, at the configurations q (N, nq)."""
+    tree = kinematic_tree(robot)
+    placed = joint_placements(robot, q, joints)
+    return sum(tree.mass[j] * (placed[j][1] + times_vector(placed[j][0], tree.lever[j]))
+               for j in joints)
 
 
 def configuration(robot: Robot, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -73,27 +179,24 @@ def half_sitting_joints(robot: Robot) -> np.ndarray:
 
 def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
                      ) -> tuple[np.ndarray, np.ndarray]:
-    """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames."""
+    """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames:
+    oMf = oM(parent joint) * frame placement."""
     q = np.atleast_2d(q)
-    model = robot.model
-    data = model.createData()
+    frames = [robot.model.frames[f] for f in frames]
+    placed = joint_placements(robot, q, [f.parentJoint for f in frames])
     xyz = np.empty((len(q), len(frames), 3))
     rot = np.empty((len(q), len(frames), 3, 3))
-    for k, qk in enumerate(q):
-        pin.forwardKinematics(model, data, qk)
-        for j, f in enumerate(frames):
-            placement = pin.updateFramePlacement(model, data, f)
-            xyz[k, j] = placement.translation
-            rot[k, j] = placement.rotation
+    for j, frame in enumerate(frames):
+        joint_rot, joint_xyz = placed[frame.parentJoint]
+        rot[:, j] = times_matrix(joint_rot, frame.placement.rotation)
+        xyz[:, j] = joint_xyz + times_vector(joint_rot, frame.placement.translation)
     return xyz, rot
 
 
 def com_positions(robot: Robot, q: np.ndarray) -> np.ndarray:
     """Whole-body centre of mass (N, 3) in the world frame."""
     q = np.atleast_2d(q)
-    model = robot.model
-    data = model.createData()
-    return np.array([pin.centerOfMass(model, data, qk, False) for qk in q])
+    return mass_moment(robot, q, range(1, robot.model.njoints)) / robot.mass
 
 
 def stand(robot: Robot, joints: np.ndarray, yaw: float = 0.0) -> np.ndarray:
