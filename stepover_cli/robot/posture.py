@@ -29,8 +29,8 @@ class KinematicTree:
     """A Pinocchio model's joint tree as arrays, for joints j = 1 ... J - 1 (joint 1 the
     free-flyer root; index 0 is the universe): the parent joint (J,), the joint placement in
     the parent joint's frame (rotation (J, 3, 3), translation (J, 3), m), the axis of each
-    revolute joint (J,), 0/1/2 for x/y/z, its index in q (J,), and the body each joint carries:
-    mass (J,), kg, and centre of mass in the joint's frame (J, 3), m."""
+    revolute joint (J,), 0/1/2 for x/y/z, its index in q (J,), and the body each joint
+    carries: mass (J,), kg, and centre of mass in the joint's frame (J, 3), m."""
 
     parent: tuple[int, ...]
     placement_rot: np.ndarray
@@ -71,8 +71,12 @@ def kinematic_tree(robot: Robot) -> KinematicTree:
 
 def joint_placements(robot: Robot, q: np.ndarray, joints
                      ) -> dict[int, tuple[np.ndarray, np.ndarray]]:
-    """World rotations (N, 3, 3) and positions (N, 3) of the model's ``joints`` (ids) and of
-    the joints between them and the root, by joint id, at the configurations q (N, nq)."""
+    """World rotations (3, 3, N) and positions (3, N) of the model's ``joints`` (ids) and of
+    the joints between them and the root, by joint id, at the configurations q (N, nq).
+
+    Components first, the time axis last (``rot[i, j]`` is the series of element (i, j)), so
+    that every component is one contiguous array (the batched products below are then a few
+    array operations each)."""
     tree = kinematic_tree(robot)
     needed = set()
     for j in joints:
@@ -83,30 +87,29 @@ def joint_placements(robot: Robot, q: np.ndarray, joints
     for j in sorted(needed):
         rot_in, xyz_in, i = tree.placement_rot[j], tree.placement_xyz[j], tree.idx_q[j]
         if j == 1:
-            out[j] = (rot_in @ matrix_from_quaternion(q[:, i + 3:i + 7]),
-                      xyz_in + q[:, i:i + 3] @ rot_in.T)
+            root = matrix_from_quaternion(q[:, i + 3:i + 7]).transpose(1, 2, 0)
+            out[j] = (np.tensordot(rot_in, root, 1), rot_in @ q[:, i:i + 3].T + xyz_in[:, None])
             continue
         parent_rot, parent_xyz = out[tree.parent[j]]
         rot = times_matrix(parent_rot, rot_in)
         a, b = (tree.axis[j] + 1) % 3, (tree.axis[j] + 2) % 3
-        c, s = np.cos(q[:, i])[:, None], np.sin(q[:, i])[:, None]
-        col_a, col_b = rot[:, :, a].copy(), rot[:, :, b].copy()
-        rot[:, :, a] = c * col_a + s * col_b
-        rot[:, :, b] = c * col_b - s * col_a
-        out[j] = (rot, parent_xyz + times_vector(parent_rot, xyz_in))
+        c, s = np.cos(q[:, i]), np.sin(q[:, i])
+        col_a, col_b = rot[:, a], rot[:, b]
+        rot[:, a], rot[:, b] = c * col_a + s * col_b, c * col_b - s * col_a
+        out[j] = (rot, parent_xyz + rotate(parent_rot, xyz_in))
     return out
 
 
+def rotate(rot: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    """rot @ vector (3, N) for rotations (3, 3, N) and a vector (3,) or (3, N)."""
+    return rot[:, 0] * vector[0] + rot[:, 1] * vector[1] + rot[:, 2] * vector[2]
+
+
 def times_matrix(rot: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """rot_k @ matrix (N, 3, 3) for a series of rotations (N, 3, 3) and one matrix (3, 3), as
-    one (3N, 3) by (3, 3) product (a stacked product of small matrices is several times
-    slower)."""
-    return (rot.reshape(-1, 3) @ matrix).reshape(rot.shape)
-
-
-def times_vector(rot: np.ndarray, vector: np.ndarray) -> np.ndarray:
-    """rot_k @ vector (N, 3) for a series of rotations (N, 3, 3) and one vector (3,)."""
-    return (rot.reshape(-1, 3) @ vector).reshape(-1, 3)
+    """rot @ matrix (3, 3, N), a new array, for rotations (3, 3, N) and one matrix (3, 3)."""
+    if np.array_equal(matrix, np.eye(3)):
+        return rot.copy()
+    return np.stack([rotate(rot, matrix[:, k]) for k in range(3)], axis=1)
 
 
 def mass_moment(robot: Robot, q: np.ndarray, joints) -> np.ndarray:
@@ -114,8 +117,8 @@ def mass_moment(robot: Robot, q: np.ndarray, joints) -> np.ndarray:
     model's ``joints`` (ids) carry, at the configurations q (N, nq)."""
     tree = kinematic_tree(robot)
     placed = joint_placements(robot, q, joints)
-    return sum(tree.mass[j] * (placed[j][1] + times_vector(placed[j][0], tree.lever[j]))
-               for j in joints)
+    return sum(tree.mass[j] * (placed[j][1] + rotate(placed[j][0], tree.lever[j]))
+               for j in joints).T
 
 
 def configuration(robot: Robot, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -188,8 +191,8 @@ def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
     rot = np.empty((len(q), len(frames), 3, 3))
     for j, frame in enumerate(frames):
         joint_rot, joint_xyz = placed[frame.parentJoint]
-        rot[:, j] = times_matrix(joint_rot, frame.placement.rotation)
-        xyz[:, j] = joint_xyz + times_vector(joint_rot, frame.placement.translation)
+        rot[:, j] = times_matrix(joint_rot, frame.placement.rotation).transpose(2, 0, 1)
+        xyz[:, j] = (joint_xyz + rotate(joint_rot, frame.placement.translation)).T
     return xyz, rot
 
 
