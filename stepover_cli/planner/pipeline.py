@@ -244,7 +244,7 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
         previous, target = target, correct(preview, target, zmp - ref.zmp)
         solution = solve_whole_body(robot, target.com, body.root_height, body.root_yaw,
                                     ref.feet, joints,
-                                    solution.q[:, :2] + (target.com - previous.com))
+                                    solution.start_for(target.com - previous.com))
         zmp, com = multibody_zmp(robot, solution.q, settings.dt)
     q, legs = solution.q, solution.legs
     return Stages(q=q, legs=legs, zmp1=zmp1, zmp2=zmp, com=com, com_stage1=stage1.com)

@@ -36,48 +36,70 @@ MOVED = 1e-12
 
 
 @dataclass(frozen=True, eq=False)
+class Start:
+    """Where the CoM fit starts, per sample: the root's horizontal position (N, 2), world
+    frame, and the secant slopes d(CoM)/d(root) (N, 2) of its first step."""
+
+    root_xy: np.ndarray
+    slope: np.ndarray
+
+    def cropped(self, keep) -> Start:
+        """The start at the samples ``keep`` (a slice or an index array)."""
+        return Start(root_xy=self.root_xy[keep], slope=self.slope[keep])
+
+
+@dataclass(frozen=True, eq=False)
 class WholeBody:
-    """A whole-body configuration series: q (N, nq) and the leg solutions by side."""
+    """A whole-body configuration series: q (N, nq), the leg solutions by side, and the last
+    secant slopes d(CoM)/d(root) (N, 2) of the CoM fit."""
 
     q: np.ndarray
     legs: dict[str, LegSolution]
+    slope: np.ndarray
 
     def cropped(self, keep) -> WholeBody:
         """The solution at the samples ``keep`` (a slice or an index array)."""
         return WholeBody(q=self.q[keep],
-                         legs={side: leg.cropped(keep) for side, leg in self.legs.items()})
+                         legs={side: leg.cropped(keep) for side, leg in self.legs.items()},
+                         slope=self.slope[keep])
+
+    def start_for(self, com_shift: np.ndarray) -> Start:
+        """The start of a fit of the CoM targets shifted by ``com_shift`` (N, 2): each root
+        shifted by the shift over its slope, the slopes carried on."""
+        return Start(root_xy=self.q[:, :2] + com_shift / self.slope, slope=self.slope)
 
 
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
-                     root_guess: np.ndarray | None) -> WholeBody:
+                     start: Start | None) -> WholeBody:
     """The configurations whose CoM is above ``com_xy`` (N, 2), world frame.
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
     error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
-    than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
-    iterations; without one the root starts above the CoM target. The CoM is the batched
+    than CONVERGED. A ``start``, e.g. from the fit of a previous pass
+    (``WholeBody.start_for``), saves iterations; without one the root starts above the CoM
+    target with the slopes INITIAL_SLOPE. The CoM is the batched
     forward kinematics of robot/posture.py: the bodies the legs do not carry once per call
     (they move rigidly with the root's translation), the legs at each iteration.
 
     A run of samples asking for the same posture (the same CoM target, root height and yaw,
-    feet, joints and guess: the robot standing still) is solved once: the fit of a sample
+    feet, joints and start: the robot standing still) is solved once: the fit of a sample
     does not depend on the others, so the result is the same as solving each.
     """
     key = np.column_stack([com_xy, root_height, root_yaw, joints]
                           + [feet.position[s] for s in robot.legs]
                           + [feet.rotation(s).reshape(len(com_xy), -1) for s in robot.legs]
-                          + ([] if root_guess is None else [root_guess]))
+                          + ([] if start is None else [start.root_xy, start.slope]))
     new = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
     if not new.all():
         first = np.flatnonzero(new)
         part = solve_whole_body(
             robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
-            joints[first], None if root_guess is None else root_guess[first])
+            joints[first], None if start is None else start.cropped(first))
         return part.cropped(np.cumsum(new) - 1)
-    root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
-    slope = np.full_like(com_xy, INITIAL_SLOPE)
+    root_xy = com_xy.copy() if start is None else start.root_xy.copy()
+    slope = np.full_like(com_xy, INITIAL_SLOPE) if start is None else start.slope.copy()
     q = configuration(robot, np.column_stack([root_xy, root_height]),
                       rotation_about("z", root_yaw), joints)
     root_rot = root_rotation(q)
@@ -118,7 +140,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         if worst > CONVERGED:
             raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
                               f"after {ITERATIONS} iterations")
-    return WholeBody(q=q, legs=legs)
+    return WholeBody(q=q, legs=legs, slope=slope)
 
 
 def _carried_by_legs(robot: Robot) -> tuple[int, ...]:
