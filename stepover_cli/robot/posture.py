@@ -22,6 +22,7 @@ from .model import Robot
 
 REVOLUTE_AXES = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}
 """The revolute joints of the batched kinematics, by the axis (x, y, z) of their own frame."""
+IDENTITY = np.eye(3)
 
 
 @dataclass(frozen=True, eq=False)
@@ -107,7 +108,7 @@ def rotate(rot: np.ndarray, vector: np.ndarray) -> np.ndarray:
 
 def times_matrix(rot: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """rot @ matrix (3, 3, N), a new array, for rotations (3, 3, N) and one matrix (3, 3)."""
-    if np.array_equal(matrix, np.eye(3)):
+    if np.array_equal(matrix, IDENTITY):
         return rot.copy()
     return np.stack([rotate(rot, matrix[:, k]) for k in range(3)], axis=1)
 
