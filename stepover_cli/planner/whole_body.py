@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import SolverError
 from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
-from ..robot.posture import com_positions, configuration
+from ..robot.posture import configuration, kinematic_tree, mass_moment
 from .trajectories import FeetMotion
 
 ITERATIONS = 12
@@ -36,49 +36,82 @@ MOVED = 1e-12
 
 
 @dataclass(frozen=True, eq=False)
+class Start:
+    """Where the CoM fit starts, per sample: the root's horizontal position (N, 2), world
+    frame, and the secant slopes d(CoM)/d(root) (N, 2) of its first step."""
+
+    root_xy: np.ndarray
+    slope: np.ndarray
+
+    def cropped(self, keep) -> Start:
+        """The start at the samples ``keep`` (a slice or an index array)."""
+        return Start(root_xy=self.root_xy[keep], slope=self.slope[keep])
+
+
+@dataclass(frozen=True, eq=False)
 class WholeBody:
-    """A whole-body configuration series: q (N, nq) and the leg solutions by side."""
+    """A whole-body configuration series: q (N, nq), the leg solutions by side, and the last
+    secant slopes d(CoM)/d(root) (N, 2) of the CoM fit."""
 
     q: np.ndarray
     legs: dict[str, LegSolution]
+    slope: np.ndarray
 
     def cropped(self, keep) -> WholeBody:
         """The solution at the samples ``keep`` (a slice or an index array)."""
         return WholeBody(q=self.q[keep],
-                         legs={side: leg.cropped(keep) for side, leg in self.legs.items()})
+                         legs={side: leg.cropped(keep) for side, leg in self.legs.items()},
+                         slope=self.slope[keep])
+
+    def start_for(self, com_shift: np.ndarray) -> Start:
+        """The start of a fit of the CoM targets shifted by ``com_shift`` (N, 2): each root
+        shifted by the shift over its slope, the slopes carried on. The fit then needs fewer
+        steps and lands elsewhere within TOLERANCE: on the bundled samples, joint angles
+        within 1e-7 rad (tolerance stated: 1e-6 rad) of a start with the root shifted by the
+        CoM shift itself and the slopes at INITIAL_SLOPE."""
+        return Start(root_xy=self.q[:, :2] + com_shift / self.slope, slope=self.slope)
 
 
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                      root_yaw: np.ndarray, feet: FeetMotion, joints: np.ndarray,
-                     root_guess: np.ndarray | None) -> WholeBody:
+                     start: Start | None) -> WholeBody:
     """The configurations whose CoM is above ``com_xy`` (N, 2), world frame.
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
     error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
-    than CONVERGED. A ``root_guess`` (N, 2), e.g. the root of a previous pass, saves
-    iterations; without one the root starts above the CoM target.
+    than CONVERGED. A ``start``, e.g. from the fit of a previous pass
+    (``WholeBody.start_for``), saves iterations; without one the root starts above the CoM
+    target with the slopes INITIAL_SLOPE. The CoM is the batched
+    forward kinematics of robot/posture.py: the bodies the legs do not carry once per call
+    (they move rigidly with the root's translation), the legs at each iteration.
 
     A run of samples asking for the same posture (the same CoM target, root height and yaw,
-    feet, joints and guess: the robot standing still) is solved once: the fit of a sample
+    feet, joints and start: the robot standing still) is solved once: the fit of a sample
     does not depend on the others, so the result is the same as solving each.
     """
     key = np.column_stack([com_xy, root_height, root_yaw, joints]
                           + [feet.position[s] for s in robot.legs]
                           + [feet.rotation(s).reshape(len(com_xy), -1) for s in robot.legs]
-                          + ([] if root_guess is None else [root_guess]))
+                          + ([] if start is None else [start.root_xy, start.slope]))
     new = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
     if not new.all():
         first = np.flatnonzero(new)
         part = solve_whole_body(
             robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
-            joints[first], None if root_guess is None else root_guess[first])
+            joints[first], None if start is None else start.cropped(first))
         return part.cropped(np.cumsum(new) - 1)
-    root_xy = com_xy.copy() if root_guess is None else root_guess.copy()
-    slope = np.full_like(com_xy, INITIAL_SLOPE)
+    root_xy = com_xy.copy() if start is None else start.root_xy.copy()
+    slope = np.full_like(com_xy, INITIAL_SLOPE) if start is None else start.slope.copy()
     q = configuration(robot, np.column_stack([root_xy, root_height]),
                       rotation_about("z", root_yaw), joints)
     root_rot = root_rotation(q)
+    carried = _carried_by_legs(robot)
+    others = [j for j in range(1, robot.model.njoints) if j not in carried]
+    others_mass = float(kinematic_tree(robot).mass[others].sum())
+    # The bodies the legs do not carry move with the root, rigidly (its rotation and their
+    # joints are fixed here): their mass moment about the root's position is computed once.
+    others_about_root = mass_moment(robot, q, others) - others_mass * q[:, :3]
     legs = {side: None for side in robot.legs}
     active = np.arange(len(com_xy))
     previous = None
@@ -90,7 +123,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                                  feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
-        com = com_positions(robot, q[active])[:, :2]
+        com = (others_about_root[active] + others_mass * q[active, :3]
+               + mass_moment(robot, q[active], carried))[:, :2] / robot.mass
         error = com_xy[active] - com
         if previous is not None:
             moved = root_xy[active] - previous[0]
@@ -109,7 +143,14 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         if worst > CONVERGED:
             raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
                               f"after {ITERATIONS} iterations")
-    return WholeBody(q=q, legs=legs)
+    return WholeBody(q=q, legs=legs, slope=slope)
+
+
+def _carried_by_legs(robot: Robot) -> tuple[int, ...]:
+    """The model's joints (ids) from each hip's first joint down to the foot."""
+    tree = kinematic_tree(robot)
+    return tuple(j for leg in robot.legs.values()
+                 for j in tree.subtree(tree.idx_q.index(leg.joint_q[0])))
 
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
