@@ -1,6 +1,7 @@
 """The ``stepover`` console script: the command line, with Ctrl-C during its own import
 (before the command group handles interrupts) ending in one line and exit code 130."""
 
+import gc
 import os
 import sys
 
@@ -13,7 +14,11 @@ share the cores better too. Set before numpy is first imported, when the variabl
 
 
 def run() -> None:
-    """Import the command line and run it."""
+    """Import the command line and run it.
+
+    When the command ends, the objects still alive are frozen: the garbage collections of
+    the interpreter's exit then skip them (the memory goes back whole with the process),
+    which saves about 0.1 s after a command that loaded matplotlib, SciPy or Pinocchio."""
     os.environ.setdefault("OPENBLAS_NUM_THREADS", BLAS_THREADS)
     try:
         from .cli import main
@@ -22,4 +27,7 @@ def run() -> None:
     if main is None:
         sys.stderr.write("stepover: interrupted\n")
         sys.exit(130)
-    main()
+    try:
+        main()
+    finally:
+        gc.freeze()

@@ -7,6 +7,7 @@ both; a task is a figure's name, its answer the FigureData of the saved figure.
 
 from __future__ import annotations
 
+import gc
 import os
 import signal
 import sys
@@ -46,10 +47,11 @@ DRAWERS: dict[str, Callable[[Scene, Robot], Figure]] = {
 }
 """The figures in the order of their files."""
 
-LONGEST_FIRST = ("joints_legs", "side_view", "fig4_zmp_com", "zmp_error", "fig5_arm_cog",
-                 "top_view")
+LONGEST_FIRST = ("joints_legs", "top_view", "side_view", "fig4_zmp_com", "zmp_error",
+                 "fig5_arm_cog")
 """The order the workers take the figures in, the slowest to draw first, so that both
-finish at about the same time."""
+finish at about the same time (the top view imports scipy's qhull for its support
+polygons, which costs as much as drawing it)."""
 
 
 def save_figure(fig: Figure, path: Path, fmt: str) -> None:
@@ -104,12 +106,20 @@ def draw_all(job: Job) -> dict[str, FigureData]:
     Two worker processes draw them on Linux machines with two cores or more (forked: the
     workers share the loaded scene and robot); one process otherwise. An interrupt cancels
     the figures not yet started and waits for the ones being drawn.
+
+    The objects loaded so far are frozen while the workers are forked (Python's advice for
+    fork without exec): the workers' garbage collections then skip the inherited heap
+    instead of walking it, and touch none of its pages.
     """
     if cores() < 2 or not sys.platform.startswith("linux"):
         drawn = {name: job.draw(name) for name in LONGEST_FIRST}
     else:
         with ProcessPoolExecutor(2, mp_context=get_context("fork"), initializer=_start_worker,
                                  initargs=(job,)) as pool:
-            drawn = dict(zip(LONGEST_FIRST, pool.map(_draw_in_worker, LONGEST_FIRST),
-                             strict=True))
+            gc.freeze()
+            try:
+                answers = pool.map(_draw_in_worker, LONGEST_FIRST)
+            finally:
+                gc.unfreeze()
+            drawn = dict(zip(LONGEST_FIRST, answers, strict=True))
     return {name: drawn[name] for name in DRAWERS}
