@@ -2,13 +2,14 @@
 (all figures, start-up included) and the in-process time of each figure.
 
 Target (issue "fast enough to search"): `stepover plot` under 2 s of wall time on a 2-core
-machine. Prints min and median of several runs.
+machine. Prints min and median of several runs (the machine may be shared), the target beside.
 
 Run: python bench/bench_plot.py
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 import subprocess
 import sys
@@ -17,8 +18,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
-RUNS = 5
+RUNS = 7
+TARGET_COMMAND = 2.0
 
 
 def summary(times: list[float]) -> str:
@@ -34,7 +37,8 @@ def whole_command(motion: Path) -> None:
         times.append(time.perf_counter() - start)
         if proc.returncode:
             sys.exit(f"stepover plot failed ({proc.returncode}): {proc.stderr}")
-    print(f"stepover plot paper-15x5, all figures, {RUNS} runs: {summary(times)}")
+    print(f"stepover plot paper-15x5, all figures, {RUNS} runs: {summary(times)}  "
+          f"(target <= {TARGET_COMMAND:.1f} s)")
 
 
 def per_figure(motion: Path) -> None:
@@ -62,6 +66,7 @@ def per_figure(motion: Path) -> None:
 def main() -> None:
     from stepover_cli import plan
 
+    print("load average (1, 5, 15 min): " + " ".join(f"{v:.2f}" for v in os.getloadavg()))
     with tempfile.TemporaryDirectory() as folder:
         motion = Path(folder) / "paper-15x5"
         plan(SAMPLE, output=motion)
