@@ -34,7 +34,7 @@ STYLE = {
 """The rc settings of every figure. Titles sit at a fixed height above their panels (the
 layout is fixed; matplotlib need not look for tick labels above a panel). Glyphs are drawn
 unhinted: a PNG's text then has the advance widths of the SVG and PDF files (which are never
-hinted), and FreeType's hinter, about a sixth of the drawing time, is skipped."""
+hinted), and FreeType's hinter, about a tenth of the drawing time, is skipped."""
 
 SIDE_COLOUR = {"right": "#c0392b", "left": "#2166ac"}
 ZMP_REF = "#000000"
