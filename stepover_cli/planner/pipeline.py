@@ -59,7 +59,7 @@ from .multibody_zmp import multibody_zmp, velocities
 from .preview_control import PreviewGains, PreviewResult, correct, preview_gains, track
 from .trajectories import BodyMotion, FeetMotion, body_motion, feet_motion
 from .walking_path import check_on_path
-from .whole_body import check_legs, solve_whole_body
+from .whole_body import check_fit, check_legs, solve_whole_body
 
 CONTACT_TOLERANCE = 1e-3
 """m: a point this close to the safety box's surface counts as touching, not entering."""
@@ -121,8 +121,9 @@ class Reference:
 @dataclass(frozen=True, eq=False)
 class Stages:
     """The outcome of the preview stages: whole-body q (N, nq), the leg IK by side, the
-    multibody ZMP before (zmp1) and after (zmp2) the second stage, the multibody CoM (N, 3)
-    and the cart-table CoM of stage 1 (N, 2); world frame."""
+    multibody ZMP before (zmp1) and after (zmp2) the second stage, the multibody CoM (N, 3),
+    the cart-table CoM of stage 1 (N, 2), world frame; and the largest CoM-fit miss (N,), m,
+    of the IK passes."""
 
     q: np.ndarray
     legs: dict[str, LegSolution]
@@ -130,12 +131,13 @@ class Stages:
     zmp2: np.ndarray
     com: np.ndarray
     com_stage1: np.ndarray
+    miss: np.ndarray
 
     def cropped(self, keep) -> Stages:
         """The stages at the samples ``keep`` (a slice or an index array)."""
         return Stages(q=self.q[keep], legs={s: leg.cropped(keep) for s, leg in self.legs.items()},
                       zmp1=self.zmp1[keep], zmp2=self.zmp2[keep], com=self.com[keep],
-                      com_stage1=self.com_stage1[keep])
+                      com_stage1=self.com_stage1[keep], miss=self.miss[keep])
 
 
 @dataclass(frozen=True)
@@ -245,6 +247,7 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
     joints = upper_body_joints(robot, body, len(ref.times))
     solution = solve_whole_body(robot, stage1.com, body.root_height, body.root_yaw, ref.feet,
                                 joints, None)
+    miss = solution.miss
     zmp1, com = multibody_zmp(robot, solution.q, settings.dt)
     zmp, target = zmp1, stage1
     for _ in range(settings.second_stage_passes if settings.second_stage else 0):
@@ -252,9 +255,10 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
         solution = solve_whole_body(robot, target.com, body.root_height, body.root_yaw,
                                     ref.feet, joints,
                                     solution.start_for(target.com - previous.com))
+        miss = np.maximum(miss, solution.miss)
         zmp, com = multibody_zmp(robot, solution.q, settings.dt)
-    q, legs = solution.q, solution.legs
-    return Stages(q=q, legs=legs, zmp1=zmp1, zmp2=zmp, com=com, com_stage1=stage1.com)
+    return Stages(q=solution.q, legs=solution.legs, zmp1=zmp1, zmp2=zmp, com=com,
+                  com_stage1=stage1.com, miss=miss)
 
 
 def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, times: np.ndarray,
@@ -338,8 +342,9 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
         stages = preview_stages(robot, preview, profile.preview, ref, stage1, ref.body)
         try:
             check_legs(robot, stages.legs, ref.times)
+            check_fit(stages.miss, ref.times)
             refused = None
-        except InfeasibleError as exc:
+        except (InfeasibleError, SolverError) as exc:
             refused = exc
         times = ref.times[keep]
         better = (refined(robot, steps, crossing.box, ref.feet.cropped(keep), times,
@@ -347,9 +352,11 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                   if round_ < rounds else None)
         if better is not None:
             profile = better
-        elif refused is not None:
+        elif isinstance(refused, InfeasibleError):
             raise assessed(robot, profile, ref.cropped(keep), stages.cropped(keep), steps,
                            refused) from None
+        elif refused is not None:
+            raise refused
         else:
             break
     profile = pinned(profile, ds)
@@ -357,7 +364,9 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     no_arms = None
     if over.record_without_arms and over.arm_motion:
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
-        no_arms = preview_stages(robot, preview, pre, ref, stage1, held).q[keep, :2]
+        without = preview_stages(robot, preview, pre, ref, stage1, held)
+        check_fit(without.miss, ref.times)
+        no_arms = without.q[keep, :2]
     ref, stages = ref.cropped(keep), stages.cropped(keep)
     try:
         clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps, profile)

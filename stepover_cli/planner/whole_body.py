@@ -50,18 +50,20 @@ class Start:
 
 @dataclass(frozen=True, eq=False)
 class WholeBody:
-    """A whole-body configuration series: q (N, nq), the leg solutions by side, and the last
-    secant slopes d(CoM)/d(root) (N, 2) of the CoM fit."""
+    """A whole-body configuration series: q (N, nq), the leg solutions by side, the last
+    secant slopes d(CoM)/d(root) (N, 2) of the CoM fit and its miss (N,), m: the largest
+    horizontal CoM error left (below TOLERANCE where the fit converged)."""
 
     q: np.ndarray
     legs: dict[str, LegSolution]
     slope: np.ndarray
+    miss: np.ndarray
 
     def cropped(self, keep) -> WholeBody:
         """The solution at the samples ``keep`` (a slice or an index array)."""
         return WholeBody(q=self.q[keep],
                          legs={side: leg.cropped(keep) for side, leg in self.legs.items()},
-                         slope=self.slope[keep])
+                         slope=self.slope[keep], miss=self.miss[keep])
 
     def start_for(self, com_shift: np.ndarray) -> Start:
         """The start of a fit of the CoM targets shifted by ``com_shift`` (N, 2): each root
@@ -79,10 +81,10 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
 
     ``joints`` (N, n_joints) gives every non-leg joint in .pos order (legs are solved). The
     root's horizontal position is updated by a secant step per sample and axis on the CoM
-    error, to TOLERANCE (m), at most ITERATIONS times; SolverError if the fit is still worse
-    than CONVERGED. A ``start``, e.g. from the fit of a previous pass
-    (``WholeBody.start_for``), saves iterations; without one the root starts above the CoM
-    target with the slopes INITIAL_SLOPE. The CoM is the batched
+    error, to TOLERANCE (m), at most ITERATIONS times; what a sample still misses after them
+    is the solution's ``miss`` (check_fit judges it). A ``start``, e.g. from the fit of a
+    previous pass (``WholeBody.start_for``), saves iterations; without one the root starts
+    above the CoM target with the slopes INITIAL_SLOPE. The CoM is the batched
     forward kinematics of robot/posture.py: the bodies the legs do not carry once per call
     (they move rigidly with the root's translation), the legs at each iteration.
 
@@ -113,6 +115,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     # joints are fixed here): their mass moment about the root's position is computed once.
     others_about_root = mass_moment(robot, q, others) - others_mass * q[:, :3]
     legs = {side: None for side in robot.legs}
+    miss = np.zeros(len(com_xy))
     active = np.arange(len(com_xy))
     previous = None
     sole_rot = {side: feet.rotation(side) for side in robot.legs}
@@ -126,6 +129,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         com = (others_about_root[active] + others_mass * q[active, :3]
                + mass_moment(robot, q[active], carried))[:, :2] / robot.mass
         error = com_xy[active] - com
+        miss[active] = np.abs(error).max(axis=1)
         if previous is not None:
             moved = root_xy[active] - previous[0]
             ok = np.abs(moved) > MOVED
@@ -138,12 +142,17 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         previous = (root_xy[active][keep], com[keep])
         root_xy[active] += error / slope[active]
         active = active[keep]
-    else:
-        worst = float(np.abs(error).max())
-        if worst > CONVERGED:
-            raise SolverError(f"the whole-body CoM misses its target by {worst * 1000:.3f} mm "
-                              f"after {ITERATIONS} iterations")
-    return WholeBody(q=q, legs=legs, slope=slope)
+    return WholeBody(q=q, legs=legs, slope=slope, miss=miss)
+
+
+def check_fit(miss: np.ndarray, times: np.ndarray) -> None:
+    """SolverError when the CoM fit misses (``miss`` (N,), m, at ``times``, s) by more than
+    CONVERGED anywhere: a solver failure, not a motion (check_legs first names a leg that
+    cannot reach, which is what usually stalls the fit)."""
+    k = int(np.argmax(miss))
+    if miss[k] > CONVERGED:
+        raise SolverError(f"the whole-body CoM misses its target by {miss[k] * 1000:.3f} mm "
+                          f"after {ITERATIONS} iterations, at t = {times[k]:.3f} s")
 
 
 def _carried_by_legs(robot: Robot) -> tuple[int, ...]:

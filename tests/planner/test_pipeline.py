@@ -293,7 +293,7 @@ def _stages_of(result):
     legs = {s: solve_leg(result.robot, s, q, root_rotation(q), plan.feet.position[s],
                          plan.feet.rotation(s)) for s in ("right", "left")}
     return Stages(q=q, legs=legs, zmp1=m.zmp_multibody_stage1, zmp2=m.zmp_multibody_stage2,
-                  com=m.com, com_stage1=m.com_stage1)
+                  com=m.com, com_stage1=m.com_stage1, miss=np.zeros(len(m.times)))
 
 
 def _reference_of(result):
