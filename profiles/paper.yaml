@@ -27,7 +27,11 @@ walking:                      # section IV
   start_duration: 2.3         # s standing before the first step: >= preview window + ZMP shift
   end_duration: 2.0           # s standing after the last step, the CoM coming to rest (chosen)
   recovery_steps: 2           # steps after the step-over before stopping (chosen)
-  first_leg: right            # the leg that steps over first (chosen)
+  first_leg: auto             # the leg that steps over first: right, left, or auto (the
+                              # adaptive motion): the right one over an obstacle turned to
+                              # the left (yaw >= 0), the left one over one turned to the right,
+                              # so the approach's last step turns its foot away from the other
+                              # (the other way round its heel sweeps onto the other sole)
   zmp_shift: 0.6              # s for the ZMP to go from between the feet onto the first
                               # stance foot, and back after the last step (chosen)
 step_over:                    # sections III-B and IV

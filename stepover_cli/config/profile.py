@@ -75,7 +75,7 @@ class WalkingSettings:
     start_duration: float = duration(2.3)
     end_duration: float = duration(2.0)
     recovery_steps: int = spec(2, maximum=20, doc="0, or a number of steps from 2 to 20")
-    first_leg: Literal["right", "left"] = spec("right")
+    first_leg: Literal["right", "left", "auto"] = spec("auto")
     zmp_shift: float = duration(0.6)
 
 

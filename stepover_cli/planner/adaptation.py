@@ -31,6 +31,9 @@ the effective profile written beside a motion plans the same motion again:
   Newton step on it, eq. (A). Then the
   motion is planned again, up to that many times.
 
+And before any of it, ``walking.first_leg: auto`` picks the leg that steps over first from
+the obstacle's yaw (``with_first_leg``).
+
 Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
 above the ground z = 0.
 """
@@ -41,6 +44,7 @@ import dataclasses
 
 import numpy as np
 
+from ..config import Obstacle
 from ..config.profile import LegSwingSettings, Profile
 from ..config.robot_config import LEG_ROLES, Sole
 from ..robot import Robot, root_rotation, solve_leg
@@ -75,6 +79,18 @@ OVERUSE_STEP = 2.0
 SPEED_AIM = 0.97
 """u_aim / reserve of eq. (R): a retimed part aims a little under the reserve, since its
 neighbours' new durations also change its spline (chosen)."""
+
+
+def with_first_leg(obstacle: Obstacle, profile: Profile) -> Profile:
+    """``profile`` with ``walking.first_leg: auto`` resolved: the right leg first over an
+    obstacle turned to the left (yaw >= 0, world frame), the left leg over one turned to the
+    right. The approach's last step takes the first leg to the obstacle's heading; turning
+    to the right, the right foot's heel would sweep onto the left sole."""
+    if profile.walking.first_leg != "auto":
+        return profile
+    side = "right" if obstacle.yaw >= 0.0 else "left"
+    return dataclasses.replace(profile, walking=dataclasses.replace(profile.walking,
+                                                                    first_leg=side))
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,

@@ -109,6 +109,9 @@ class FeasibilityProblem:
     @property
     def front_side(self) -> str:
         """The leg that stands beyond the obstacle in the double support (the first over)."""
+        if self.walking.first_leg not in ("right", "left"):
+            raise ValueError("walking.first_leg 'auto' is resolved before the search "
+                             "(planner/adaptation.with_first_leg)")
         return self.walking.first_leg
 
     @property

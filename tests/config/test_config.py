@@ -93,7 +93,8 @@ def test_each_legs_swing_is_one_section(tmp_path):
 def test_profile_rejects_wrong_types(tmp_path):
     path = tmp_path / "p.yaml"
     path.write_text("walking:\n  first_leg: middle\n")
-    with pytest.raises(InputError, match="walking.first_leg: expected one of 'right', 'left'"):
+    with pytest.raises(InputError,
+                       match="walking.first_leg: expected one of 'right', 'left', 'auto'"):
         load_profile(path)
     path.write_text("preview:\n  second_stage: 1\n")
     with pytest.raises(InputError, match="preview.second_stage: expected true or false"):

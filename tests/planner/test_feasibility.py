@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from stepover_cli.config import Obstacle, resolve_profile
+from stepover_cli.planner.adaptation import with_first_leg
 from stepover_cli.planner.collision import segments_hit_box, to_obstacle_frame
 from stepover_cli.planner.feasibility import (
     DeltaTable,
@@ -22,9 +23,9 @@ from stepover_cli.robot.posture import configuration, half_sitting_joints, stand
 
 def problem(hrp2, height=0.15, width=0.05, yaw_deg=0.0, position=(0.8, 0.0), **changes):
     """The search of the paper profile for an obstacle, delta_DS fixed at 0.5."""
-    profile = resolve_profile("paper")
     obstacle = Obstacle(height=height, width=width, length=1.0, position=position,
                         yaw=math.radians(yaw_deg))
+    profile = with_first_leg(obstacle, resolve_profile("paper"))
     crossing = crossing_frame(obstacle, profile, hrp2.config.sole.width)
     base = feasibility_problem(hrp2, profile, crossing,
                                float(stand(hrp2, half_sitting_joints(hrp2))[2]),
