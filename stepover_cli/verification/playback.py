@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import chain
 
 import numpy as np
 
@@ -201,9 +202,9 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     Read at every step: the robot's contact points (the wrench is a period mean, and a contact
     with the obstacle or between the robot's own links may last a single step) and the joint
     states (the torques and velocities are period means); at each period's end the root pose,
-    the link frames and the obstacle distance. What is read goes straight into arrays
-    allocated for the whole run (no per-step Python objects left for the garbage collector
-    to scan).
+    the link frames and the obstacle distance. A step only keeps what PyBullet returns; the
+    period's steps are turned into numbers once at its end, into arrays allocated for the
+    whole run (no per-step Python objects left for the garbage collector to scan).
     """
     client, robot, dt, stride = world.client, world.robot, world.time_step, playback.stride
     joints = world.joints.tolist()
@@ -213,22 +214,22 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     shots = {int(round(t / (stride * dt))) - 1: t for t in snapshot_times}
     state = {"correction": np.zeros((2, 2)), "rate": np.zeros((2, 2)), "alone": np.zeros(2)}
     log = _allocate(periods, stride, len(joints))
-    rows, snapshots = [], []
+    rows, snapshots, links = [], [], list(range(len(world.link_names) - 1))
     command, (q, qd) = servo(world, playback), (plan.q.tolist(), plan.qd.tolist())
     settle(world, plan.start, playback)
     fell_at, period = None, -1
     for period in range(periods):
         log["correction"][period] = state["correction"]
-        points, first = [], period * stride
+        points, states, first = [], [], period * stride
         for k in range(first, first + stride):
             command(_corrected(playback.stabilizer, state, plan.q[k], ankles, dt)
                     if playback.stabilizer is not None else q[k], qd[k])
             step(physicsClientId=client)
             points.append(contact_points(robot, physicsClientId=client))
-            log["joints"][k] = [(s[0], s[1], s[3])
-                                for s in joint_states(robot, joints, physicsClientId=client)]
+            states.append(joint_states(robot, joints, physicsClientId=client))
         rows.append(contact_rows(points, first))
-        _read_period(world, log, period)
+        log["joints"][first:first + stride] = _joint_rows(states)
+        _read_period(world, log, period, links)
         last = first + stride - 1
         if playback.stabilizer is not None:
             _stabilize(playback.stabilizer, state, _period_wrench(world, rows[-1], first, stride),
@@ -255,13 +256,19 @@ def _allocate(periods: int, stride: int, joints: int) -> dict[str, np.ndarray]:
             "clearance": np.zeros(periods), "correction": np.zeros((periods, 2, 2))}
 
 
-def _read_period(world: World, log: dict[str, np.ndarray], period: int) -> None:
+def _joint_rows(states: list) -> np.ndarray:
+    """The angles, velocities and motor torques (steps, J, 3) of the joints from each step's
+    ``getJointStates``."""
+    angle, velocity, _, torque = zip(*chain.from_iterable(states))
+    return np.array((angle, velocity, torque)).reshape(3, len(states), -1).transpose(1, 2, 0)
+
+
+def _read_period(world: World, log: dict[str, np.ndarray], period: int, links: list) -> None:
     """Read the state at the end of ``period`` into ``log``: root pose, sole frames, CoM,
-    robot-obstacle distance."""
+    robot-obstacle distance; ``links`` every link index but the root's."""
     client, robot = world.client, world.robot
     base_xyz, base_quat = pybullet.getBasePositionAndOrientation(robot, physicsClientId=client)
-    frames = pybullet.getLinkStates(robot, list(range(len(world.link_names) - 1)),
-                                    physicsClientId=client)
+    frames = pybullet.getLinkStates(robot, links, physicsClientId=client)
     coms = np.array([base_xyz, *(f[0] for f in frames)])
     log["base_xyz"][period], log["base_quat"][period] = base_xyz, base_quat
     log["sole_xyz"][period] = [frames[s][4] for s in world.soles]
