@@ -12,11 +12,12 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
+from .drawing import FigureData
 from .signals import Signals
 
 DPI = 110
-METADATA = {"Software": None}
-"""No software version in the PNGs: the same run gives the same bytes."""
+SAVE_OPTIONS = {"metadata": {"Software": None}, "pil_kwargs": {"compress_level": 1}}
+"""No software version in the PNGs (the same run gives the same bytes), deflated fast."""
 SNAPSHOT_GAP = 0.03
 """White between two snapshots of the strip, in widths of a snapshot."""
 STRIP_LAYOUT = {"left": 0.08, "right": 0.98, "bottom": 0.14, "top": 0.97}
@@ -24,7 +25,7 @@ STRIP_LAYOUT = {"left": 0.08, "right": 0.98, "bottom": 0.14, "top": 0.97}
 
 
 def _save(figure, path: Path) -> Path:
-    figure.savefig(path, dpi=DPI, metadata=METADATA)
+    figure.savefig(path, dpi=DPI, **SAVE_OPTIONS)
     return path
 
 
@@ -90,10 +91,14 @@ def snapshot_strip(snapshots: tuple[tuple[float, np.ndarray], ...], path: Path) 
     return _save(figure, path)
 
 
-def figures(s: Signals, snapshots, weight: float, columns: dict[str, list[int]], bound: float,
-            directory: Path) -> list[Path]:
-    """Every figure into ``directory``; returns their paths."""
-    return [zmp_figure(s, directory / "zmp.png"),
-            force_figure(s, weight, directory / "contact_forces.png"),
-            torque_figure(s, columns, bound, directory / "torque_use.png"),
-            snapshot_strip(snapshots, directory / "snapshots.png")]
+def draw(name: str, data: FigureData, directory: Path) -> Path:
+    """The figure ``name`` (a file name of ``drawing.FILES``) of ``data`` into ``directory``;
+    its path."""
+    path, s = directory / name, data.signals
+    if name == "zmp.png":
+        return zmp_figure(s, path)
+    if name == "contact_forces.png":
+        return force_figure(s, data.weight, path)
+    if name == "torque_use.png":
+        return torque_figure(s, data.columns, data.bound, path)
+    return snapshot_strip(data.snapshots, path)

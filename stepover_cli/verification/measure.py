@@ -5,7 +5,6 @@ slip, touch-down forces and joint utilisation. Pure functions on arrays; world f
 from __future__ import annotations
 
 import numpy as np
-from scipy.ndimage import maximum_filter1d, uniform_filter1d
 
 CONTACT_FORCE_MIN = 5.0
 """N: a foot carrying less vertical force than this is not in contact (chosen: 1 % of the
@@ -64,15 +63,32 @@ def zmp_from_wrench(wrench: np.ndarray) -> np.ndarray:
     return np.stack([-wrench[..., 4] / safe, wrench[..., 3] / safe], axis=-1)
 
 
+def _edges_repeated(values: np.ndarray, window: int) -> np.ndarray:
+    """``values`` (N, ...) with the first sample repeated ``window // 2`` times before and the
+    last one ``window - window // 2 - 1`` times after: N + window - 1 samples, sample k + j
+    the j-th of the centred window of sample k."""
+    before = window // 2
+    return np.concatenate([np.repeat(values[:1], before, axis=0), values,
+                           np.repeat(values[-1:], window - before - 1, axis=0)])
+
+
 def moving_average(values: np.ndarray, window: int) -> np.ndarray:
     """Centred moving average of ``values`` (N, ...) over ``window`` samples along the first
-    axis (the end samples repeated beyond the ends)."""
-    return uniform_filter1d(np.asarray(values, dtype=float), window, axis=0, mode="nearest")
+    axis (the end samples repeated beyond the ends): a running sum, the first window's sum
+    then each sample's the previous one's plus the entering minus the leaving sample,
+    divided by ``window`` (the arithmetic of scipy.ndimage's uniform_filter1d)."""
+    padded = _edges_repeated(np.asarray(values, dtype=float), window)
+    first = padded[0]
+    for row in padded[1:window]:
+        first = first + row
+    return np.cumsum(np.concatenate([first[None], padded[window:] - padded[:-window]]),
+                     axis=0) / window
 
 
 def window_any(flags: np.ndarray, window: int) -> np.ndarray:
     """Whether a flag (N, ...) is set at any sample of the centred ``window``."""
-    return maximum_filter1d(np.asarray(flags, dtype=bool), window, axis=0, mode="nearest")
+    padded = _edges_repeated(np.asarray(flags, dtype=bool), window)
+    return np.lib.stride_tricks.sliding_window_view(padded, window, axis=0).any(axis=-1)
 
 
 def polygon_margin(points: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -144,6 +160,15 @@ def utilisation(values: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.
     the middle of the range: 0 in the middle, 1 at either end."""
     middle, half = (upper + lower) / 2, (upper - lower) / 2
     return np.abs(values - middle) / half
+
+
+def roll_pitch_yaw(rotation_matrices: np.ndarray) -> np.ndarray:
+    """Roll, pitch, yaw (N, 3) in rad of rotations R = Rz(yaw) Ry(pitch) Rx(roll) (N, 3, 3),
+    as in .waist: roll = atan2(R_21, R_22), pitch = -asin(R_20), yaw = atan2(R_10, R_00)."""
+    r = rotation_matrices
+    return np.column_stack([np.arctan2(r[:, 2, 1], r[:, 2, 2]),
+                            -np.arcsin(np.clip(r[:, 2, 0], -1.0, 1.0)),
+                            np.arctan2(r[:, 1, 0], r[:, 0, 0])])
 
 
 def tilt(rotation_matrices: np.ndarray) -> np.ndarray:

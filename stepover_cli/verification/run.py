@@ -19,7 +19,7 @@ from ..motion.readers import MotionDirectory, read_motion
 from ..progress import progress_bar
 from .bullet import pybullet
 from .checks import evaluate, groups
-from .figures import figures
+from .drawing import FigureData, draw_figures, figure_workers
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .report import VerifyReport, timeseries_csv, write_report
 from .signals import Signals, signals
@@ -47,7 +47,25 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
     if tuple(names) != config.joint_names or len(motion.times) < 2:
         raise InputError(motion.path, "", f"a motion of two samples or more of the joints of "
                          f"{config.name}'s robot.yaml, in its order")
-    world, playback, recording = _simulate(motion, config, settings, progress)
+    with figure_workers() as workers:
+        world, playback, recording = _simulate(motion, config, settings, progress)
+        report, measured, columns = _judge(motion, config, chosen.name, settings, world,
+                                           playback, recording)
+        files = write_report(
+            motion.path / "verify", report, motion.path.resolve().name,
+            {"timeseries.csv": timeseries_csv(measured, names)},
+            lambda folder: draw_figures(workers, FigureData(
+                measured, recording.snapshots, world.weight, columns,
+                settings.joint_utilisation_max), folder))
+    return replace(report, files=files)
+
+
+def _judge(motion: MotionDirectory, config: RobotConfig, profile: str, settings: VerifySettings,
+           world: World, playback: Playback, recording: Recording
+           ) -> tuple[VerifyReport, Signals, dict[str, list[int]]]:
+    """The report (without its files) of a run with the settings of the profile named
+    ``profile``, its measured signals and the .pos columns of each joint group."""
+    names = list(motion.record.joint_names)
     measured = signals(recording, world, motion)
     checks = evaluate(measured, motion.record, names, playback.stride * world.time_step,
                       world.weight, recording.obstacle_links, recording.self_links, settings,
@@ -55,14 +73,9 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
     columns = {g: [names.index(n) for n in joints] for g, joints in groups(config).items()}
     report = VerifyReport(
         passed=all(c.passed for c in checks), checks=checks,
-        settings=_settings(chosen.name, settings, playback, world),
+        settings=_settings(profile, settings, playback, world),
         run=_run(measured, recording, motion, columns, world.weight))
-    files = write_report(
-        motion.path / "verify", report, motion.path.resolve().name,
-        {"timeseries.csv": timeseries_csv(measured, names)},
-        lambda folder: figures(measured, recording.snapshots, world.weight, columns,
-                               settings.joint_utilisation_max, folder))
-    return replace(report, files=files)
+    return report, measured, columns
 
 
 def _simulate(motion: MotionDirectory, config: RobotConfig, settings: VerifySettings,

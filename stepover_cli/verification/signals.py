@@ -5,14 +5,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ..motion.readers import MotionDirectory
 from ..robot.geometry import sole_corners_in_world
+from ..robot.posture import matrix_from_quaternion
 from .measure import (
     CONTACT_FORCE_MIN,
     ZMP_WINDOW,
     moving_average,
+    roll_pitch_yaw,
     support_bounds,
     support_margin,
     tilt,
@@ -80,9 +81,9 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
     """The Signals of ``recording``, a run of ``motion`` in ``world``."""
     t = recording.times
     root_xyz, root_rotation = root_from_inertial(world, recording.base_xyz, recording.base_quat)
-    sole_rotation = Rotation.from_quat(recording.sole_quat.reshape(-1, 4))
+    sole_rotation = matrix_from_quaternion(recording.sole_quat.reshape(-1, 4))
     corners = sole_corners_in_world(world.sole, recording.sole_xyz.reshape(-1, 3),
-                                    sole_rotation.as_matrix())
+                                    sole_rotation)
     depth = -corners[:, :, 2].reshape(len(t), -1).min(axis=1)
     corners = corners[:, :, :2].reshape(len(t), 2, 4, 2)
     contact = recording.wrench[:, :2, 2] > CONTACT_FORCE_MIN
@@ -91,11 +92,11 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
     plan_zmp, _ = interpolate(motion.times, motion.motion.zmp_ref, t)
     plan_z, _ = interpolate(motion.times, motion.waist[:, 2:3], t)
     return Signals(
-        times=t, root_xyz=root_xyz, root_rpy=root_rotation.as_euler("xyz"),
-        tilt=tilt(root_rotation.as_matrix()), com=recording.com, zmp=zmp, zmp_ref=plan_zmp,
+        times=t, root_xyz=root_xyz, root_rpy=roll_pitch_yaw(root_rotation),
+        tilt=tilt(root_rotation), com=recording.com, zmp=zmp, zmp_ref=plan_zmp,
         foot_force=recording.wrench[:, :2, :3], other_force=recording.wrench[:, 2, :3],
         contact=contact, sole_xyz=recording.sole_xyz,
-        sole_yaw=sole_rotation.as_euler("xyz")[:, 2].reshape(len(t), 2),
+        sole_yaw=roll_pitch_yaw(sole_rotation)[:, 2].reshape(len(t), 2),
         margin=support_margin(zmp, corners, support), bounds=support_bounds(corners, support),
         q=recording.q, qd=recording.qd, tau=recording.tau,
         use_position=utilisation(recording.q, world.lower, world.upper),

@@ -38,13 +38,13 @@ from dataclasses import dataclass
 from xml.etree import ElementTree
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ..config.robot_config import RobotConfig, Sole
 from ..constants import GRAVITY
 from ..errors import InputError
 from ..motion.record import ObstacleRecord
-from ..robot.geometry import sole_corners_in_world
+from ..robot.geometry import rpy_to_matrix, sole_corners_in_world
+from ..robot.posture import matrix_from_quaternion, quaternion_from_matrix
 from .bullet import pybullet, silenced
 
 CONSTRAINT_FORCE_MIXING = 1e-6
@@ -248,18 +248,20 @@ def _obstacle(client: int, obstacle: ObstacleRecord, friction: float) -> int:
     return box
 
 
-def inertial_from_root(world: World, root_xyz: np.ndarray, root_rotation: Rotation):
-    """PyBullet's base pose (CoM frame position, quaternion) from the WAIST frame pose."""
+def inertial_from_root(world: World, root_xyz: np.ndarray, root_rot: np.ndarray):
+    """PyBullet's base pose (CoM frame position, quaternion x y z w) from the WAIST frame
+    pose (position (3,), rotation (3, 3))."""
     offset, orientation = world.root_inertial
-    rotation = root_rotation * Rotation.from_quat(orientation)
-    return root_xyz + root_rotation.apply(offset), rotation.as_quat()
+    rotation = root_rot @ matrix_from_quaternion(orientation[None])[0]
+    return root_xyz + root_rot @ offset, quaternion_from_matrix(rotation[None])[0]
 
 
 def root_from_inertial(world: World, base_xyz: np.ndarray, base_quat: np.ndarray):
-    """WAIST frame positions (N, 3) and rotations from PyBullet's base poses (N, 3), (N, 4)."""
+    """WAIST frame positions (N, 3) and rotations (N, 3, 3) from PyBullet's base poses
+    (N, 3), (N, 4)."""
     offset, orientation = world.root_inertial
-    rotation = Rotation.from_quat(base_quat) * Rotation.from_quat(orientation).inv()
-    return base_xyz - rotation.apply(offset), rotation
+    rotation = matrix_from_quaternion(base_quat) @ matrix_from_quaternion(orientation[None])[0].T
+    return base_xyz - rotation @ offset, rotation
 
 
 def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.ndarray) -> float:
@@ -271,13 +273,13 @@ def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.
     p, client, robot = pybullet, world.client, world.robot
     for joint, angle in zip(world.joints, q):
         p.resetJointState(robot, int(joint), float(angle), 0.0, physicsClientId=client)
-    rotation = Rotation.from_euler("xyz", root_rpy)
+    rotation = rpy_to_matrix(root_rpy)[0]
     p.resetBasePositionAndOrientation(robot, *inertial_from_root(world, root_xyz, rotation),
                                       physicsClientId=client)
     states = p.getLinkStates(robot, list(world.soles), computeForwardKinematics=1,
                              physicsClientId=client)
     lowest = min(sole_corners_in_world(world.sole, np.array(s[4]),
-                                       Rotation.from_quat(s[5]).as_matrix())[:, 2].min()
+                                       matrix_from_quaternion(np.array([s[5]]))[0])[:, 2].min()
                  for s in states)
     shifted = np.asarray(root_xyz, dtype=float) - (0.0, 0.0, lowest)
     p.resetBasePositionAndOrientation(robot, *inertial_from_root(world, shifted, rotation),
