@@ -202,9 +202,9 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     Read at every step: the robot's contact points (the wrench is a period mean, and a contact
     with the obstacle or between the robot's own links may last a single step) and the joint
     states (the torques and velocities are period means); at each period's end the root pose,
-    the link frames and the obstacle distance. A step only keeps what PyBullet returns; the
-    period's steps are turned into numbers once at its end, into arrays allocated for the
-    whole run (no per-step Python objects left for the garbage collector to scan).
+    the link frames and the obstacle distance. Python objects live one period: its commands
+    become lists at its start, a step only keeps what PyBullet returns, and that becomes
+    numbers at its end, in arrays allocated for the whole run.
     """
     client, robot, dt, stride = world.client, world.robot, world.time_step, playback.stride
     joints = world.joints.tolist()
@@ -215,14 +215,15 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     state = {"correction": np.zeros((2, 2)), "rate": np.zeros((2, 2)), "alone": np.zeros(2)}
     log = _allocate(periods, stride, len(joints))
     rows, snapshots, links = [], [], list(range(len(world.link_names) - 1))
-    command, (q, qd) = servo(world, playback), (plan.q.tolist(), plan.qd.tolist())
+    command = servo(world, playback)
     settle(world, plan.start, playback)
     fell_at, period = None, -1
     for period in range(periods):
         log["correction"][period] = state["correction"]
         points, states, first = [], [], period * stride
-        for k in range(first, first + stride):
-            command(_corrected(playback.stabilizer, state, plan.q[k], ankles, dt)
+        q, qd = plan.q[first:first + stride].tolist(), plan.qd[first:first + stride].tolist()
+        for k in range(stride):
+            command(_corrected(playback.stabilizer, state, plan.q[first + k], ankles, dt)
                     if playback.stabilizer is not None else q[k], qd[k])
             step(physicsClientId=client)
             points.append(contact_points(robot, physicsClientId=client))
