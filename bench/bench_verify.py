@@ -1,8 +1,9 @@
 """Speed of ``stepover verify`` on the paper-15x5 sample: seconds of wall time per second of
 motion, for the whole command (a fresh process: start-up, simulation, measurements, checks,
 report and figures), min and median of several runs, with the target beside it, and the
-process's CPU time (which other work on a shared machine inflates less); then where the
-time goes, stage by stage, in the process (min and median of each stage, wall).
+CPU time of the command and its figure workers (which other work on a shared machine
+inflates less); then where the time goes, stage by stage, in the process (min and median of
+each stage, wall; "figures, report" is the wait for the figure workers and the writing).
 
 Run: python bench/bench_verify.py [RUNS]
 """
@@ -107,7 +108,8 @@ def main() -> None:
     print(f"wall per second of motion: min {best / duration:.3f}, median "
           f"{middle / duration:.3f} (target <= {TARGET}): "
           f"{'met' if middle / duration <= TARGET else 'NOT met'}")
-    print(f"CPU per second of motion: min {min(cpu) / duration:.3f}, median "
+    print(f"CPU per second of motion (the command and its figure workers): min "
+          f"{min(cpu) / duration:.3f}, median "
           f"{statistics.median(cpu) / duration:.3f}")
     print(f"  {'start-up and imports':22s} min {min(imports):6.3f} s  median "
           f"{statistics.median(imports):6.3f} s  (fresh process)")

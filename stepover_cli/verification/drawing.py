@@ -28,7 +28,7 @@ FILES = ("zmp.png", "torque_use.png", "contact_forces.png", "snapshots.png")
 
 
 @dataclass(frozen=True, eq=False)
-class FigureData:
+class FigureInputs:
     """What the figures show: the measured ``signals``, the ``snapshots`` (time, RGB image),
     the robot's ``weight`` (N), the .pos ``columns`` of each joint group and the torque use
     ``bound`` (fraction of the effort limit)."""
@@ -52,8 +52,8 @@ def _start_worker() -> None:
     _figures()
 
 
-def _draw(name: str, data: FigureData, folder: Path) -> Path:
-    return _figures().draw(name, data, folder)
+def _draw(name: str, inputs: FigureInputs, folder: Path) -> Path:
+    return _figures().draw(name, inputs, folder)
 
 
 def _parallel() -> bool:
@@ -64,7 +64,7 @@ def _parallel() -> bool:
 @contextmanager
 def figure_workers() -> Iterator[Executor | None]:
     """The worker processes, started now (None where this process draws the figures); shut
-    down when the block ends."""
+    down when the block ends. A process pool forks its workers at its first task: a no-op."""
     if not _parallel():
         yield None
         return
@@ -74,9 +74,11 @@ def figure_workers() -> Iterator[Executor | None]:
         yield workers
 
 
-def draw_figures(workers: Executor | None, data: FigureData, folder: Path) -> list[Path]:
-    """Every figure of ``data`` drawn into ``folder`` by ``workers`` (``figure_workers``) or
-    by this process; their paths, in the order of FILES."""
+def draw_figures(workers: Executor | None, inputs: FigureInputs, folder: Path
+                 ) -> Iterator[Path]:
+    """Every figure drawn into ``folder`` by ``workers`` (``figure_workers``), which start
+    at once, or by this process; their paths, in the order of FILES, each given once its
+    figure is saved."""
     if workers is None:
-        return [_draw(name, data, folder) for name in FILES]
-    return list(workers.map(_draw, FILES, [data] * len(FILES), [folder] * len(FILES)))
+        return (_draw(name, inputs, folder) for name in FILES)
+    return workers.map(_draw, FILES, [inputs] * len(FILES), [folder] * len(FILES))

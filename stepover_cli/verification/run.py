@@ -19,7 +19,7 @@ from ..motion.readers import MotionDirectory, read_motion
 from ..progress import progress_bar
 from .bullet import pybullet
 from .checks import evaluate, groups
-from .drawing import FigureData, draw_figures, figure_workers
+from .drawing import FigureInputs, draw_figures, figure_workers
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .report import VerifyReport, timeseries_csv, write_report
 from .signals import Signals, signals
@@ -53,8 +53,8 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
                                            playback, recording)
         files = write_report(
             motion.path / "verify", report, motion.path.resolve().name,
-            {"timeseries.csv": timeseries_csv(measured, names)},
-            lambda folder: draw_figures(workers, FigureData(
+            lambda: {"timeseries.csv": timeseries_csv(measured, names)},
+            lambda folder: draw_figures(workers, FigureInputs(
                 measured, recording.snapshots, world.weight, columns,
                 settings.joint_utilisation_max), folder))
     return replace(report, files=files)
