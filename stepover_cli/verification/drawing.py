@@ -1,8 +1,10 @@
 """The report's figures drawn beside the simulation: worker processes, forked before the
 simulation starts, import matplotlib while it runs and draw the figures in parallel once it
 has ended, on Linux machines with two cores or more (as the plot command's workers); this
-process draws them otherwise (one core, another platform, or a daemonic process such as a
-Dask worker, which may not start processes). This process never imports matplotlib then.
+process then never imports matplotlib. This process draws them itself on one core, on
+another platform, in a daemonic process (a Dask worker, which may not start processes) and
+in a process running other threads (a forked child could inherit a lock another thread
+holds).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import os
 import signal
 import sys
+import threading
 from collections.abc import Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor
 from contextlib import contextmanager
@@ -58,7 +61,8 @@ def _draw(name: str, inputs: FigureInputs, folder: Path) -> Path:
 
 def _parallel() -> bool:
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1
-    return cores >= WORKERS and sys.platform.startswith("linux") and not current_process().daemon
+    return (cores >= WORKERS and sys.platform.startswith("linux")
+            and not current_process().daemon and threading.active_count() == 1)
 
 
 @contextmanager
