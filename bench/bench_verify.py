@@ -19,13 +19,13 @@ from functools import wraps
 from pathlib import Path
 
 from stepover_cli import plan
-from stepover_cli.verification import playback, run
+from stepover_cli.verification import drawing, playback, run
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
 TARGET = 0.5
 """s of wall time per second of motion, the whole command (issue 10)."""
-STAGES = (("read motion", run, "read_motion"), ("build world", run, "build_world"),
+STAGES = (("read motion", run, "read_motion"), ("build world", drawing, "build_world"),
           ("settle", playback, "settle"), ("simulate", run, "simulate"),
           ("measure", run, "signals"), ("checks", run, "evaluate"),
           ("figures, report", run, "write_report"))

@@ -3,6 +3,7 @@ write MOTION_DIR/verify/ (see the package docstring)."""
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import replace
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -19,12 +20,12 @@ from ..motion.readers import MotionDirectory, read_motion
 from ..progress import progress_bar
 from .bullet import pybullet
 from .checks import evaluate, groups
-from .drawing import FigureInputs, draw_figures, figure_workers
+from .drawing import FigureInputs, Scene, draw_figures, figure_workers, snapshot_taker
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .report import VerifyReport, timeseries_csv, write_report
 from .signals import Signals, signals
-from .snapshots import side_camera, snapshot_times
-from .world import CONSTRAINT_FORCE_MIXING, World, build_world, place_robot
+from .snapshots import snapshot_times
+from .world import CONSTRAINT_FORCE_MIXING, World, place_robot
 
 
 def verify_motion(directory: str | Path, profile: str | Path | Profile | None = None,
@@ -47,8 +48,10 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
     if tuple(names) != config.joint_names or len(motion.times) < 2:
         raise InputError(motion.path, "", f"a motion of two samples or more of the joints of "
                          f"{config.name}'s robot.yaml, in its order")
-    with figure_workers() as workers:
-        world, playback, recording = _simulate(motion, config, settings, progress)
+    scene = Scene(config.urdf_path, config, motion.record.obstacle, settings.friction,
+                  1.0 / settings.sim_rate)
+    with figure_workers(scene) as workers:
+        world, playback, recording = _simulate(motion, scene, settings, workers, progress)
         report, measured, columns = _judge(motion, config, chosen.name, settings, world,
                                            playback, recording)
         files = write_report(
@@ -78,11 +81,12 @@ def _judge(motion: MotionDirectory, config: RobotConfig, profile: str, settings:
     return report, measured, columns
 
 
-def _simulate(motion: MotionDirectory, config: RobotConfig, settings: VerifySettings,
-              progress: bool | None) -> tuple[World, Playback, Recording]:
-    """Build the world, place the robot on its first posture and play the motion."""
-    world = build_world(config.urdf_path, config, motion.record.obstacle, settings.friction,
-                        1.0 / settings.sim_rate)
+def _simulate(motion: MotionDirectory, scene: Scene, settings: VerifySettings,
+              workers: Executor | None, progress: bool | None
+              ) -> tuple[World, Playback, Recording]:
+    """Build the world, place the robot on its first posture and play the motion; the
+    snapshots rendered by the figure ``workers``, if any."""
+    world, config = scene.build(), scene.config
     playback = _playback(settings, float(motion.times[1] - motion.times[0]))
     names = list(motion.record.joint_names)
     ankles = np.array([[names.index(leg.joints[LEG_ROLES.index(role)])
@@ -95,7 +99,7 @@ def _simulate(motion: MotionDirectory, config: RobotConfig, settings: VerifySett
         shots = snapshot_times(motion.record, float(plan.times[-1]))
         with progress_bar(progress, "verify") as update:
             recording = simulate(world, plan, playback, ankles,
-                                 side_camera(world, motion.record.obstacle), shots, update)
+                                 snapshot_taker(workers, world, scene.obstacle), shots, update)
     finally:
         world.close()
     return world, playback, recording
