@@ -5,11 +5,13 @@ import math
 import numpy as np
 import pytest
 
+from stepover_cli.robot.geometry import rpy_to_matrix
 from stepover_cli.verification.measure import (
     contact_rows,
     contact_wrenches,
     moving_average,
     polygon_margin,
+    roll_pitch_yaw,
     slip,
     support_margin,
     utilisation,
@@ -108,6 +110,12 @@ def test_moving_average_keeps_constants_and_spreads_an_impulse():
     assert moving_average(impulse, 5)[[0, 1, 7, 8]].sum() == 0.0
     flags = window_any(impulse > 0, 5)
     assert flags.tolist() == [False, False, True, True, True, True, True, False, False]
+
+
+def test_roll_pitch_yaw_undoes_the_waist_rotation():
+    """R = Rz(yaw) Ry(pitch) Rx(roll), the .waist convention, read back from the matrix."""
+    rpy = np.array([[0.3, -0.2, 2.5], [-1.0, 1.2, -3.0], [0.0, 0.0, 0.0], [0.01, 0.02, -0.03]])
+    np.testing.assert_allclose(roll_pitch_yaw(rpy_to_matrix(rpy)), rpy, atol=1e-12)
 
 
 def test_slip_counts_only_drift_while_in_contact():
