@@ -1,9 +1,8 @@
 """Speed of ``stepover verify`` on the paper-15x5 sample: seconds of wall time per second of
 motion, for the whole command (a fresh process: start-up, simulation, measurements, checks,
 report and figures), min and median of several runs, with the target beside it, and the
-CPU time of the command and its figure workers (which other work on a shared machine
-inflates less); then where the time goes, stage by stage, in the process (min and median of
-each stage, wall; "figures, report" is the wait for the figure workers and the writing).
+process's CPU time (which other work on a shared machine inflates less); then where the
+time goes, stage by stage, in the process (min and median of each stage, wall).
 
 Run: python bench/bench_verify.py [RUNS]
 """
@@ -19,13 +18,13 @@ from functools import wraps
 from pathlib import Path
 
 from stepover_cli import plan
-from stepover_cli.verification import drawing, playback, run
+from stepover_cli.verification import playback, run
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
 TARGET = 0.5
 """s of wall time per second of motion, the whole command (issue 10)."""
-STAGES = (("read motion", run, "read_motion"), ("build world", drawing, "build_world"),
+STAGES = (("read motion", run, "read_motion"), ("build world", run, "build_world"),
           ("settle", playback, "settle"), ("simulate", run, "simulate"),
           ("measure", run, "signals"), ("checks", run, "evaluate"),
           ("figures, report", run, "write_report"))
@@ -108,8 +107,7 @@ def main() -> None:
     print(f"wall per second of motion: min {best / duration:.3f}, median "
           f"{middle / duration:.3f} (target <= {TARGET}): "
           f"{'met' if middle / duration <= TARGET else 'NOT met'}")
-    print(f"CPU per second of motion (the command and its figure workers): min "
-          f"{min(cpu) / duration:.3f}, median "
+    print(f"CPU per second of motion: min {min(cpu) / duration:.3f}, median "
           f"{statistics.median(cpu) / duration:.3f}")
     print(f"  {'start-up and imports':22s} min {min(imports):6.3f} s  median "
           f"{statistics.median(imports):6.3f} s  (fresh process)")

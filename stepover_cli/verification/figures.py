@@ -2,7 +2,7 @@
 
 Drawn on matplotlib Figure objects (Agg canvas, no pyplot and no global state), each with a
 fixed layout (no tight or constrained layout, which draw a figure once more to measure it):
-drawn once, when saved, one figure a task (``drawing`` runs the tasks).
+drawn once, when saved.
 """
 
 from __future__ import annotations
@@ -12,7 +12,6 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from .drawing import FigureInputs
 from .signals import Signals
 
 DPI = 110
@@ -91,11 +90,10 @@ def snapshot_strip(snapshots: tuple[tuple[float, np.ndarray], ...], path: Path) 
     return _save(figure, path)
 
 
-def draw(name: str, inputs: FigureInputs, directory: Path) -> Path:
-    """The figure ``name`` (a file name of ``drawing.FILES``) into ``directory``; its path."""
-    path, s = directory / name, inputs.signals
-    drawers = {"zmp.png": lambda: zmp_figure(s, path),
-               "contact_forces.png": lambda: force_figure(s, inputs.weight, path),
-               "torque_use.png": lambda: torque_figure(s, inputs.columns, inputs.bound, path),
-               "snapshots.png": lambda: snapshot_strip(inputs.snapshots, path)}
-    return drawers[name]()
+def figures(s: Signals, snapshots, weight: float, columns: dict[str, list[int]], bound: float,
+            directory: Path) -> list[Path]:
+    """Every figure into ``directory``; returns their paths."""
+    return [zmp_figure(s, directory / "zmp.png"),
+            force_figure(s, weight, directory / "contact_forces.png"),
+            torque_figure(s, columns, bound, directory / "torque_use.png"),
+            snapshot_strip(snapshots, directory / "snapshots.png")]

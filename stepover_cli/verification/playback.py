@@ -188,8 +188,7 @@ def settle(world: World, posture: np.ndarray, playback: Playback) -> None:
 
 
 def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarray,
-             snapshot: Callable[..., Callable[[], np.ndarray]] | None = None,
-             snapshot_times=(),
+             snapshot: Callable[[], np.ndarray] | None = None, snapshot_times=(),
              progress: Callable[[float], None] | None = None) -> Recording:
     """Settle, then play ``plan``; stop early once the robot has fallen (its WAIST, taken as
     upright, ``fall_height`` below the plan).
@@ -197,8 +196,7 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
     ``ankles`` (2, 2): .pos columns of the ankle pitch and roll joints, right leg first, where
     the stabilizer adds its corrections. The stabilizer's rate is updated once per period from
     the period's mean ZMP and integrated at every step, so that the commands stay continuous.
-    ``snapshot`` takes the state (root CoM frame position, quaternion, joint angles) at the
-    periods nearest ``snapshot_times`` and returns a function giving its image; ``progress``
+    ``snapshot`` renders the scene at the periods nearest ``snapshot_times``; ``progress``
     receives the fraction played once per period.
 
     Read at every step: the robot's contact points (the wrench is a period mean, and a contact
@@ -238,8 +236,7 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
             _stabilize(playback.stabilizer, state, _period_wrench(world, rows[-1], first, stride),
                        log["sole_quat"][period], plan.zmp_ref[last], stride * dt)
         if period in shots and snapshot is not None:
-            snapshots.append((shots[period], snapshot(
-                log["base_xyz"][period], log["base_quat"][period], log["joints"][last, :, 0])))
+            snapshots.append((shots[period], snapshot()))
         if progress is not None:
             progress((period + 1) / periods)
         if plan.root_z[last] - (log["base_xyz"][period, 2] - world.root_inertial[0][2]) \
@@ -247,8 +244,7 @@ def simulate(world: World, plan: Schedule, playback: Playback, ankles: np.ndarra
             fell_at = float(plan.times[last])
             break
     return _recording(world, plan.times[stride - 1::stride][:period + 1], stride, log,
-                      np.concatenate(rows), fell_at,
-                      tuple((t, image()) for t, image in snapshots))
+                      np.concatenate(rows), fell_at, tuple(snapshots))
 
 
 def _allocate(periods: int, stride: int, joints: int) -> dict[str, np.ndarray]:

@@ -6,7 +6,6 @@ from __future__ import annotations
 import io
 import json
 import math
-from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -130,22 +129,15 @@ def _flat(mapping: dict, prefix: str = ""):
             yield f"{prefix}{key}", _number(value)
 
 
-def write_report(directory: Path, report: VerifyReport, title: str,
-                 contents: Callable[[], dict[str, str]],
-                 draw: Callable[[Path], Iterable[Path]]) -> tuple[Path, ...]:
-    """Write ``directory`` (MOTION_DIR/verify) whole: the figures ``draw(staging)`` starts
-    (their paths, each known once its figure is saved), the text files of ``contents()``
-    (name -> text) made meanwhile, report.json and report.md; an existing folder is replaced
-    only once the new one is complete (the figures are waited for, even after an error).
-    Returns the final paths."""
+def write_report(directory: Path, report: VerifyReport, title: str, contents: dict[str, str],
+                 draw) -> tuple[Path, ...]:
+    """Write ``directory`` (MOTION_DIR/verify) whole: report.json, report.md, the text files of
+    ``contents`` (name -> text) and the figures ``draw(staging)`` makes; an existing folder is
+    replaced only once the new one is complete. Returns the final paths."""
     directory = Path(directory)
     with replaced_directory(directory) as staging:
-        drawn = draw(staging)
-        try:
-            texts = contents()
-        finally:
-            names = [p.name for p in drawn]
-        for name, text in texts.items():
+        names = [p.name for p in draw(staging)]
+        for name, text in contents.items():
             (staging / name).write_text(text, encoding="utf-8")
             names.append(name)
         names += ["report.json", "report.md"]

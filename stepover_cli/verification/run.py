@@ -3,7 +3,6 @@ write MOTION_DIR/verify/ (see the package docstring)."""
 
 from __future__ import annotations
 
-from concurrent.futures import Executor
 from dataclasses import replace
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -20,12 +19,12 @@ from ..motion.readers import MotionDirectory, read_motion
 from ..progress import progress_bar
 from .bullet import pybullet
 from .checks import evaluate, groups
-from .drawing import FigureInputs, Scene, draw_figures, figure_workers, snapshot_taker
+from .figures import figures
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .report import VerifyReport, timeseries_csv, write_report
 from .signals import Signals, signals
-from .snapshots import snapshot_times
-from .world import CONSTRAINT_FORCE_MIXING, World, place_robot
+from .snapshots import side_camera, snapshot_times
+from .world import CONSTRAINT_FORCE_MIXING, World, build_world, place_robot
 
 
 def verify_motion(directory: str | Path, profile: str | Path | Profile | None = None,
@@ -48,27 +47,7 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
     if tuple(names) != config.joint_names or len(motion.times) < 2:
         raise InputError(motion.path, "", f"a motion of two samples or more of the joints of "
                          f"{config.name}'s robot.yaml, in its order")
-    scene = Scene(config.urdf_path, config, motion.record.obstacle, settings.friction,
-                  1.0 / settings.sim_rate)
-    with figure_workers(scene) as workers:
-        world, playback, recording = _simulate(motion, scene, settings, workers, progress)
-        report, measured, columns = _judge(motion, config, chosen.name, settings, world,
-                                           playback, recording)
-        files = write_report(
-            motion.path / "verify", report, motion.path.resolve().name,
-            lambda: {"timeseries.csv": timeseries_csv(measured, names)},
-            lambda folder: draw_figures(workers, FigureInputs(
-                measured, recording.snapshots, world.weight, columns,
-                settings.joint_utilisation_max), folder))
-    return replace(report, files=files)
-
-
-def _judge(motion: MotionDirectory, config: RobotConfig, profile: str, settings: VerifySettings,
-           world: World, playback: Playback, recording: Recording
-           ) -> tuple[VerifyReport, Signals, dict[str, list[int]]]:
-    """The report (without its files) of a run with the settings of the profile named
-    ``profile``, its measured signals and the .pos columns of each joint group."""
-    names = list(motion.record.joint_names)
+    world, playback, recording = _simulate(motion, config, settings, progress)
     measured = signals(recording, world, motion)
     checks = evaluate(measured, motion.record, names, playback.stride * world.time_step,
                       world.weight, recording.obstacle_links, recording.self_links, settings,
@@ -76,17 +55,21 @@ def _judge(motion: MotionDirectory, config: RobotConfig, profile: str, settings:
     columns = {g: [names.index(n) for n in joints] for g, joints in groups(config).items()}
     report = VerifyReport(
         passed=all(c.passed for c in checks), checks=checks,
-        settings=_settings(profile, settings, playback, world),
+        settings=_settings(chosen.name, settings, playback, world),
         run=_run(measured, recording, motion, columns, world.weight))
-    return report, measured, columns
+    files = write_report(
+        motion.path / "verify", report, motion.path.resolve().name,
+        {"timeseries.csv": timeseries_csv(measured, names)},
+        lambda folder: figures(measured, recording.snapshots, world.weight, columns,
+                               settings.joint_utilisation_max, folder))
+    return replace(report, files=files)
 
 
-def _simulate(motion: MotionDirectory, scene: Scene, settings: VerifySettings,
-              workers: Executor | None, progress: bool | None
-              ) -> tuple[World, Playback, Recording]:
-    """Build the world, place the robot on its first posture and play the motion; the
-    snapshots rendered by the figure ``workers``, if any."""
-    world, config = scene.build(), scene.config
+def _simulate(motion: MotionDirectory, config: RobotConfig, settings: VerifySettings,
+              progress: bool | None) -> tuple[World, Playback, Recording]:
+    """Build the world, place the robot on its first posture and play the motion."""
+    world = build_world(config.urdf_path, config, motion.record.obstacle, settings.friction,
+                        1.0 / settings.sim_rate)
     playback = _playback(settings, float(motion.times[1] - motion.times[0]))
     names = list(motion.record.joint_names)
     ankles = np.array([[names.index(leg.joints[LEG_ROLES.index(role)])
@@ -99,7 +82,7 @@ def _simulate(motion: MotionDirectory, scene: Scene, settings: VerifySettings,
         shots = snapshot_times(motion.record, float(plan.times[-1]))
         with progress_bar(progress, "verify") as update:
             recording = simulate(world, plan, playback, ankles,
-                                 snapshot_taker(workers, world, scene.obstacle), shots, update)
+                                 side_camera(world, motion.record.obstacle), shots, update)
     finally:
         world.close()
     return world, playback, recording

@@ -264,16 +264,6 @@ def root_from_inertial(world: World, base_xyz: np.ndarray, base_quat: np.ndarray
     return base_xyz - rotation @ offset, rotation
 
 
-def pose_robot(world: World, base_xyz: np.ndarray, base_quat: np.ndarray,
-               q: np.ndarray) -> None:
-    """Put the robot at PyBullet's base pose (CoM frame position, quaternion x y z w) and the
-    joint angles ``q`` (.pos order, rad), at rest."""
-    p, client, robot = pybullet, world.client, world.robot
-    p.resetBasePositionAndOrientation(robot, base_xyz, base_quat, physicsClientId=client)
-    for joint, angle in zip(world.joints.tolist(), q.tolist()):
-        p.resetJointState(robot, joint, angle, 0.0, physicsClientId=client)
-
-
 def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.ndarray) -> float:
     """Put the robot at joint angles ``q`` (.pos order, rad), root at the WAIST pose given, then
     shifted vertically so that the lowest sole corner touches the ground; at rest.
