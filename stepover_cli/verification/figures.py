@@ -15,8 +15,8 @@ from matplotlib.figure import Figure
 from .signals import Signals
 
 DPI = 110
-METADATA = {"Software": None}
-"""No software version in the PNGs: the same run gives the same bytes."""
+SAVE_OPTIONS = {"metadata": {"Software": None}, "pil_kwargs": {"compress_level": 1}}
+"""No software version in the PNGs (the same run gives the same bytes), deflated fast."""
 SNAPSHOT_GAP = 0.03
 """White between two snapshots of the strip, in widths of a snapshot."""
 STRIP_LAYOUT = {"left": 0.08, "right": 0.98, "bottom": 0.14, "top": 0.97}
@@ -24,7 +24,7 @@ STRIP_LAYOUT = {"left": 0.08, "right": 0.98, "bottom": 0.14, "top": 0.97}
 
 
 def _save(figure, path: Path) -> Path:
-    figure.savefig(path, dpi=DPI, metadata=METADATA)
+    figure.savefig(path, dpi=DPI, **SAVE_OPTIONS)
     return path
 
 
