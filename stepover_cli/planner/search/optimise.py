@@ -80,7 +80,8 @@ def search(evaluate: Evaluate, start: Profile, space: tuple[Dimension, ...], bud
         study = optuna.create_study(direction="maximize", sampler=_sampler(sampler, seed))
         starting = {d.name: _start_value(start, d) for d in space}
         study.enqueue_trial({name: value for (name, value), d in zip(starting.items(), space)
-                             if isinstance(d, Parameter) or value in d.options})
+                             if value is not None
+                             and (isinstance(d, Parameter) or value in d.options)})
         trials, best = [], None
         for number in range(budget):
             trial, profile, objective, payload = _run(study, evaluate, start, space, number,
@@ -129,7 +130,8 @@ def _run(study: optuna.Study, evaluate: Evaluate, start: Profile, space: tuple[D
 
     Trial 0 evaluates ``start`` itself and records its values (``starting``), which may lie
     outside the space: the study was given those it can take (out-of-range numbers with a
-    warning, silenced; a choice that is no option is left to the sampler)."""
+    warning, silenced; a choice that is no option, or a field the start leaves unset, is
+    left to the sampler)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
         asked = study.ask()

@@ -109,6 +109,11 @@ STEP_OVER_SPACE: tuple[Dimension, ...] = (
               "how far below its walking height the double support may lower the root (hip) "
               "(section III-A; 0.095 m = HRP-2's generator's CoM 0.75 to 0.655 m; range "
               "chosen: the search still keeps q_min and every leg joint range)"),
+    Parameter(("feasibility", "step_length"), 0.25, 0.60, False, "m",
+              "the double support's step X_aDS itself, pinned (section III-A searches it from "
+              "the shortest step up; range chosen: HRP-2's shortest step over a 0.02 m box with "
+              "its margins is 0.32 m, its longest the profile's step_length_max 0.60 m; a step "
+              "shorter than the obstacle needs is refused, a failed trial)"),
     Choice(("feasibility", "step_length_increments"), (10, 20, 40),
            "steps of the step-length grid of the double-support search (section III-A; HRP-2's "
            "generator 10): a finer grid offers double supports between the coarse ones"),
@@ -125,8 +130,8 @@ STEP_OVER_SPACE: tuple[Dimension, ...] = (
            "ZMP reference at the middle of the sole (section IV, against the knee "
            "overstretch) or beneath the ankle"),
 )
-"""Every step-over parameter the issue lists that a profile holds; a parameter the profile
-does not hold (a pinned double support, the hip's lead) joins when the profile gets it."""
+"""Every step-over parameter the issue lists that a profile holds, the double support's step
+among them (its root height follows from the search of section III-A at that step)."""
 
 
 def value_of(profile: Any, path: Path) -> Any:

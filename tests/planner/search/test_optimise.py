@@ -110,14 +110,15 @@ def test_a_failed_attempt_keeps_its_reason_and_ranks_below_every_motion():
 
 
 def test_a_profile_the_loader_would_refuse_is_a_failed_trial_never_evaluated():
-    """At 15 ms samples a double support needs 30 ms: the space's shorter ones are refused."""
-    coarse = replace(PAPER, preview=replace(PAPER.preview, dt=0.015),
-                     walking=replace(PAPER.walking, double_support=0.04))
+    """At 30 ms samples a double support needs 60 ms: the space's shorter ones are refused."""
+    coarse = replace(PAPER, preview=replace(PAPER.preview, dt=0.03),
+                     walking=replace(PAPER.walking, double_support=0.06),
+                     step_over=replace(PAPER.step_over, double_support=0.06))
     seen = []
     result = run(lambda p: (seen.append(p), far_margin(p))[1], "tpe", 0, budget=40, start=coarse)
     refused = [t for t in result.trials if t.failure is not None]
     assert refused and all("step_over." in t.failure for t in refused)
-    assert all(p.step_over.double_support >= 0.03 for p in seen)
+    assert all(p.step_over.double_support >= 0.06 for p in seen)
     assert len(seen) + len(refused) == 40
 
 

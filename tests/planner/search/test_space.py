@@ -45,6 +45,8 @@ def test_every_range_is_a_range_and_holds_the_paper_value():
             assert start in d.options
             continue
         assert d.low < d.high and (d.low > 0 or not d.log)
+        if start is None:  # a field the paper leaves to the planner (the pinned step)
+            continue
         assert d.to_profile(d.low) <= start <= d.to_profile(d.high), d.name
         assert d.unit in ("s", "m", "deg", "1") and d.doc
 
