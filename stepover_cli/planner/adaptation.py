@@ -41,6 +41,7 @@ above the ground z = 0.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -139,7 +140,7 @@ def _scaled_rotation(step: Step, box: SafetyBox, sole: Sole, times: np.ndarray, 
     leg = getattr(over, name)
 
     def scaled(scale: float) -> LegSwingSettings:
-        return dataclasses.replace(leg, **{which: scale * getattr(leg, which)})
+        return dataclasses.replace(leg, **{which: _in_degrees(scale * getattr(leg, which))})
 
     low, high = 0.0, 1.0
     for _ in range(BISECTION_STEPS):
@@ -147,6 +148,12 @@ def _scaled_rotation(step: Step, box: SafetyBox, sole: Sole, times: np.ndarray, 
         short, _ = _shortfall(step, box, sole, times, over, name, scaled(middle))
         low, high = (middle, high) if short <= tolerance else (low, middle)
     return scaled(low)
+
+
+def _in_degrees(angle: float) -> float:
+    """``angle`` (rad) as the loader converts a number of degrees, so profile.yaml holds it
+    exactly (config/profile_yaml.py)."""
+    return math.radians(math.degrees(angle))
 
 
 def _with_leg(over, name: str, leg: LegSwingSettings):
@@ -278,4 +285,4 @@ def _rerotated(robot: Robot, step: Step, box: SafetyBox, over, name: str, times:
     if abs(slopes[which]) < MIN_SLOPE:
         return None
     change = float(np.clip(wanted / slopes[which], -ANKLE_STEP, ANKLE_STEP))
-    return dataclasses.replace(leg, **{which: getattr(leg, which) + change})
+    return dataclasses.replace(leg, **{which: _in_degrees(getattr(leg, which) + change)})

@@ -13,9 +13,15 @@ from hypothesis import strategies as st
 
 from stepover_cli import plan
 from stepover_cli.config import Obstacle, resolve_profile
+from stepover_cli.config.profile_yaml import degrees_reading_back
 from stepover_cli.errors import InfeasibleError
 from stepover_cli.planner import pipeline
-from stepover_cli.planner.adaptation import _factors, adapted_rotations, with_first_leg
+from stepover_cli.planner.adaptation import (
+    _factors,
+    _in_degrees,
+    adapted_rotations,
+    with_first_leg,
+)
 from stepover_cli.planner.feasibility import search
 from stepover_cli.planner.foot_splines import swing_trajectory
 from stepover_cli.planner.trajectories import swing_knots_in_world
@@ -93,6 +99,13 @@ def test_the_papers_swings_over_its_own_obstacle_need_no_rotation_change(hrp2):
     steps = pipeline.footsteps(ds, PAPER)
     times = pipeline.sample_times(steps, PAPER.preview, 0)
     assert adapted_rotations(steps, box, hrp2.config.sole, times, PAPER, GROUND) == PAPER
+
+
+@given(st.floats(-1.5, 1.5))
+def test_an_adapted_angle_is_one_profile_yaml_writes_exactly(angle):
+    degrees = degrees_reading_back(_in_degrees(angle), "an adapted rotation")
+    assert math.radians(degrees) == _in_degrees(angle)
+    assert abs(_in_degrees(angle) - angle) <= 1e-15
 
 
 def test_retiming_gives_an_overused_part_the_time_it_needs_and_keeps_the_swing():
