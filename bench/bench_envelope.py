@@ -40,7 +40,7 @@ def run(folder: Path, options: list[str]) -> tuple[dict, float]:
     if done.returncode != 0:
         raise SystemExit(f"stepover envelope failed ({done.returncode}): {done.stdout}"
                          f"{done.stderr}")
-    return json.loads(done.stdout), seconds
+    return json.loads((folder / "envelope.json").read_text()), seconds
 
 
 def report(title: str, summary: dict, seconds: float) -> None:
