@@ -102,8 +102,11 @@ def _cpu_seconds(pid: int) -> float:
 
 @pytest.mark.parametrize("cpu_seconds", [0.05, 0.3, 0.8])
 def test_an_interrupted_start_up_is_one_line(tmp_path, cpu_seconds):
+    # Ctrl-C as a terminal sends it: with SIGINT's default action (a job started in the
+    # background of a non-interactive shell inherits SIGINT ignored, and so would the command).
     run = subprocess.Popen(_command("plan", "paper-15x5", "-o", tmp_path / "m"),
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # Interrupted while it imports its libraries (compiled ones among them) or starts
     # planning: after so much of its own CPU time, whatever the load of the machine.
     while _cpu_seconds(run.pid) < cpu_seconds and run.poll() is None:
