@@ -237,9 +237,9 @@ def test_a_step_width_narrower_than_the_soles_is_refused(hrp2):
 
 
 def test_a_too_quick_step_over_names_its_worst_violation_over_every_attempt(hrp2):
-    """Step-over steps of 0.8 s (the paper's take 1.5 s) turn the knees too fast in every
-    attempt; the error counts the attempts by bound and names the closest one's worst joint,
-    past its limit, with its normalised margin."""
+    """Step-over steps of 0.8 s (the paper's take 1.5 s; the adaptive rounds off) turn the
+    knees too fast in every attempt; the error counts the attempts by bound and names the
+    closest one's worst joint, past its limit, with its normalised margin."""
     import dataclasses
 
     from stepover_cli.config import Obstacle, resolve_profile
@@ -247,8 +247,8 @@ def test_a_too_quick_step_over_names_its_worst_violation_over_every_attempt(hrp2
     from stepover_cli.planner.pipeline import plan_motion
 
     paper = resolve_profile("paper")
-    quick = dataclasses.replace(paper, step_over=dataclasses.replace(paper.step_over,
-                                                                     single_support=0.8))
+    quick = dataclasses.replace(paper, step_over=dataclasses.replace(
+        paper.step_over, single_support=0.8, adaptation_rounds=0))
     obstacle = Obstacle(height=0.15, width=0.05, length=1.0, position=(0.8, 0.0))
     with pytest.raises(InfeasibleError) as caught:
         plan_motion(hrp2, obstacle, quick)
