@@ -29,9 +29,9 @@ walking:                      # section IV
   recovery_steps: 2           # steps after the step-over before stopping (chosen)
   first_leg: auto             # the leg that steps over first: right, left, or auto (the
                               # adaptive motion): the right one over an obstacle turned to
-                              # the left (yaw >= 0), the left one over one turned to the right,
-                              # so the approach's last step turns its foot away from the other
-                              # (the other way round its heel sweeps onto the other sole)
+                              # the left (yaw >= 0), the left one over one turned to the right
+                              # (the other way round, the foot turning in the approach's last
+                              # step sweeps its heel onto the other sole)
   zmp_shift: 0.6              # s for the ZMP to go from between the feet onto the first
                               # stance foot, and back after the last step (chosen)
 step_over:                    # sections III-B and IV

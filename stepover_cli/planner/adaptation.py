@@ -99,8 +99,8 @@ def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np
     """``profile`` with each step-over leg's omega_1 (or omega_2) scaled towards flat where,
     on the sample ``times`` (s) of its swing, its lowest sole corner comes more than
     ``tolerance`` (m) below ``step_over.sole_lift`` times the height of the ankle point:
-    omega_1 when the worst sample is before the cap point, omega_2 after it; unchanged when
-    none is."""
+    omega_1 first when the worst sample is before the cap point, omega_2 first after it, the
+    other one too when that is not enough; unchanged when no sample is."""
     over = profile.step_over
     if not over.adapt_rotations:
         return profile
