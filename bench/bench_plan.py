@@ -55,7 +55,7 @@ STAGES = (
     ("planner/preview_control.py", "track"),
     ("planner/pipeline.py", "preview_stages"),
     ("planner/whole_body.py", "solve_whole_body"),
-    ("robot/posture.py", "mass_moment"),
+    ("robot/posture.py", "com_positions"),
     ("robot/__init__.py", "solve_leg"),
     ("planner/multibody_zmp.py", "multibody_zmp"),
     ("planner/preview_control.py", "correct"),

@@ -31,9 +31,6 @@ the effective profile written beside a motion plans the same motion again:
   Newton step on it, eq. (A). Then the
   motion is planned again, up to that many times.
 
-And before any of it, ``walking.first_leg: auto`` picks the leg that steps over first from
-the obstacle's yaw (``with_first_leg``).
-
 Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
 above the ground z = 0.
 """
@@ -45,11 +42,11 @@ import math
 
 import numpy as np
 
-from ..config import Obstacle
 from ..config.profile import LegSwingSettings, Profile
 from ..config.robot_config import LEG_ROLES, Sole
 from ..robot import Robot, root_rotation, solve_leg
 from ..robot.geometry import sole_corners_in_world, sole_rotation
+from ..robot.leg_ik import hip_from_ankle
 from .bounds import joint_speeds
 from .collision import SafetyBox
 from .foot_splines import split_times, swing_trajectory
@@ -80,18 +77,6 @@ OVERUSE_STEP = 2.0
 SPEED_AIM = 0.97
 """u_aim / reserve of eq. (R): a retimed part aims a little under the reserve, since its
 neighbours' new durations also change its spline (chosen)."""
-
-
-def with_first_leg(obstacle: Obstacle, profile: Profile) -> Profile:
-    """``profile`` with ``walking.first_leg: auto`` resolved: the right leg first over an
-    obstacle turned to the left (yaw >= 0, world frame), the left leg over one turned to the
-    right. The approach's last step takes the first leg to the obstacle's heading; turning
-    to the right, the right foot's heel would sweep onto the left sole."""
-    if profile.walking.first_leg != "auto":
-        return profile
-    side = "right" if obstacle.yaw >= 0.0 else "left"
-    return dataclasses.replace(profile, walking=dataclasses.replace(profile.walking,
-                                                                    first_leg=side))
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,
@@ -170,11 +155,11 @@ def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
     over = profile.step_over
     drop = min(_reach_drop(robot, steps, times, q, feet, tolerance), DROP_STEP)
     over = dataclasses.replace(over, root_drop=over.root_drop + drop)
-    speed = joint_speeds(robot, q, times)
+    use = _leg_speed_use(robot, q, times)
     for kind, name in LEGS.items():
         step = steps.step(kind)
         leg = getattr(over, name)
-        timed = _retimed(robot, step, leg, times, speed, profile) or leg
+        timed = _retimed(step, leg, times, use, profile) or leg
         turned = _rerotated(robot, step, box, over, name, times, q, tolerance)
         if turned is not None:
             timed = dataclasses.replace(timed, omega1=turned.omega1, omega2=turned.omega2)
@@ -197,11 +182,8 @@ def _reach_drop(robot: Robot, steps: FootstepPlan, times: np.ndarray, q: np.ndar
     drop = 0.0
     for side, leg in robot.legs.items():
         span = np.sqrt(leg.thigh**2 + leg.shank**2 + 2 * leg.thigh * leg.shank * np.cos(knee))
-        hip = q[window, :3] + np.einsum("nij,j->ni", root_rotation(q[window]),
-                                        leg.hip_joint_offset)
-        rot = feet.rotation(side)[window]
-        ankle = feet.position[side][window] + rot[:, :, 2] * leg.ankle_height
-        d = hip - ankle
+        d = hip_from_ankle(leg, q[window, :3], root_rotation(q[window]),
+                           feet.position[side][window], feet.rotation(side)[window])
         flat = np.linalg.norm(d[:, :2], axis=1)
         over = np.linalg.norm(d, axis=1) > span + tolerance
         if over.any():
@@ -210,20 +192,19 @@ def _reach_drop(robot: Robot, steps: FootstepPlan, times: np.ndarray, q: np.ndar
     return drop
 
 
-def _leg_columns(robot: Robot) -> np.ndarray:
-    """The .pos columns of both legs' joints."""
-    return np.flatnonzero(np.isin(robot.pos_index,
+def _leg_speed_use(robot: Robot, q: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """|speed| / limit (N, leg joints) of both legs' joints in the motion ``q`` at ``times``."""
+    legs = np.flatnonzero(np.isin(robot.pos_index,
                                   [i for leg in robot.legs.values() for i in leg.joint_q]))
+    return joint_speeds(robot, q, times)[:, legs] / robot.model.velocityLimit[robot.v_index][legs]
 
 
-def _retimed(robot: Robot, step: Step, leg: LegSwingSettings, times: np.ndarray,
-             speed: np.ndarray, profile: Profile) -> LegSwingSettings | None:
+def _retimed(step: Step, leg: LegSwingSettings, times: np.ndarray, use: np.ndarray,
+             profile: Profile) -> LegSwingSettings | None:
     """``leg`` with its time factors from eq. (R) when a leg joint turns faster than
     ``profile.verify.joint_utilisation_max`` of its limit during ``step``'s swing, else None.
-    ``speed``: |joint speed| (N, .pos order), rad/s."""
+    ``use``: the legs' |joint speed| / limit (N, leg joints) at ``times`` (s)."""
     reserve = profile.verify.joint_utilisation_max
-    legs = _leg_columns(robot)
-    use = speed[:, legs] / robot.model.velocityLimit[robot.v_index][legs]
     bounds = (step.t_start, *split_times(step.t_start, step.t_end, leg.time_factors),
               step.t_end)
     peaks = np.array([use[(times >= a) & (times <= b)].max(initial=0.0)

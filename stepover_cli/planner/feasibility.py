@@ -108,11 +108,14 @@ class FeasibilityProblem:
 
     @property
     def front_side(self) -> str:
-        """The leg that stands beyond the obstacle in the double support (the first over)."""
-        if self.walking.first_leg not in ("right", "left"):
-            raise ValueError("walking.first_leg 'auto' is resolved before the search "
-                             "(planner/adaptation.with_first_leg)")
-        return self.walking.first_leg
+        """The leg that stands beyond the obstacle in the double support (the first over):
+        ``walking.first_leg``; with ``auto``, the right leg over an obstacle turned to the left
+        (the box's yaw >= 0, world frame), the left one over one turned to the right (the
+        other way round, the foot turning in the approach's last step sweeps its heel onto
+        the other sole)."""
+        if self.walking.first_leg != "auto":
+            return self.walking.first_leg
+        return "right" if self.crossing.box.yaw >= 0.0 else "left"
 
     @property
     def minimal_step_length(self) -> float:

@@ -22,7 +22,7 @@ from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
-from .adaptation import adapted_rotations, refined, with_first_leg
+from .adaptation import adapted_rotations, refined
 from .bounds import (
     Assessment,
     clearance_margin,
@@ -283,7 +283,6 @@ def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, time
 def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     """Plan the step over ``obstacle``; raises InfeasibleError with the binding reason, and
     InputError when the profile's feet standing side by side would touch."""
-    profile = with_first_leg(obstacle, profile)
     check_stance_width(robot.config.sole, profile.walking.step_width,
                        profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)

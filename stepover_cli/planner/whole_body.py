@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import SolverError
 from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
-from ..robot.posture import configuration, kinematic_tree, mass_moment
+from ..robot.posture import com_positions, configuration
 from .trajectories import FeetMotion
 
 ITERATIONS = 12
@@ -84,9 +84,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     error, to TOLERANCE (m), at most ITERATIONS times; what a sample still misses after them
     is the solution's ``miss`` (check_fit judges it). A ``start``, e.g. from the fit of a
     previous pass (``WholeBody.start_for``), saves iterations; without one the root starts
-    above the CoM target with the slopes INITIAL_SLOPE. The CoM is the batched
-    forward kinematics of robot/posture.py: the bodies the legs do not carry once per call
-    (they move rigidly with the root's translation), the legs at each iteration.
+    above the CoM target with the slopes INITIAL_SLOPE. The CoM is Pinocchio's
+    (robot/posture.com_positions).
 
     A run of samples asking for the same posture (the same CoM target, root height and yaw,
     feet, joints and start: the robot standing still) is solved once: the fit of a sample
@@ -108,12 +107,6 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     q = configuration(robot, np.column_stack([root_xy, root_height]),
                       rotation_about("z", root_yaw), joints)
     root_rot = root_rotation(q)
-    carried = _carried_by_legs(robot)
-    others = [j for j in range(1, robot.model.njoints) if j not in carried]
-    others_mass = float(kinematic_tree(robot).mass[others].sum())
-    # The bodies the legs do not carry move with the root, rigidly (its rotation and their
-    # joints are fixed here): their mass moment about the root's position is computed once.
-    others_about_root = mass_moment(robot, q, others) - others_mass * q[:, :3]
     legs = {side: None for side in robot.legs}
     miss = np.zeros(len(com_xy))
     active = np.arange(len(com_xy))
@@ -126,8 +119,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                                  feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
-        com = (others_about_root[active] + others_mass * q[active, :3]
-               + mass_moment(robot, q[active], carried))[:, :2] / robot.mass
+        com = com_positions(robot, q[active])[:, :2]
         error = com_xy[active] - com
         miss[active] = np.abs(error).max(axis=1)
         if previous is not None:
@@ -153,13 +145,6 @@ def check_fit(miss: np.ndarray, times: np.ndarray) -> None:
     if miss[k] > CONVERGED:
         raise SolverError(f"the whole-body CoM misses its target by {miss[k] * 1000:.3f} mm "
                           f"after {ITERATIONS} iterations, at t = {times[k]:.3f} s")
-
-
-def _carried_by_legs(robot: Robot) -> tuple[int, ...]:
-    """The model's joints (ids) from each hip's first joint down to the foot."""
-    tree = kinematic_tree(robot)
-    return tuple(j for leg in robot.legs.values()
-                 for j in tree.subtree(tree.idx_q.index(leg.joint_q[0])))
 
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:

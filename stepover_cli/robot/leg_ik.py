@@ -70,6 +70,15 @@ class LegSolution:
                            reach=self.reach[keep])
 
 
+def hip_from_ankle(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarray,
+                   sole_xyz: np.ndarray, sole_rot: np.ndarray) -> np.ndarray:
+    """The hip joints' centre seen from the ankle (N, 3), world frame, for root poses
+    (N, 3), (N, 3, 3) and sole poses (N, 3), (N, 3, 3): the ankle ``ankle_height`` above the
+    sole point along the sole's z axis."""
+    hip = root_xyz + root_rot @ leg.hip_joint_offset
+    return hip - (sole_xyz + sole_rot[:, :, 2] * leg.ankle_height)
+
+
 def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarray,
                       sole_xyz: np.ndarray, sole_rot: np.ndarray) -> LegSolution:
     """Closed-form leg IK, vectorized over N samples.
@@ -81,9 +90,8 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
     clipped to the straight leg and flagged. Frames: positions and rotations in the world.
     """
     a, b = leg.thigh, leg.shank
-    ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
-    hip = root_xyz + root_rot @ leg.hip_joint_offset
-    r = np.einsum("nji,nj->ni", sole_rot, hip - ankle)
+    r = np.einsum("nji,nj->ni", sole_rot, hip_from_ankle(leg, root_xyz, root_rot, sole_xyz,
+                                                         sole_rot))
     c = np.linalg.norm(r, axis=1)
     reach = c / (a + b)
     reachable = (c <= a + b + REACH_TOLERANCE) & (c >= abs(a - b) + FOLDED_TOLERANCE)
@@ -130,11 +138,9 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
             qk[rows] = qk[rows] + step
         ok[k] = np.linalg.norm(err) < NUMERICAL_REACHED
         out[k] = qk[rows]
-    straight = leg.thigh + leg.shank
-    hip = q[:, :3] + np.einsum("nij,j->ni", root_rotation(q), leg.hip_joint_offset)
-    ankle = sole_xyz + sole_rot[:, :, 2] * leg.ankle_height
+    span = hip_from_ankle(leg, q[:, :3], root_rotation(q), sole_xyz, sole_rot)
     return LegSolution(angles=out, reachable=ok,
-                       reach=np.linalg.norm(hip - ankle, axis=1) / straight)
+                       reach=np.linalg.norm(span, axis=1) / (leg.thigh + leg.shank))
 
 
 def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,

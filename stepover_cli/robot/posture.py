@@ -2,124 +2,14 @@
 
 Joint angles are given in the .pos column order of robot.yaml; q follows Pinocchio's
 free-flyer convention (see model.py). Every series has a leading time axis N.
-
-The forward kinematics of a series is batched over N with numpy on the model's kinematic
-tree (Pinocchio's joint placements, axes and body inertias): world placement of joint j,
-oMj = oM(parent j) * jointPlacement_j * R_axis(q_j), one array operation per joint for the
-whole series instead of one Pinocchio call per sample. It is Pinocchio's forward kinematics
-to rounding (about 1e-15 m).
 """
 
 from __future__ import annotations
 
-import functools
-from dataclasses import dataclass
-
 import numpy as np
+import pinocchio as pin
 
-from ..errors import InputError
 from .model import Robot
-
-REVOLUTE_AXES = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}
-"""The revolute joints of the batched kinematics, by the axis (x, y, z) of their own frame."""
-IDENTITY = np.eye(3)
-
-
-@dataclass(frozen=True, eq=False)
-class KinematicTree:
-    """A Pinocchio model's joint tree as arrays, for joints j = 1 ... J - 1 (joint 1 the
-    free-flyer root; index 0 is the universe): the parent joint (J,), the joint placement in
-    the parent joint's frame (rotation (J, 3, 3), translation (J, 3), m), the axis of each
-    revolute joint (J,), 0/1/2 for x/y/z, its index in q (J,), and the body each joint
-    carries: mass (J,), kg, and centre of mass in the joint's frame (J, 3), m."""
-
-    parent: tuple[int, ...]
-    placement_rot: np.ndarray
-    placement_xyz: np.ndarray
-    axis: tuple[int, ...]
-    idx_q: tuple[int, ...]
-    mass: np.ndarray
-    lever: np.ndarray
-
-    def subtree(self, joint: int) -> tuple[int, ...]:
-        """``joint`` and every joint it carries."""
-        out = [joint]
-        for j in range(joint + 1, len(self.parent)):
-            if self.parent[j] in out:
-                out.append(j)
-        return tuple(out)
-
-
-@functools.lru_cache(maxsize=8)
-def kinematic_tree(robot: Robot) -> KinematicTree:
-    """The kinematic tree of ``robot``'s model (a Robot is immutable, so the tree is made
-    once per robot); InputError for a joint other than the free-flyer root or a revolute
-    joint about an axis of its frame."""
-    model = robot.model
-    kinds = [joint.shortname() for joint in model.joints]
-    for j in range(2, model.njoints):
-        if kinds[j] not in REVOLUTE_AXES:
-            raise InputError(robot.config.urdf_path, model.names[j],
-                             "a revolute joint about the x, y or z axis of its frame", kinds[j])
-    return KinematicTree(
-        parent=tuple(model.parents), idx_q=tuple(joint.idx_q for joint in model.joints),
-        placement_rot=np.array([m.rotation for m in model.jointPlacements]),
-        placement_xyz=np.array([m.translation for m in model.jointPlacements]),
-        axis=tuple(REVOLUTE_AXES.get(kind, -1) for kind in kinds),
-        mass=np.array([inertia.mass for inertia in model.inertias]),
-        lever=np.array([inertia.lever for inertia in model.inertias]))
-
-
-def joint_placements(robot: Robot, q: np.ndarray, joints
-                     ) -> dict[int, tuple[np.ndarray, np.ndarray]]:
-    """World rotations (3, 3, N) and positions (3, N) of the model's ``joints`` (ids) and of
-    the joints between them and the root, by joint id, at the configurations q (N, nq).
-
-    Components first, the time axis last (``rot[i, j]`` is the series of element (i, j)), so
-    that every component is one contiguous array (the batched products below are then a few
-    array operations each)."""
-    tree = kinematic_tree(robot)
-    needed = set()
-    for j in joints:
-        while j > 0 and j not in needed:
-            needed.add(j)
-            j = tree.parent[j]
-    out = {}
-    for j in sorted(needed):
-        rot_in, xyz_in, i = tree.placement_rot[j], tree.placement_xyz[j], tree.idx_q[j]
-        if j == 1:
-            root = matrix_from_quaternion(q[:, i + 3:i + 7]).transpose(1, 2, 0)
-            out[j] = (np.tensordot(rot_in, root, 1), rot_in @ q[:, i:i + 3].T + xyz_in[:, None])
-            continue
-        parent_rot, parent_xyz = out[tree.parent[j]]
-        rot = times_matrix(parent_rot, rot_in)
-        a, b = (tree.axis[j] + 1) % 3, (tree.axis[j] + 2) % 3
-        c, s = np.cos(q[:, i]), np.sin(q[:, i])
-        col_a, col_b = rot[:, a], rot[:, b]
-        rot[:, a], rot[:, b] = c * col_a + s * col_b, c * col_b - s * col_a
-        out[j] = (rot, parent_xyz + rotate(parent_rot, xyz_in))
-    return out
-
-
-def rotate(rot: np.ndarray, vector: np.ndarray) -> np.ndarray:
-    """rot @ vector (3, N) for rotations (3, 3, N) and a vector (3,) or (3, N)."""
-    return rot[:, 0] * vector[0] + rot[:, 1] * vector[1] + rot[:, 2] * vector[2]
-
-
-def times_matrix(rot: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """rot @ matrix (3, 3, N), a new array, for rotations (3, 3, N) and one matrix (3, 3)."""
-    if np.array_equal(matrix, IDENTITY):
-        return rot.copy()
-    return np.stack([rotate(rot, matrix[:, k]) for k in range(3)], axis=1)
-
-
-def mass_moment(robot: Robot, q: np.ndarray, joints) -> np.ndarray:
-    """sum_j m_j c_j (N, 3), kg m: the first mass moment, world frame, of the bodies that the
-    model's ``joints`` (ids) carry, at the configurations q (N, nq)."""
-    tree = kinematic_tree(robot)
-    placed = joint_placements(robot, q, joints)
-    return sum(tree.mass[j] * (placed[j][1] + rotate(placed[j][0], tree.lever[j]))
-               for j in joints).T
 
 
 def configuration(robot: Robot, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -183,24 +73,27 @@ def half_sitting_joints(robot: Robot) -> np.ndarray:
 
 def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
                      ) -> tuple[np.ndarray, np.ndarray]:
-    """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames:
-    oMf = oM(parent joint) * frame placement."""
+    """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames."""
     q = np.atleast_2d(q)
-    frames = [robot.model.frames[f] for f in frames]
-    placed = joint_placements(robot, q, [f.parentJoint for f in frames])
+    model = robot.model
+    data = model.createData()
     xyz = np.empty((len(q), len(frames), 3))
     rot = np.empty((len(q), len(frames), 3, 3))
-    for j, frame in enumerate(frames):
-        joint_rot, joint_xyz = placed[frame.parentJoint]
-        rot[:, j] = times_matrix(joint_rot, frame.placement.rotation).transpose(2, 0, 1)
-        xyz[:, j] = (joint_xyz + rotate(joint_rot, frame.placement.translation)).T
+    for k, qk in enumerate(q):
+        pin.forwardKinematics(model, data, qk)
+        for j, f in enumerate(frames):
+            placement = pin.updateFramePlacement(model, data, f)
+            xyz[k, j] = placement.translation
+            rot[k, j] = placement.rotation
     return xyz, rot
 
 
 def com_positions(robot: Robot, q: np.ndarray) -> np.ndarray:
     """Whole-body centre of mass (N, 3) in the world frame."""
     q = np.atleast_2d(q)
-    return mass_moment(robot, q, range(1, robot.model.njoints)) / robot.mass
+    model = robot.model
+    data = model.createData()
+    return np.array([pin.centerOfMass(model, data, qk, False) for qk in q])
 
 
 def stand(robot: Robot, joints: np.ndarray, yaw: float = 0.0) -> np.ndarray:

@@ -20,7 +20,6 @@ from stepover_cli.planner.adaptation import (
     _factors,
     _in_degrees,
     adapted_rotations,
-    with_first_leg,
 )
 from stepover_cli.planner.feasibility import search
 from stepover_cli.planner.foot_splines import swing_trajectory
@@ -29,7 +28,7 @@ from stepover_cli.robot.geometry import sole_corners_in_world, sole_rotation
 
 GROUND = pipeline.GROUND_TOLERANCE
 LOW = Obstacle(height=0.05, width=0.05, length=1.0, position=(0.8, 0.0))
-PAPER = with_first_leg(LOW, resolve_profile("paper"))
+PAPER = resolve_profile("paper")
 
 
 def fixed(profile):
@@ -151,25 +150,6 @@ def test_the_effective_profile_of_an_adapted_motion_plans_the_same_files(tmp_pat
     assert again.plan.double_support.step_length == first.plan.double_support.step_length
     for f in ("m.pos", "m.zmp", "m.waist", "timeseries.csv", "profile.yaml"):
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
-
-
-def test_the_first_leg_over_is_the_one_the_approachs_last_turn_opens():
-    paper = resolve_profile("paper")
-    turned = [with_first_leg(dataclasses.replace(LOW, yaw=math.radians(yaw)), paper)
-              for yaw in (30.0, 0.0, -30.0)]
-    assert [p.walking.first_leg for p in turned] == ["right", "right", "left"]
-    pinned = dataclasses.replace(paper, walking=dataclasses.replace(paper.walking,
-                                                                    first_leg="right"))
-    assert with_first_leg(dataclasses.replace(LOW, yaw=-0.5), pinned) is pinned
-
-
-def test_an_obstacle_turned_to_the_right_is_stepped_over_left_leg_first(hrp2):
-    turned = Obstacle(height=0.10, width=0.05, length=1.0, position=(0.8, 0.0),
-                      yaw=math.radians(-30.0))
-    made = pipeline.plan_motion(hrp2, turned, resolve_profile("paper"))
-    assert made.footsteps.step("over1").side == "left"
-    assert made.profile.walking.first_leg == "left"
-    assert made.min_leg_clearance >= made.profile.margins.leg_clearance
 
 
 @settings(max_examples=3, deadline=None, derandomize=True,

@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from stepover_cli.config import Obstacle, resolve_profile
-from stepover_cli.planner.adaptation import with_first_leg
 from stepover_cli.planner.collision import segments_hit_box, to_obstacle_frame
 from stepover_cli.planner.feasibility import (
     DeltaTable,
@@ -25,7 +24,7 @@ def problem(hrp2, height=0.15, width=0.05, yaw_deg=0.0, position=(0.8, 0.0), **c
     """The search of the paper profile for an obstacle, delta_DS fixed at 0.5."""
     obstacle = Obstacle(height=height, width=width, length=1.0, position=position,
                         yaw=math.radians(yaw_deg))
-    profile = with_first_leg(obstacle, resolve_profile("paper"))
+    profile = resolve_profile("paper")
     crossing = crossing_frame(obstacle, profile, hrp2.config.sole.width)
     base = feasibility_problem(hrp2, profile, crossing,
                                float(stand(hrp2, half_sitting_joints(hrp2))[2]),
@@ -91,3 +90,21 @@ def test_search_order_shortest_step_then_highest_root(hrp2):
     found = search(hrp2, problem(hrp2), limit=50)
     keys = [(round(d.step_length, 9), -round(d.root_height, 9)) for d in found]
     assert keys == sorted(keys)
+
+
+def test_the_first_leg_over_follows_the_obstacles_turn_unless_the_profile_names_it(hrp2):
+    assert [problem(hrp2, yaw_deg=yaw).front_side for yaw in (30.0, 0.0, -30.0)] == \
+        ["right", "right", "left"]
+    paper = resolve_profile("paper")
+    named = dataclasses.replace(paper.walking, first_leg="right")
+    assert problem(hrp2, yaw_deg=-30.0, walking=named).front_side == "right"
+
+
+def test_an_obstacle_turned_to_the_right_is_stepped_over_left_leg_first(hrp2):
+    from stepover_cli.planner.pipeline import plan_motion
+
+    turned = Obstacle(height=0.10, width=0.05, length=1.0, position=(0.8, 0.0),
+                      yaw=math.radians(-30.0))
+    made = plan_motion(hrp2, turned, resolve_profile("paper"))
+    assert made.footsteps.step("over1").side == "left"
+    assert made.min_leg_clearance >= made.profile.margins.leg_clearance

@@ -7,7 +7,6 @@ import pytest
 
 from stepover_cli.config import Obstacle, resolve_profile
 from stepover_cli.errors import InfeasibleError
-from stepover_cli.planner.adaptation import with_first_leg
 from stepover_cli.planner.pipeline import pinned
 from stepover_cli.planner.search.choose import plan_choosing
 
@@ -30,8 +29,7 @@ def test_a_motion_inside_every_bound_needs_no_search(hrp2):
     chosen = plan_choosing(hrp2, PAPER_BOX, dataclasses.replace(
         paper, search=dataclasses.replace(paper.search, budget=5)))
     assert chosen.search is None and chosen.searched is chosen.given
-    assert chosen.profile == pinned(with_first_leg(PAPER_BOX, chosen.given),
-                                    chosen.plan.double_support)
+    assert chosen.profile == pinned(chosen.given, chosen.plan.double_support)
 
 
 def test_without_a_budget_the_profiles_refusal_stands(hrp2):

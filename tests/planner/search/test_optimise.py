@@ -13,7 +13,6 @@ import pytest
 from stepover_cli.config import load_obstacle, load_profile
 from stepover_cli.config.profile import Profile
 from stepover_cli.errors import InfeasibleError, SolverError
-from stepover_cli.planner.adaptation import with_first_leg
 from stepover_cli.planner.pipeline import pinned, plan_motion
 from stepover_cli.planner.search.optimise import search
 from stepover_cli.planner.search.space import STEP_OVER_SPACE, Choice, value_of
@@ -138,7 +137,7 @@ def test_the_real_planner_takes_every_profile_the_search_makes(hrp2):
     assert result.trials[0].objective == 0.0 and result.best_trial == 0
     plan = result.best_payload
     assert result.best_profile is start
-    assert plan.profile == pinned(with_first_leg(obstacle, start), plan.double_support)
+    assert plan.profile == pinned(start, plan.double_support)
     assert len(result.trials) == 2 and result.trials[1].values != result.trials[0].values
 
 
