@@ -32,6 +32,9 @@ walking:                      # section IV
                               # the left (yaw >= 0), the left one over one turned to the right
                               # (the other way round, the foot turning in the approach's last
                               # step sweeps its heel onto the other sole)
+  turn_max_deg: 15.0          # the most a foot turns in one approach step (chosen: turned
+                              # 30-45 deg in one step beside the other foot, the shanks touch
+                              # in simulation; planner/approach.py)
   zmp_shift: 0.6              # s for the ZMP to go from between the feet onto the first
                               # stance foot, and back after the last step (chosen)
 step_over:                    # sections III-B and IV

@@ -76,6 +76,8 @@ class WalkingSettings:
     end_duration: float = duration(2.0)
     recovery_steps: int = spec(2, maximum=20, doc="0, or a number of steps from 2 to 20")
     first_leg: Literal["right", "left", "auto"] = spec("auto")
+    turn_max: float = spec(15.0, check="positive", deg=True,
+                           doc="a positive angle in degrees")
     zmp_shift: float = duration(0.6)
 
 

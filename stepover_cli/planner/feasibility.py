@@ -59,7 +59,8 @@ class DeltaTable:
 @dataclass(frozen=True)
 class CrossingFrame:
     """Where the robot crosses: the obstacle frame and the lateral coordinate y_c of the
-    crossing line in it (the robot's path line y = 0 where it meets the obstacle's mid-line)."""
+    crossing line in it (planner/walking_path.py: crossing_lateral; square to the path, the
+    robot's path line y = 0 where it meets the obstacle's mid-line)."""
 
     box: SafetyBox
     lateral: float

@@ -1,8 +1,9 @@
 """Footsteps, their timing and the ZMP reference (paper sections III-A and IV).
 
-The approach steps walk from the start pose at the normal step length and timing so that the
-feet end side by side just before the obstacle, the rear foot where the feasibility study put
-it; the step just before, the two step-over steps and the step just after take the step-over
+The approach steps walk from the start pose at the normal timing, along a curve
+(planner/approach.py) in strides of at most the normal step length, turning a foot by at most
+walking.turn_max a step, so that the feet end side by side just before the obstacle, the rear
+foot where the feasibility study put it; the step just before, the two step-over steps and the step just after take the step-over
 timing; recovery steps end with the feet side by side. The desired ZMP lies under the ankle
 on normal steps and in the middle of the sole on the step-over-timed steps (section IV).
 
@@ -11,13 +12,13 @@ All positions are world-frame sole points beneath the ankles; yaw about z; times
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InfeasibleError
 from ..robot.geometry import heading, rotate_xy
+from .approach import centre_points, stride_count, stride_fractions
 from .feasibility import DoubleSupport, Foothold
 
 STEP_OVER_KINDS = ("pre", "over1", "over2", "post")
@@ -96,30 +97,28 @@ def _placement(centre: np.ndarray, yaw: float, side: str, step_width: float) -> 
 
 
 def plan_footsteps(double_support: DoubleSupport, step_length: float, step_width: float,
-                   walking: Timing, step_over: Timing, start_duration: float,
+                   turn_max: float, walking: Timing, step_over: Timing, start_duration: float,
                    end_duration: float, recovery_steps: int) -> FootstepPlan:
     """The step sequence from the start pose (feet at (0, +/- step_width / 2), yaw 0) over the
-    obstacle and to the stop. The approach walks the straight line from the start to the
-    point midway between the feet before the obstacle, the feet along it. Raises
-    InfeasibleError when the obstacle is too close to the start."""
+    obstacle and to the stop. The approach follows the curve of planner/approach.py from the
+    start to the point midway between the feet before the obstacle, the feet along it, in
+    strides of at most ``step_length`` (m) turning a foot by at most ``turn_max`` (rad) a
+    step. Raises InfeasibleError when the obstacle is too close to the start."""
     rear, front = double_support.rear, double_support.front
     first = front.side
     pre_first = _beside(rear, first, step_width)
     goal = 0.5 * (rear.xy + pre_first.xy)
-    distance = float(np.hypot(*goal))
     if goal @ heading(rear.yaw) <= 0.0:
         raise InfeasibleError("the obstacle is too close to the start pose to step over it: "
                               "the rear foot would have to stand behind the start",
                               bound="start pose")
-    strides = max(1, math.ceil(distance / step_length - WHOLE_STRIDE))
+    strides = stride_count(goal, rear.yaw, step_length, turn_max, WHOLE_STRIDE)
     initial = {s: _placement(np.zeros(2), 0.0, s, step_width) for s in ("right", "left")}
-    # Approach: leading feet at fractions k / strides of the way, the last two side by side;
-    # the feet face along the way (a foot turned off it would step crabwise, the soles over
-    # one another) and turn to the obstacle's heading on the last two steps.
-    fractions = [min(k, strides) / strides for k in range(1, strides + 2)]
+    # Approach: leading feet at fractions k / strides of the way, the last two side by side
+    # at the feasibility study's footholds.
     sides = [first if (strides - j) % 2 else rear.side for j in range(strides + 1)]
-    bearing = float(np.arctan2(goal[1], goal[0]))
-    targets = [_placement(goal * f, bearing, s, step_width) for f, s in zip(fractions, sides)]
+    centres, yaws = centre_points(goal, rear.yaw, stride_fractions(strides))
+    targets = [_placement(c, yaw, s, step_width) for c, yaw, s in zip(centres, yaws, sides)]
     targets[-2:] = [pre_first, rear]
     kinds = ["approach"] * strides + ["pre"]
     moves = list(zip(kinds, targets))

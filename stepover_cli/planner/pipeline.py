@@ -17,6 +17,7 @@ import numpy as np
 
 from ..config import Obstacle, Profile
 from ..config.profile import PreviewSettings
+from ..config.robot_config import Sole
 from ..errors import InfeasibleError, SolverError, StepoverError
 from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
@@ -58,7 +59,7 @@ from .motion import Motion
 from .multibody_zmp import multibody_zmp, velocities
 from .preview_control import PreviewGains, PreviewResult, correct, preview_gains, track
 from .trajectories import BodyMotion, FeetMotion, body_motion, feet_motion
-from .walking_path import check_on_path
+from .walking_path import check_on_path, crossing_lateral
 from .whole_body import check_fit, check_legs, solve_whole_body
 
 CONTACT_TOLERANCE = 1e-3
@@ -154,13 +155,13 @@ class Clearances:
     legs_where: str
 
 
-def crossing_frame(obstacle: Obstacle, profile: Profile, sole_width: float) -> CrossingFrame:
-    """The obstacle's safety box and where the robot's path (world y = 0) crosses it."""
+def crossing_frame(obstacle: Obstacle, profile: Profile, sole: Sole) -> CrossingFrame:
+    """The obstacle's safety box and where along it the robot crosses
+    (planner/walking_path.py: crossing_lateral)."""
     box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                      obstacle.length, profile.margins.height, profile.margins.width)
-    lateral = -obstacle.position[1] / np.cos(obstacle.yaw)
-    room = max(0.0, 0.5 * obstacle.length - 0.5 * profile.walking.step_width - 0.5 * sole_width)
-    return CrossingFrame(box=box, lateral=float(np.clip(lateral, -room, room)))
+    return CrossingFrame(box=box, lateral=crossing_lateral(
+        obstacle, profile.margins.width, sole, profile.walking.step_width))
 
 
 def standing(robot: Robot) -> Standing:
@@ -203,7 +204,7 @@ def feasibility_problem(robot: Robot, profile: Profile, crossing: CrossingFrame,
 def footsteps(ds: DoubleSupport, profile: Profile) -> FootstepPlan:
     """The step sequence over the double support ``ds`` with the profile's timings."""
     walk, over = profile.walking, profile.step_over
-    return plan_footsteps(ds, walk.step_length, walk.step_width,
+    return plan_footsteps(ds, walk.step_length, walk.step_width, walk.turn_max,
                           Timing(walk.single_support, walk.double_support),
                           Timing(over.single_support, over.double_support),
                           walk.start_duration, walk.end_duration, walk.recovery_steps)
@@ -286,7 +287,7 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     check_stance_width(robot.config.sole, profile.walking.step_width,
                        profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)
-    crossing = crossing_frame(obstacle, profile, robot.config.sole.width)
+    crossing = crossing_frame(obstacle, profile, robot.config.sole)
     still = standing(robot)
     preview = gains(profile.preview)
     table = delta_ds_table(robot, profile, preview, crossing.box, still.com_ahead_of_root)

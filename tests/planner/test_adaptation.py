@@ -38,7 +38,7 @@ def fixed(profile):
 
 
 def first_double_support(robot, obstacle, profile):
-    crossing = pipeline.crossing_frame(obstacle, profile, robot.config.sole.width)
+    crossing = pipeline.crossing_frame(obstacle, profile, robot.config.sole)
     still = pipeline.standing(robot)
     table = pipeline.delta_ds_table(robot, profile, pipeline.gains(profile.preview),
                                     crossing.box, still.com_ahead_of_root)

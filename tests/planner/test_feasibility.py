@@ -25,7 +25,7 @@ def problem(hrp2, height=0.15, width=0.05, yaw_deg=0.0, position=(0.8, 0.0), **c
     obstacle = Obstacle(height=height, width=width, length=1.0, position=position,
                         yaw=math.radians(yaw_deg))
     profile = resolve_profile("paper")
-    crossing = crossing_frame(obstacle, profile, hrp2.config.sole.width)
+    crossing = crossing_frame(obstacle, profile, hrp2.config.sole)
     base = feasibility_problem(hrp2, profile, crossing,
                                float(stand(hrp2, half_sitting_joints(hrp2))[2]),
                                DeltaTable((0.3, 0.6), (0.5, 0.5)))

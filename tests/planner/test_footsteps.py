@@ -27,7 +27,7 @@ def double_support(yaw=0.0, rear_x=0.5, length=0.45, lateral=0.0):
 
 
 def footsteps(ds):
-    return plan_footsteps(ds, 0.23, 0.19, WALK, OVER,
+    return plan_footsteps(ds, 0.23, 0.19, math.radians(15), WALK, OVER,
                           2.3, 2.0, 2)
 
 
@@ -74,17 +74,22 @@ def test_obstacle_behind_the_start_is_refused():
         footsteps(double_support(rear_x=-0.3))
 
 
-def test_a_turning_approach_keeps_the_soles_apart(hrp2):
-    """The yawed sample's double support (rear foot 0.28 m to the right of the crossing line,
-    20 deg): every foot lands clear of the standing one, with the walking gap between them
-    (a foot turned off its way would step crabwise, onto the other sole)."""
+@pytest.mark.parametrize("lateral", [0.125, -0.28])
+def test_a_turning_approach_keeps_the_soles_apart(hrp2, lateral):
+    """The yawed sample's double support (20 deg), crossing where the planner crosses it
+    (0.125 m to the left: the approach is an arc) and 0.28 m to the right of that (an
+    S-curve): every foot lands clear of the standing one. Side by side the soles keep the
+    walking gap, 0.19 - 0.14 = 0.05 m; turned by about half of walking.turn_max's 15 deg
+    against each other, a toe 0.14 m ahead of the ankle comes 0.14 sin(7.5 deg) = 0.018 m
+    closer, which leaves 0.03 m (a foot turned off its way would step crabwise, onto the
+    other sole)."""
     from stepover_cli.planner.leg_clearance import leg_clearance
     from stepover_cli.robot.geometry import rotation_about, sole_segments
 
-    plan = footsteps(double_support(yaw=math.radians(20), rear_x=0.52, lateral=-0.28))
+    plan = footsteps(double_support(yaw=math.radians(20), rear_x=0.52, lateral=lateral))
     for step in plan.steps:
         right, left = (step.end, step.stance) if step.side == "right" else (step.stance, step.end)
         xyz = np.array([[[right.x, right.y, 0.0], [left.x, left.y, 0.0]]])
         rot = rotation_about("z", np.array([[right.yaw, left.yaw]]))
         gap = leg_clearance(sole_segments(hrp2.config.sole, xyz, rot), np.zeros(1)).distance
-        assert gap >= 0.04, (step.kind, gap)
+        assert gap >= 0.03, (step.kind, gap)
