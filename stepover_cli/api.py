@@ -176,3 +176,39 @@ def envelope(output: str | Path, heights=None, widths=None, yaws_deg=None, later
     files = (*write_tables(Path(output), result, setup),
              write_map(Path(output) / "envelope.png", result.results))
     return EnvelopeResult(envelope=result, files=files, summary=summary(result, setup))
+
+
+def init_robot(urdf: str | Path, output: str | Path, srdf: str | Path | None = None,
+               name: str | None = None):
+    """Write ``output``/robot.yaml for the humanoid ``urdf`` (robot/discovery.py), the URDF
+    referred to where it is, and load it back as the planner would: a robot.yaml that does
+    not load is not left behind. Returns the Discovery."""
+    import os
+
+    import yaml
+
+    from .atomic import write_text
+    from .config import load_robot_config
+    from .robot import load_robot
+    from .robot.discovery import discover
+
+    urdf, output = Path(urdf), Path(output)
+    if not urdf.is_file():
+        raise InputError(urdf, "", "an existing URDF file", str(urdf))
+    found = discover(urdf, None if srdf is None else Path(srdf))
+    check_writable(output / "robot.yaml")
+    output.mkdir(parents=True, exist_ok=True)
+    mapping = dict(found.robot_yaml, name=name or found.robot_yaml["name"],
+                   urdf=os.path.relpath(urdf.resolve(), output.resolve()))
+    header = [f"# robot.yaml for {urdf.name}, written by `stepover robot init`.",
+              "# Check these values, found by rules that may not hold for this robot:"]
+    header += [f"#   {g.field}: {g.reason}" for g in found.guesses]
+    target = output / "robot.yaml"
+    write_text(target, "\n".join(header) + "\n" + yaml.safe_dump(
+        mapping, sort_keys=False, default_flow_style=None, width=96))
+    try:
+        load_robot(load_robot_config(target))
+    except BaseException:
+        target.unlink(missing_ok=True)
+        raise
+    return found

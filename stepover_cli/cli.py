@@ -265,6 +265,36 @@ def robot_build(robot_dir, as_json):
         click.echo(str(urdf))
 
 
+@robot.command("init")
+@click.argument("urdf", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("robot"), show_default=True, help="Robot directory to write.")
+@click.option("--srdf", type=click.Path(dir_okay=False, path_type=Path),
+              help="SRDF whose group state 'half_sitting' gives the standing posture.")
+@click.option("--name", help="The robot's name (default: the URDF's file name).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
+def robot_init(urdf, output, srdf, name, as_json):
+    """Write a robot directory (robot.yaml referring to URDF) for a humanoid with 6-joint
+    legs, and say what was guessed and must be checked."""
+    preload(".api", ".robot.discovery")
+    from .api import init_robot
+
+    found = init_robot(urdf, output, srdf=srdf, name=name)
+    info = {"robot_yaml": str(output / "robot.yaml"), "mass": found.mass,
+            "com_height": found.com_height, "massless_links": list(found.massless_links),
+            "guesses": [{"field": g.field, "reason": g.reason} for g in found.guesses]}
+    if as_json:
+        emit_json(info)
+        return
+    click.echo(f"wrote {info['robot_yaml']}: {found.mass:.2f} kg, CoM {found.com_height:.3f} m "
+               f"above the soles at half-sitting (set preview.com_height to it in a profile)")
+    if found.massless_links:
+        click.echo(f"links without an inertial (1 kg each in simulation): "
+                   f"{', '.join(found.massless_links)}")
+    for guess in found.guesses:
+        click.echo(f"check {guess.field}: {guess.reason}")
+
+
 @main.command()
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def samples(as_json):

@@ -3,9 +3,10 @@
 The approach steps walk from the start pose at the normal timing, along a curve
 (planner/approach.py) in strides of at most the normal step length, turning a foot by at most
 walking.turn_max a step, so that the feet end side by side just before the obstacle, the rear
-foot where the feasibility study put it; the step just before, the two step-over steps and the step just after take the step-over
-timing; recovery steps end with the feet side by side. The desired ZMP lies under the ankle
-on normal steps and in the middle of the sole on the step-over-timed steps (section IV).
+foot where the feasibility study put it; the step just before, the two step-over steps and the
+step just after take the step-over timing; recovery steps end with the feet side by side. The
+desired ZMP lies under the ankle on normal steps and in the middle of the sole on the
+step-over-timed steps (section IV).
 
 All positions are world-frame sole points beneath the ankles; yaw about z; times in s.
 """

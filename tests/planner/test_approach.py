@@ -33,9 +33,9 @@ def test_a_straight_approach_is_the_chord_walked_in_equal_strides():
 @pytest.mark.parametrize("turn_deg", [-40.0, -15.0, 10.0, 30.0, 60.0])
 def test_a_goal_on_the_arc_is_reached_along_the_arc(turn_deg):
     """The arc of radius R from the origin (heading 0) to heading phi ends at
-    R (sin |phi|, sign(phi) (1 - cos phi)): the curve's points stay on that circle (within the cubic's
-    approximation of an arc, 1e-4 R up to 60 deg) and its heading grows steadily from 0 to
-    phi, the circle's tangent direction at each point."""
+    R (sin |phi|, sign(phi) (1 - cos phi)): the curve's points stay on that circle (within
+    the cubic's approximation of an arc, 1e-4 R up to 60 deg) and its heading grows steadily
+    from 0 to phi, the circle's tangent direction at each point."""
     phi, radius = math.radians(turn_deg), 1.2
     goal = radius * np.array([abs(math.sin(phi)), math.copysign(1.0 - math.cos(phi), phi)])
     centre = np.array([0.0, math.copysign(radius, phi)])
@@ -59,10 +59,10 @@ def test_a_goal_on_the_arc_is_reached_along_the_arc(turn_deg):
 def test_no_step_turns_a_foot_further_than_the_bound(distance, bearing_deg, yaw_deg,
                                                      step_length, turn_deg):
     """Whatever the goal ahead (within 45 deg of the start heading, turned by up to 45 deg
-    either way, S-curves included), the strides chosen keep every foot's turn from one placement to the
-    next within the bound (the feet alternating, both starting at heading 0), the last two
-    placements are side by side at the goal with its heading, and no stride is longer than
-    the step length along the curve."""
+    either way, S-curves included), the strides chosen keep every foot's turn from one
+    placement to the next within the bound (the feet alternating, both starting at heading
+    0), the last two placements are side by side at the goal with its heading, and no stride
+    is longer than the step length along the curve."""
     bearing, yaw, turn = (math.radians(a) for a in (bearing_deg, yaw_deg, turn_deg))
     goal = distance * np.array([math.cos(bearing), math.sin(bearing)])
     strides = stride_count(goal, yaw, step_length, turn, 1e-9)

@@ -1,0 +1,421 @@
+"""What a humanoid's URDF says about the robot the planner needs: `stepover robot init`.
+
+From the kinematic tree (Pinocchio, free-flyer root, every joint at zero) and the links'
+collision geometry (yourdfpy, trimesh), everything robot.yaml holds is found or guessed:
+
+- the legs: the two chains from the root to the lowest links on either side of the x-z plane,
+  six revolute joints each, whose roles follow from their axes in the world frame and their
+  order from the root (one about z: hip yaw; about x, first and last: hip and ankle roll;
+  about y, in order: hip pitch, knee, ankle pitch), any chain order;
+- the sole frame (a frame named like "sole" below the ankle), the ankle height above it, the
+  sole rectangle (the foot's collision geometry bounded in the sole frame), the shank link
+  (the knee's child) and the leg layout of eqs. (2)-(4) (the convex outline of the shank's
+  collision geometry in its sagittal plane, split at its top and bottom into the front shin
+  and the rear calf polylines);
+- the chest (the joints between the root and where the head and arms branch), the head and
+  the arms (the chains to the highest link and to the other two leaves either side);
+- the half-sitting posture (an SRDF group state when given; else the legs bent so that the
+  ankle is beneath the hip at HALF_SITTING_REACH of the straight leg, foot flat, the upper
+  body at zero), its CoM height, and the masses (links without an inertial named).
+
+Every value found by a rule that may not hold for the robot is reported as a guess to check.
+All positions are in the world frame of the robot at zero joint angles (x forward, z up), m.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from xml.etree import ElementTree
+
+import numpy as np
+import pinocchio as pin
+import trimesh
+import yourdfpy
+from scipy.spatial import ConvexHull
+
+from ..config.robot_config import LEG_ROLES
+from ..errors import InputError
+
+AXIS_COSINE = math.cos(math.radians(10.0))
+"""A joint axis within 10 deg of a world axis turns about that axis."""
+HALF_SITTING_REACH = 0.9
+"""The hip-to-ankle distance at half-sitting over the straight leg's: HRP-2's half-sitting
+(knee 50 deg, 0.3 m thigh and shank) gives 0.906, TALOS's (SRDF: knee 0.859 rad, 0.38 and
+0.325 m) 0.909."""
+KNEE_MIN_DEG = 15.0
+"""q_min, the paper's knee-overstretch bound for HRP-2, proposed for any robot (to check)."""
+SOLE_OFF_CENTRE = 0.005
+"""m: a foot whose collision geometry is this far off-centre sideways is reported."""
+OUTLINE_TOLERANCE = 0.002
+"""m: points of the shank's outline within this of the line through their neighbours go."""
+WORLD_AXES = ("x", "y", "z")
+
+
+@dataclass(frozen=True)
+class Guess:
+    """A value of robot.yaml found by a rule that may not hold: the field, and why."""
+
+    field: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class Discovery:
+    """robot.yaml's mapping for a URDF, the guesses to check, and figures to report: the
+    total mass (kg), the CoM height at half-sitting (m) and the links without an inertial."""
+
+    robot_yaml: dict
+    guesses: tuple[Guess, ...]
+    mass: float
+    com_height: float
+    massless_links: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Tree:
+    """The model at zero joint angles: placements of joints and frames, world frame."""
+
+    model: pin.Model
+    data: pin.Data
+    source: Path
+
+    def joint_xyz(self, joint: int) -> np.ndarray:
+        return self.data.oMi[joint].translation
+
+    def axis(self, joint: int) -> str:
+        """The world axis ("x", "y", "z") the 1-dof revolute ``joint`` turns about."""
+        local = _local_axis(self.model.joints[joint])
+        world = self.data.oMi[joint].rotation @ local
+        k = int(np.argmax(np.abs(world)))
+        if abs(world[k]) < AXIS_COSINE:
+            raise InputError(self.source, self.model.names[joint],
+                             "a joint turning about the robot's x, y or z axis at zero angles",
+                             f"axis {np.round(world, 3).tolist()}")
+        return WORLD_AXES[k]
+
+    def axis_sign(self, joint: int) -> float:
+        local = _local_axis(self.model.joints[joint])
+        return float(np.sign((self.data.oMi[joint].rotation @ local)[WORLD_AXES.index(
+            self.axis(joint))]))
+
+    def chain(self, joint: int) -> list[int]:
+        """The 1-dof joints from the root to ``joint``, root side first."""
+        joints = []
+        while joint > 1:
+            if self.model.joints[joint].nv == 1:
+                joints.append(joint)
+            joint = self.model.parents[joint]
+        return joints[::-1]
+
+    def leaves(self) -> list[int]:
+        parents = set(self.model.parents[2:])
+        return [j for j in range(2, self.model.njoints) if j not in parents]
+
+    def frames_on(self, joint: int) -> list[pin.Frame]:
+        return [f for f in self.model.frames if f.parentJoint == joint]
+
+
+def _local_axis(joint: pin.JointModel) -> np.ndarray:
+    name = joint.shortname()
+    if name in ("JointModelRX", "JointModelRY", "JointModelRZ"):
+        return np.eye(3)["XYZ".index(name[-1])]
+    if name == "JointModelRevoluteUnaligned":
+        return np.asarray(joint.extract().axis, dtype=float)
+    raise InputError("", name, "revolute leg, chest, head and arm joints", name)
+
+
+def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
+    """robot.yaml's content for the humanoid ``urdf`` (and its half-sitting from ``srdf``).
+    InputError naming the URDF and what it lacks when it is not a humanoid with 6-joint legs
+    the planner can use."""
+    tree = _load(urdf)
+    guesses: list[Guess] = []
+    legs = {side: _leg(tree, side) for side in ("right", "left")}
+    upper = _upper_body(tree, legs, guesses)
+    feet = {side: _foot(tree, side, legs[side]) for side in legs}
+    sole, sole_guesses = _sole(urdf, feet)
+    guesses += sole_guesses
+    layout = _leg_layout(urdf, tree.model.names[legs["right"]["knee"]], feet["right"])
+    guesses.append(Guess("leg_layout", "the convex outline of the right shank's collision "
+                         "geometry in its sagittal plane"))
+    half_sitting = _half_sitting(tree, legs, upper, srdf, guesses)
+    names = tuple(tree.model.names[j] for j in range(2, tree.model.njoints)
+                  if tree.model.joints[j].nv == 1)
+    robot_yaml = {
+        "name": urdf.stem, "urdf": str(urdf), "joint_names": list(names),
+        **{f"{side}_leg": {"joints": [tree.model.names[legs[side][r]] for r in LEG_ROLES],
+                           "shank_link": feet[side]["shank_link"],
+                           "sole_frame": feet[side]["sole_frame"]} for side in legs},
+        **{group: [tree.model.names[j] for j in joints] for group, joints in upper.items()},
+        "sole": sole, "ankle_height": round(feet["right"]["ankle_height"], 9),
+        "leg_layout": layout, "knee_min_deg": KNEE_MIN_DEG,
+        "half_sitting_deg": half_sitting,
+    }
+    guesses.append(Guess("knee_min_deg", f"the paper's {KNEE_MIN_DEG:g} deg for HRP-2"))
+    return Discovery(robot_yaml=_plain(robot_yaml), guesses=tuple(guesses),
+                     mass=float(pin.computeTotalMass(tree.model)),
+                     com_height=_com_height(tree, legs, half_sitting),
+                     massless_links=_massless_links(urdf))
+
+
+def _plain(value):
+    """``value`` with numpy numbers as Python floats, for YAML and JSON."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return float(value) if isinstance(value, np.floating) else value
+
+
+def _load(urdf: Path) -> _Tree:
+    try:
+        model = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer())
+    except (RuntimeError, ValueError) as exc:
+        raise InputError(urdf, "", "a URDF that Pinocchio can load", str(exc)) from None
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, pin.neutral(model))
+    return _Tree(model=model, data=data, source=urdf)
+
+
+def _leg(tree: _Tree, side: str) -> dict[str, int]:
+    """The leg's joints by role: the chain to the lowest leaf on ``side``."""
+    sign = 1.0 if side == "left" else -1.0
+    leaves = [j for j in tree.leaves() if sign * tree.joint_xyz(j)[1] > 0.0]
+    if not leaves:
+        raise InputError(tree.source, "", f"a {side} leg (a chain of joints on the robot's "
+                         f"{side} side)", "none")
+    foot = min(leaves, key=lambda j: tree.joint_xyz(j)[2])
+    chain = tree.chain(foot)
+    names = [tree.model.names[j] for j in chain]
+    if len(chain) != 6:
+        raise InputError(tree.source, f"{side} leg", "six revolute joints from the root to the "
+                         "foot", f"{len(chain)}: {', '.join(names)}")
+    by_axis = {a: [j for j in chain if tree.axis(j) == a] for a in WORLD_AXES}
+    counts = tuple(len(by_axis[a]) for a in WORLD_AXES)
+    if counts != (2, 3, 1):
+        raise InputError(tree.source, f"{side} leg", "one joint about z (hip yaw), two about x "
+                         "(hip and ankle roll) and three about y (hip pitch, knee, ankle pitch)",
+                         ", ".join(f"{n} about {tree.axis(j)}" for n, j in zip(names, chain)))
+    (hip_roll, ankle_roll), (hip_pitch, knee, ankle_pitch) = by_axis["x"], by_axis["y"]
+    return dict(hip_yaw=by_axis["z"][0], hip_roll=hip_roll, hip_pitch=hip_pitch, knee=knee,
+                ankle_pitch=ankle_pitch, ankle_roll=ankle_roll)
+
+
+def _foot(tree: _Tree, side: str, leg: dict[str, int]) -> dict:
+    """The sole frame below the leg's last joint, the ankle height, the shank link."""
+    last = max(leg.values())
+    soles = [f for f in tree.model.frames if "sole" in f.name.lower()
+             and f.parentJoint == last and f.type == pin.FrameType.BODY]
+    if not soles:
+        raise InputError(tree.source, f"{side} leg", f"a link named like 'sole' fixed to "
+                         f"{tree.model.names[last]} beneath the ankle (add one)", "none")
+    sole = soles[0]
+    sole_xyz = tree.data.oMf[tree.model.getFrameId(sole.name)].translation
+    shank = [f.name for f in tree.frames_on(leg["knee"]) if f.type == pin.FrameType.BODY][0]
+    return {"sole_frame": sole.name, "shank_link": shank,
+            "ankle_height": float(np.linalg.norm(tree.joint_xyz(leg["ankle_roll"]) - sole_xyz)),
+            "foot_links": [f.name for f in tree.frames_on(last) if f.type == pin.FrameType.BODY
+                           and f.name != sole.name]}
+
+
+def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list[int]]:
+    """The chest, head and arm chains: the leaves that are not feet; the head the highest."""
+    leg_joints = {j for leg in legs.values() for j in leg.values()}
+    others = [j for j in tree.leaves() if not set(tree.chain(j)) & leg_joints]
+    if len(others) < 3:
+        raise InputError(tree.source, "", "a head and two arms besides the legs",
+                         f"{len(others)} other chains")
+    head = max(others, key=lambda j: tree.joint_xyz(j)[2])
+    arms = {side: max((j for j in others if j != head and sign * tree.joint_xyz(j)[1] > 0),
+                      key=lambda j: abs(tree.joint_xyz(j)[1]), default=None)
+            for side, sign in (("right", -1.0), ("left", 1.0))}
+    chains = {"head": tree.chain(head), **{f"{s}_arm": tree.chain(j) for s, j in arms.items()
+                                           if j is not None}}
+    if len(chains) < 3:
+        raise InputError(tree.source, "", "an arm on either side", "one side has none")
+    common = [j for j in chains["head"] if all(j in c for c in chains.values())]
+    groups = {"chest": common, **{g: [j for j in c if j not in common]
+                                  for g, c in chains.items()}}
+    if sorted(tree.axis(j) for j in common) != ["y", "z"]:
+        raise InputError(tree.source, "chest", "two joints between the root and the head and "
+                         "arms, one about z (yaw) and one about y (pitch)",
+                         [tree.model.names[j] for j in common])
+    groups["chest"] = sorted(common, key=lambda j: tree.axis(j) == "y")
+    for side in ("right", "left"):
+        arm = groups[f"{side}_arm"]
+        if tree.axis(arm[0]) != "y":
+            guesses.append(Guess(f"{side}_arm", f"its first joint, {tree.model.names[arm[0]]}, "
+                                 "turns about " + tree.axis(arm[0]) + ", not y: the arm swing "
+                                 "of the step-over turns it (set step_over.arm_motion: false)"))
+    return groups
+
+
+def _collision_points(urdf: Path, links: list[str]) -> dict[str, np.ndarray]:
+    """The vertices (M, 3) of each link's collision geometry in the link's own frame."""
+    robot = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
+                               build_collision_scene_graph=False,
+                               load_collision_meshes=False)
+    points = {}
+    for name in links:
+        meshes = [_mesh(urdf, c.geometry).apply_transform(
+            c.origin if c.origin is not None else np.eye(4))
+            for c in robot.link_map[name].collisions]
+        if not meshes:
+            raise InputError(urdf, name, "collision geometry on the link", "none")
+        points[name] = np.concatenate([m.vertices for m in meshes])
+    return points
+
+
+def _mesh(urdf: Path, geometry: yourdfpy.Geometry) -> trimesh.Trimesh:
+    if geometry.box is not None:
+        return trimesh.creation.box(extents=geometry.box.size)
+    if geometry.cylinder is not None:
+        return trimesh.creation.cylinder(radius=geometry.cylinder.radius,
+                                         height=geometry.cylinder.length)
+    if geometry.sphere is not None:
+        return trimesh.creation.icosphere(radius=geometry.sphere.radius)
+    path = _mesh_path(urdf, geometry.mesh.filename)
+    mesh = trimesh.load(str(path), force="mesh")
+    scale = geometry.mesh.scale
+    return mesh.apply_scale(scale if scale is not None else 1.0)
+
+
+def _mesh_path(urdf: Path, filename: str) -> Path:
+    """A mesh's file: relative to the URDF, or a package:// URI found in the folders above."""
+    if not filename.startswith("package://"):
+        return (urdf.parent / filename).resolve()
+    package, _, rest = filename[len("package://"):].partition("/")
+    for folder in urdf.resolve().parents:
+        for root in (folder / package, folder):
+            if folder.name == package or (root / rest).is_file():
+                candidate = (folder if folder.name == package else root) / rest
+                if candidate.is_file():
+                    return candidate
+    raise InputError(urdf, filename, "a mesh file found beside the URDF or its package", "none")
+
+
+def _sole(urdf: Path, feet: dict) -> tuple[dict, list[Guess]]:
+    """The sole rectangle of the right foot's collision geometry in its sole frame."""
+    foot = feet["right"]
+    points = np.concatenate(list(_collision_points(urdf, foot["foot_links"]).values()))
+    points = points - np.array([0.0, 0.0, -foot["ankle_height"]])
+    (x_min, y_min, _), (x_max, y_max, _) = points.min(axis=0), points.max(axis=0)
+    guesses = [Guess("sole", "the bounding rectangle of the foot's collision geometry")]
+    if abs(y_max + y_min) > SOLE_OFF_CENTRE:
+        guesses.append(Guess("sole.width", f"the foot's geometry is {abs(y_max + y_min) / 2:.3f}"
+                             " m off-centre sideways; the planner's sole is centred"))
+    heel, tip = round(-x_min, 6), round(x_max, 6)
+    return {"length": round(heel + tip, 6), "width": round(y_max - y_min, 6),
+            "heel_to_ankle": heel, "ankle_to_tip": tip}, guesses
+
+
+def _leg_layout(urdf: Path, knee: str, foot: dict) -> dict:
+    """Guan et al.'s leg layout: the shank's convex outline in its x-z plane, split at its
+    highest and lowest points (the front one of a level edge) into the front (shin, top
+    down) and the rear (calf, bottom up)."""
+    shank = foot["shank_link"]
+    xz = _collision_points(urdf, [shank])[shank][:, [0, 2]]
+    hull = _convex_outline(xz)
+    top = int(np.lexsort((-hull[:, 0], -hull[:, 1]))[0])
+    bottom = int(np.lexsort((-hull[:, 0], hull[:, 1]))[0])
+    ring = np.roll(hull, -top, axis=0)
+    split = (bottom - top) % len(hull)
+    first, second = ring[: split + 1], np.vstack([ring[split:], ring[:1]])
+    shin, calf = (first, second) if first[:, 0].mean() > second[:, 0].mean() else (
+        second[::-1], first[::-1])
+    return {"shin": np.round(shin, 6).tolist(), "calf": np.round(calf, 6).tolist()}
+
+
+def _convex_outline(xz: np.ndarray) -> np.ndarray:
+    """The convex hull (K, 2) of points, counter-clockwise, simplified: the point nearest to
+    the chord of its two neighbours goes while it is within OUTLINE_TOLERANCE of it."""
+    hull = list(xz[ConvexHull(xz).vertices])
+    while len(hull) > 3:
+        offsets = [_chord_offset(hull[i - 1], hull[i], hull[(i + 1) % len(hull)])
+                   for i in range(len(hull))]
+        nearest = int(np.argmin(offsets))
+        if offsets[nearest] > OUTLINE_TOLERANCE:
+            break
+        del hull[nearest]
+    return np.array(hull)
+
+
+def _chord_offset(before: np.ndarray, point: np.ndarray, after: np.ndarray) -> float:
+    """The distance (m) of ``point`` from the line through ``before`` and ``after``."""
+    chord, arm = after - before, point - before
+    return abs(chord[0] * arm[1] - chord[1] * arm[0]) / max(float(np.linalg.norm(chord)), 1e-12)
+
+
+def _half_sitting(tree: _Tree, legs: dict, upper: dict, srdf: Path | None,
+                  guesses: list[Guess]) -> dict:
+    """Half-sitting angles (deg) by group: the SRDF's "half_sitting" state, else the legs
+    bent to HALF_SITTING_REACH (the ankle beneath the hip, the foot flat) and the rest 0."""
+    names = tree.model.names
+    if srdf is not None:
+        angles = _srdf_state(srdf)
+    else:
+        angles = _bent_legs(tree, legs)
+        guesses.append(Guess("half_sitting_deg", f"the legs bent to {HALF_SITTING_REACH:g} of "
+                             "their straight length, the upper body at zero"))
+    right = [angles.get(names[legs["right"][r]], 0.0) for r in LEG_ROLES]
+    left = [angles.get(names[legs["left"][r]], 0.0) for r in LEG_ROLES]
+    if not np.allclose(right, left, atol=1e-3):
+        guesses.append(Guess("half_sitting_deg.leg", "the legs' half-sitting angles differ; "
+                             "robot.yaml holds the right leg's for both"))
+    groups = {"leg": right, **{g: [angles.get(names[j], 0.0) for j in joints]
+                               for g, joints in upper.items()}}
+    return {g: [round(math.degrees(a), 6) for a in v] for g, v in groups.items()}
+
+
+def _srdf_state(srdf: Path) -> dict[str, float]:
+    """The joint angles (rad) of the SRDF's group state "half_sitting"."""
+    try:
+        root = ElementTree.parse(srdf).getroot()
+    except (OSError, ElementTree.ParseError) as exc:
+        raise InputError(srdf, "", "a readable SRDF file", str(exc)) from None
+    state = root.find("group_state[@name='half_sitting']")
+    if state is None:
+        raise InputError(srdf, "group_state", "a group state named half_sitting", "none")
+    return {j.get("name"): float(j.get("value").split()[0]) for j in state.findall("joint")
+            if len(j.get("value", "").split()) == 1}
+
+
+def _bent_legs(tree: _Tree, legs: dict) -> dict[str, float]:
+    """Leg angles (rad) by joint name: with thigh a and shank b, the knee k of
+    a^2 + b^2 + 2 a b cos k = d^2, d = HALF_SITTING_REACH (a + b); the hip pitch
+    -atan2(b sin k, a + b cos k) puts the ankle beneath the hip, the ankle pitch flattens the
+    foot; each angle signed by its joint's axis (about +y or -y)."""
+    angles = {}
+    for leg in legs.values():
+        hip, knee, ankle = (tree.joint_xyz(leg[r]) for r in ("hip_pitch", "knee", "ankle_pitch"))
+        a, b = np.linalg.norm(knee - hip), np.linalg.norm(ankle - knee)
+        d = HALF_SITTING_REACH * (a + b)
+        bend = math.acos(np.clip((d * d - a * a - b * b) / (2 * a * b), -1.0, 1.0))
+        thigh = -math.atan2(b * math.sin(bend), a + b * math.cos(bend))
+        for role, angle in (("hip_pitch", thigh), ("knee", bend), ("ankle_pitch", -thigh - bend)):
+            angles[tree.model.names[leg[role]]] = tree.axis_sign(leg[role]) * angle
+    return angles
+
+
+def _com_height(tree: _Tree, legs: dict, half_sitting: dict) -> float:
+    """The CoM's height above the right sole at half-sitting (m)."""
+    model, data = tree.model, tree.model.createData()
+    q = pin.neutral(model)
+    angles = dict(zip((model.names[legs["right"][r]] for r in LEG_ROLES), half_sitting["leg"]))
+    angles.update(zip((model.names[legs["left"][r]] for r in LEG_ROLES), half_sitting["leg"]))
+    for name, deg in angles.items():
+        q[model.joints[model.getJointId(name)].idx_q] = math.radians(deg)
+    com = pin.centerOfMass(model, data, q)
+    pin.framesForwardKinematics(model, data, q)
+    sole = [f for f in model.frames if f.parentJoint == legs["right"]["ankle_roll"]
+            and "sole" in f.name.lower()][0]
+    return float(com[2] - data.oMf[model.getFrameId(sole.name)].translation[2])
+
+
+def _massless_links(urdf: Path) -> tuple[str, ...]:
+    """The links without an inertial (PyBullet gives each 1 kg), fixed frames aside."""
+    robot = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
+                               build_collision_scene_graph=False, load_collision_meshes=False)
+    return tuple(sorted(link.name for link in robot.robot.links if link.inertial is None))

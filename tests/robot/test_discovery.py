@@ -1,0 +1,129 @@
+"""`stepover robot init`: what a humanoid's URDF says about the robot, checked against the
+hand-written HRP-2 robot.yaml, on TALOS (example-robot-data), and refused where it cannot
+hold."""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import shapely
+
+from stepover_cli.config import load_robot_config
+from stepover_cli.config.yaml_input import read_yaml
+from stepover_cli.errors import InputError
+from stepover_cli.robot.discovery import HALF_SITTING_REACH, discover
+
+ROOT = Path(__file__).resolve().parents[2]
+HRP2 = ROOT / "robots" / "hrp2"
+
+
+def talos_files() -> tuple[Path, Path]:
+    share = [Path(p) / "cmeel.prefix" / "share" / "example-robot-data" / "robots" / "talos_data"
+             for p in sys.path]
+    folder = next((f for f in share if f.is_dir()), None)
+    if folder is None:
+        pytest.fail("example-robot-data is a test dependency: TALOS's URDF is not installed")
+    return folder / "robots" / "talos_reduced.urdf", folder / "srdf" / "talos.srdf"
+
+
+@pytest.fixture(scope="module")
+def hrp2_found():
+    return discover(HRP2 / "hrp2.urdf")
+
+
+def test_hrp2_as_its_robot_yaml_describes_it(hrp2_found):
+    """Every field robot.yaml states as a fact of the URDF is found again: the legs' joints in
+    their roles, the shank links and soles, the sole rectangle, the ankle height, the chest,
+    head and arms."""
+    written = read_yaml(HRP2 / "robot.yaml")
+    found = hrp2_found.robot_yaml
+    for field in ("right_leg", "left_leg", "chest", "head", "right_arm", "left_arm", "sole",
+                  "ankle_height"):
+        assert found[field] == pytest.approx(written[field]) if field in ("sole",
+                                                                          "ankle_height") \
+            else found[field] == written[field], field
+    assert set(found["joint_names"]) == set(written["joint_names"])
+    assert hrp2_found.mass == pytest.approx(58.0)
+    assert hrp2_found.massless_links == ()
+
+
+def test_the_shank_outline_holds_the_hand_written_leg_layout(hrp2_found):
+    """The leg layout of robot.yaml (Guan et al.'s points) lies within the outline found
+    from the shank's collision geometry, or within its 2 mm simplification of it, and the
+    outline's front (shin) is ahead of its back (calf)."""
+    layout = hrp2_found.robot_yaml["leg_layout"]
+    outline = shapely.Polygon(layout["shin"] + layout["calf"][1:-1])
+    written = read_yaml(HRP2 / "robot.yaml")["leg_layout"]
+    for point in written["shin"] + written["calf"]:
+        assert outline.buffer(0.002).contains(shapely.Point(point)), point
+    assert np.mean(np.array(layout["shin"])[:, 0]) > 0.0 > np.mean(np.array(layout["calf"])[:, 0])
+    assert layout["shin"][-1] == layout["calf"][0] and layout["calf"][-1] == layout["shin"][0]
+
+
+def test_the_computed_half_sitting_stands_the_ankle_beneath_the_hip_foot_flat(hrp2_found):
+    robot = hrp2_found.robot_yaml
+    model = pin.buildModelFromUrdf(str(HRP2 / "hrp2.urdf"), pin.JointModelFreeFlyer())
+    data = model.createData()
+    q = pin.neutral(model)
+    for name, deg in zip(robot["right_leg"]["joints"], robot["half_sitting_deg"]["leg"]):
+        q[model.joints[model.getJointId(name)].idx_q] = math.radians(deg)
+    pin.framesForwardKinematics(model, data, q)
+    hip = data.oMi[model.getJointId(robot["right_leg"]["joints"][2])].translation
+    ankle = data.oMi[model.getJointId(robot["right_leg"]["joints"][4])].translation
+    sole = data.oMf[model.getFrameId(robot["right_leg"]["sole_frame"])]
+    assert ankle[:2] == pytest.approx(hip[:2], abs=1e-6)  # angles kept to 1e-6 deg
+    assert np.linalg.norm(hip - ankle) == pytest.approx(HALF_SITTING_REACH * 0.6, abs=1e-6)
+    assert sole.rotation == pytest.approx(np.eye(3), abs=1e-6)
+    assert 0.75 < hrp2_found.com_height < 0.85
+
+
+def test_talos_from_its_urdf_and_srdf():
+    """TALOS (PAL Robotics; example-robot-data): the same leg roles in the same order, its
+    soles and shanks, its half-sitting from the SRDF, 90.27 kg; its arms begin with a joint
+    about z, which is reported (the step-over's arm swing turns the first arm joint)."""
+    urdf, srdf = talos_files()
+    found = discover(urdf, srdf)
+    robot = found.robot_yaml
+    assert robot["left_leg"]["joints"] == [f"leg_left_{i}_joint" for i in range(1, 7)]
+    assert robot["right_leg"]["sole_frame"] == "right_sole_link"
+    assert robot["right_leg"]["shank_link"] == "leg_right_4_link"
+    assert robot["chest"] == ["torso_1_joint", "torso_2_joint"]
+    assert robot["ankle_height"] == pytest.approx(0.107)
+    assert robot["half_sitting_deg"]["leg"][3] == pytest.approx(math.degrees(0.859395))
+    assert found.mass == pytest.approx(90.272192)
+    assert {g.field for g in found.guesses} >= {"right_arm", "left_arm", "sole", "leg_layout"}
+    assert 0.8 < found.com_height < 0.95
+
+
+def test_a_leg_of_five_joints_is_refused(tmp_path):
+    text = (HRP2 / "hrp2.urdf").read_text()
+    start = text.index('<joint name="RLEG_JOINT5"')
+    text = text[:start] + text[start:].replace('type="revolute"', 'type="fixed"', 1)
+    urdf = tmp_path / "five.urdf"
+    urdf.write_text(text)
+    (tmp_path / "meshes").symlink_to(HRP2 / "meshes")
+    with pytest.raises(InputError, match=r"right leg.*six revolute joints.*5: RLEG_JOINT0"):
+        discover(urdf)
+
+
+def test_robot_init_writes_a_robot_directory_the_planner_loads(tmp_path):
+    out = tmp_path / "my-robot"
+    done = subprocess.run([sys.executable, "-m", "stepover_cli", "robot", "init",
+                           str(HRP2 / "hrp2.urdf"), "-o", str(out), "--name", "mine"],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
+    assert "check leg_layout" in done.stdout and "58.00 kg" in done.stdout
+    config = load_robot_config(out / "robot.yaml")
+    assert config.name == "mine" and config.urdf_path == (HRP2 / "hrp2.urdf").resolve()
+
+
+def test_robot_init_of_a_missing_urdf_is_a_one_line_input_error(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "stepover_cli", "robot", "init",
+                           str(tmp_path / "none.urdf"), "-o", str(tmp_path / "out")],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 2 and len(done.stderr.strip().splitlines()) == 1
+    assert "none.urdf" in done.stderr and not (tmp_path / "out").exists()
