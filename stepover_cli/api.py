@@ -181,25 +181,27 @@ def envelope(output: str | Path, heights=None, widths=None, yaws_deg=None, later
 def init_robot(urdf: str | Path, output: str | Path, srdf: str | Path | None = None,
                name: str | None = None):
     """Write ``output``/robot.yaml for the humanoid ``urdf`` (robot/discovery.py), the URDF
-    referred to where it is, and load it back as the planner would: a robot.yaml that does
+    referred to where it is (by its package:// URI when an installed package holds it), and
+    load it back as the planner would: a robot.yaml that does
     not load is not left behind. Returns the Discovery."""
     import os
 
     import yaml
 
     from .atomic import write_text
-    from .config import load_robot_config
+    from .config import load_robot_config, packages
     from .robot import load_robot
     from .robot.discovery import discover
 
-    urdf, output = Path(urdf), Path(output)
+    urdf, output = _installed_or_path(str(urdf)), Path(output)
     if not urdf.is_file():
         raise InputError(urdf, "", "an existing URDF file", str(urdf))
-    found = discover(urdf, None if srdf is None else Path(srdf))
+    found = discover(urdf, None if srdf is None else _installed_or_path(str(srdf)))
     check_writable(output / "robot.yaml")
     output.mkdir(parents=True, exist_ok=True)
     mapping = dict(found.robot_yaml, name=name or found.robot_yaml["name"],
-                   urdf=os.path.relpath(urdf.resolve(), output.resolve()))
+                   urdf=packages.uri_of(urdf) or os.path.relpath(urdf.resolve(),
+                                                                 output.resolve()))
     header = [f"# robot.yaml for {urdf.name}, written by `stepover robot init`.",
               "# Check these values, found by rules that may not hold for this robot:"]
     header += [f"#   {g.field}: {g.reason}" for g in found.guesses]
@@ -212,3 +214,12 @@ def init_robot(urdf: str | Path, output: str | Path, srdf: str | Path | None = N
         target.unlink(missing_ok=True)
         raise
     return found
+
+
+def _installed_or_path(given: str) -> Path:
+    """The file ``given`` names: a path, or a package:// URI of an installed package."""
+    from .config import packages
+
+    if given.startswith(packages.SCHEME):
+        return packages.resolve(given) or Path(given)
+    return Path(given)

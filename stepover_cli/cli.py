@@ -266,16 +266,17 @@ def robot_build(robot_dir, as_json):
 
 
 @robot.command("init")
-@click.argument("urdf", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("urdf")
 @click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path),
               default=Path("robot"), show_default=True, help="Robot directory to write.")
-@click.option("--srdf", type=click.Path(dir_okay=False, path_type=Path),
-              help="SRDF whose group state 'half_sitting' gives the standing posture.")
+@click.option("--srdf", help="SRDF (a path or a package:// URI) whose group state "
+              "'half_sitting' gives the standing posture.")
 @click.option("--name", help="The robot's name (default: the URDF's file name).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
 def robot_init(urdf, output, srdf, name, as_json):
-    """Write a robot directory (robot.yaml referring to URDF) for a humanoid with 6-joint
-    legs, and say what was guessed and must be checked."""
+    """Write a robot directory (robot.yaml referring to URDF, a path or a package:// URI of
+    an installed package) for a humanoid with 6-joint legs, and say what was guessed and
+    must be checked."""
     preload(".api", ".robot.discovery")
     from .api import init_robot
 

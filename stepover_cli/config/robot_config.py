@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from . import packages
 from .schema import from_mapping, spec
 from .yaml_input import read_yaml
 
@@ -83,7 +84,8 @@ class RobotConfig:
     """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder."""
 
     name: str = spec()
-    urdf: str = spec(doc="the URDF file, relative to robot.yaml or absolute")
+    urdf: str = spec(doc="the URDF file: relative to robot.yaml, absolute, or a "
+                          "package://PACKAGE/PATH of an installed package")
     joint_names: tuple[str, ...] = spec(doc="the joint names in .pos column order")
     right_leg: Leg = spec()
     left_leg: Leg = spec()
@@ -100,7 +102,11 @@ class RobotConfig:
 
     @property
     def urdf_path(self) -> Path:
-        """The URDF's path: ``urdf`` resolved against the folder of robot.yaml."""
+        """The URDF's path: ``urdf`` resolved against the folder of robot.yaml, or in the
+        installed packages (config/packages.py) for a package:// URI (the URI itself, as a
+        path, when no package holds it)."""
+        if self.urdf.startswith(packages.SCHEME):
+            return packages.resolve(self.urdf) or Path(self.urdf)
         return (Path(self.path).parent / self.urdf).resolve()
 
     def leg(self, side: str) -> Leg:
@@ -152,5 +158,6 @@ def load_robot_config(path: str | Path) -> RobotConfig:
                          sole.length)
     robot = replace(robot, path=str(path.resolve()))
     if not robot.urdf_path.is_file():
-        raise InputError(path, "urdf", "an existing URDF file", str(robot.urdf))
+        raise InputError(path, "urdf", "an existing URDF file (a package:// URI: a file of an "
+                         "installed package)", str(robot.urdf))
     return robot

@@ -1,0 +1,43 @@
+"""Files of installed robot-model packages, named as package://PACKAGE/PATH URIs.
+
+Robot descriptions installed with pip (example-robot-data and the other packages built with
+cmeel) put their files under ``<site-packages>/cmeel.prefix/share/<package>/``; ROS-style
+installs under ``<prefix>/share/<package>/``. A robot.yaml may name its URDF by such a URI,
+so that it refers to the installed package on any machine rather than to a path of one.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+SCHEME = "package://"
+
+
+def share_folders() -> list[Path]:
+    """The folders holding installed packages' share trees, in search order."""
+    folders = [Path(entry) / "cmeel.prefix" / "share" for entry in sys.path if entry]
+    folders.append(Path(sys.prefix) / "share")
+    return [f for f in dict.fromkeys(folders) if f.is_dir()]
+
+
+def resolve(uri: str) -> Path | None:
+    """The installed file a package:// URI names, or None when no package holds it."""
+    package, _, rest = uri[len(SCHEME):].partition("/")
+    for folder in share_folders():
+        candidate = folder / package / rest
+        if candidate.is_file():
+            return candidate.resolve()
+    return None
+
+
+def uri_of(path: Path) -> str | None:
+    """The package:// URI of a file inside an installed package's share tree, else None."""
+    path = path.resolve()
+    for folder in share_folders():
+        try:
+            inside = path.relative_to(folder.resolve())
+        except ValueError:
+            continue
+        return SCHEME + inside.as_posix()
+    return None
