@@ -2,7 +2,8 @@
 # (jrl-walkgen). "chosen" marks a value the paper does not give.
 name: paper
 preview:                      # section II, Kajita et al. 2003
-  com_height: 0.814           # z_c, m (HRP-2)
+  com_height: 0.814           # z_c, m (HRP-2; null: the robot's CoM height at half-sitting,
+                              # and a value 2 cm or more from the robot's is warned of)
   dt: 0.005                   # T, s
   preview_time: 1.6           # s: NL = 320 samples
   q_error: 1.0                # LQ weight on the ZMP error (Kajita et al. 2003)

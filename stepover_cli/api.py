@@ -33,7 +33,8 @@ if TYPE_CHECKING:
 @dataclass(frozen=True, eq=False)
 class PlanResult:
     """A planned motion: the Plan (motion and decisions), the summary, where it went, the
-    profile it was planned with (the effective one) and the parameter search (or None)."""
+    profile it was planned with (the effective one), the parameter search (or None) and the
+    warnings on the profile's figures against the robot's (planner/robot_fit.py)."""
 
     plan: Plan
     robot: Robot
@@ -41,6 +42,7 @@ class PlanResult:
     files: tuple[Path, ...]
     profile: Profile
     search: SearchResult | None
+    warnings: tuple[str, ...] = ()
 
     @property
     def motion(self):
@@ -60,6 +62,7 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     """
     from .motion.plan_file import summary
     from .motion.writers import check_replaceable, write_motion
+    from .planner.robot_fit import fitted
     from .planner.search.choose import plan_choosing
     from .robot import load_robot
 
@@ -77,6 +80,7 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
         check_replaceable(Path(output))
         check_writable(output)
     loaded = load_robot(robot_config)
+    profile_values, warnings = fitted(profile_values, loaded)
     chosen = plan_choosing(loaded, spec.obstacle, profile_values, progress)
     files: tuple[Path, ...] = ()
     if output is not None:
@@ -85,7 +89,8 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
                   else str(profile_given)}
         files = tuple(write_motion(chosen, loaded, Path(output), basename, inputs))
     return PlanResult(plan=chosen.plan, robot=loaded, summary=summary(chosen.plan),
-                      files=files, profile=chosen.profile, search=chosen.search)
+                      files=files, profile=chosen.profile, search=chosen.search,
+                      warnings=warnings)
 
 
 def with_search_budget(profile: Profile, budget: int) -> Profile:

@@ -141,12 +141,15 @@ def plan(obstacle, output, robot, profile, basename, search_budget, as_json):
                           name=basename, search_budget=search_budget, progress=update)
     searched = result.search
     info = dict(result.summary, output=str(output), files=sorted(p.name for p in result.files),
+                warnings=list(result.warnings),
                 search=None if searched is None else {
                     "trials": len(searched.trials), "objective": searched.best_objective,
                     "seed": searched.seed, "sampler": searched.sampler})
     if as_json:
         emit_json(info)
         return
+    for warning in result.warnings:
+        click.echo(f"warning: {warning}", err=True)
     click.echo(f"feasible: step length {info['step_length']:.3f} m, hip height "
                f"{info['hip_height']:.3f} m, motion {info['duration']:.2f} s")
     click.echo(f"ZMP error max {info['zmp_error_max_stage1'] * 1000:.1f} mm before, "
@@ -212,11 +215,14 @@ def plot(motion_dir, output, fmt, as_json):
 
 @main.command()
 @click.option("--profile", help="Profile name or path.")
-@click.option("--com-height", type=float, help="CoM height z_c in metres (default: profile's).")
+@click.option("--com-height", type=float, help="CoM height z_c in metres (default: profile's, "
+              "or the robot's where the profile leaves it null).")
+@click.option("--robot", help="The robot whose CoM height a null preview.com_height takes "
+              "(default: hrp2).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
               help="Write to FILE instead of stdout.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object on stdout.")
-def gains(profile, com_height, output, as_json):
+def gains(profile, com_height, robot, output, as_json):
     """Print the preview-control gains in the layout of PreviewControlParameters.ini."""
     preload(".planner.preview_control")
     from .config import resolve_profile
@@ -226,8 +232,15 @@ def gains(profile, com_height, output, as_json):
     if com_height is not None and not 0.0 < com_height <= MAX_COM_HEIGHT:
         raise InputError("gains", "--com-height", f"a height in metres in (0, {MAX_COM_HEIGHT:g}]",
                          com_height)
-    gains_ = preview_gains(com_height or settings.com_height, settings.dt, settings.preview_time,
-                           settings.q_error, settings.r_input)
+    z_c = com_height or settings.com_height
+    if z_c is None:
+        from .config import resolve_robot
+        from .planner.robot_fit import com_height as robot_com_height
+        from .robot import load_robot
+
+        z_c = robot_com_height(load_robot(resolve_robot(robot or "hrp2")))
+    gains_ = preview_gains(z_c, settings.dt, settings.preview_time, settings.q_error,
+                           settings.r_input)
     text = format_gains_ini(gains_)
     if output is not None:
         output.write_text(text, encoding="utf-8")

@@ -32,6 +32,16 @@ def test_plan_json_is_one_object_and_exit_0(tmp_path):
     assert info["feasible"] is True
     assert {"paper-15x5.pos", "paper-15x5.zmp", "paper-15x5.waist", "plan.json",
             "timeseries.csv"} <= set(info["files"])
+    assert info["warnings"] == []       # the paper's z_c is HRP-2's
+
+
+def test_a_profile_com_height_far_from_the_robots_is_warned_of(tmp_path):
+    profile = tmp_path / "tall.yaml"
+    profile.write_text("name: tall\npreview:\n  com_height: 0.95\n")
+    result = run("plan", SAMPLE, "-o", tmp_path / "m", "--profile", profile)
+    assert result.exit_code == 0, result.output
+    assert "warning: " in result.stderr and "preview.com_height 0.950 m" in result.stderr
+    assert "warning" not in result.stdout
 
 
 def test_infeasible_obstacle_exits_3_with_reason_and_writes_nothing(tmp_path):

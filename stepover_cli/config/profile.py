@@ -43,7 +43,9 @@ def duration(default: float) -> float:
 class PreviewSettings:
     """Cart-table preview control (section II): z_c, T, preview window, LQ weights."""
 
-    com_height: float = length(0.814)
+    com_height: float | None = spec(0.814, check="positive", maximum=MAX_LENGTH,
+                                    doc="a positive length in metres, or null: the robot's "
+                                    "CoM height at half-sitting")
     dt: float = duration(0.005)
     preview_time: float = duration(1.6)
     q_error: float = spec(1.0, check="positive", doc="a positive weight")
