@@ -20,6 +20,7 @@ import pinocchio as pin
 
 from ..constants import GRAVITY
 from ..robot.model import Robot
+from ..robot.reduced import locked_where_still
 
 
 def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -42,25 +43,36 @@ def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, 
     return v, np.gradient(v, dt, axis=0)
 
 
-def multibody_zmp(robot: Robot, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+def multibody_zmp(robot: Robot, q: np.ndarray, dt: float, com: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
     """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame.
 
-    A run of samples with the same q, v and a (the robot standing still) has one centroidal
-    momentum rate, computed once."""
-    model = robot.model
+    ``com`` is the CoM of q when the caller has it (the whole-body IK's own: Pinocchio's
+    centerOfMass of the same configurations), else Pinocchio's of the momentum rate. A run
+    of samples with the same q, v and a (the robot standing still) has one centroidal
+    momentum rate, computed once; the joints the motion holds still are locked
+    (robot/reduced.locked_where_still)."""
+    part = locked_where_still(robot, q)
+    model = part.model
+    q = q[:, part.q_index]
     v, a = velocities(model, q, dt)
     state = np.column_stack([q, v, a])
     first = np.flatnonzero(np.concatenate([[True], (state[1:] != state[:-1]).any(axis=1)]))
     run = np.repeat(np.arange(len(first)), np.diff(np.append(first, len(q))))
     data = model.createData()
-    mass = robot.mass
-    out = np.empty((len(first), 6))
-    com = np.empty((len(first), 3))
-    for i, k in enumerate(first):
-        out[i] = pin.computeCentroidalMomentumTimeVariation(model, data, q[k], v[k], a[k]).vector
-        com[i] = data.com[0]
-    out, com = out[run], com[run]
-    force = out[:, :3] + mass * np.array([0.0, 0.0, GRAVITY])
+    rate = pin.computeCentroidalMomentumTimeVariation
+    if com is None:
+        com = np.empty((len(first), 3))
+        rates = []
+        for i, k in enumerate(first):
+            rates.append(rate(model, data, q[k], v[k], a[k]))
+            com[i] = data.com[0]
+        com = com[run]
+    else:
+        rates = [rate(model, data, qk, vk, ak) for qk, vk, ak in zip(q[first], v[first], a[first])]
+    # each Force returned is a copy whose .vector views its memory: kept alive until read
+    out = np.array([f.vector for f in rates])[run]
+    force = out[:, :3] + robot.mass * np.array([0.0, 0.0, GRAVITY])
     moment = out[:, 3:]
     zmp = np.column_stack([
         com[:, 0] - (com[:, 2] * force[:, 0] + moment[:, 1]) / force[:, 2],

@@ -248,7 +248,7 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
     solution = solve_whole_body(robot, stage1.com, body.root_height, body.root_yaw, ref.feet,
                                 joints, None)
     miss = solution.miss
-    zmp1, com = multibody_zmp(robot, solution.q, settings.dt)
+    zmp1, com = multibody_zmp(robot, solution.q, settings.dt, solution.com)
     zmp, target = zmp1, stage1
     for _ in range(settings.second_stage_passes if settings.second_stage else 0):
         previous, target = target, correct(preview, target, zmp - ref.zmp)
@@ -256,7 +256,7 @@ def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSetting
                                     ref.feet, joints,
                                     solution.start_for(target.com - previous.com))
         miss = np.maximum(miss, solution.miss)
-        zmp, com = multibody_zmp(robot, solution.q, settings.dt)
+        zmp, com = multibody_zmp(robot, solution.q, settings.dt, solution.com)
     return Stages(q=solution.q, legs=solution.legs, zmp1=zmp1, zmp2=zmp, com=com,
                   com_stage1=stage1.com, miss=miss)
 

@@ -16,6 +16,7 @@ from ..errors import SolverError
 from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
 from ..robot.posture import com_positions, configuration
+from ..robot.reduced import locked_where_still
 from .trajectories import FeetMotion
 
 ITERATIONS = 12
@@ -50,12 +51,14 @@ class Start:
 
 @dataclass(frozen=True, eq=False)
 class WholeBody:
-    """A whole-body configuration series: q (N, nq), the leg solutions by side, the last
-    secant slopes d(CoM)/d(root) (N, 2) of the CoM fit and its miss (N,), m: the largest
-    horizontal CoM error left (below TOLERANCE where the fit converged)."""
+    """A whole-body configuration series: q (N, nq), the leg solutions by side, the CoM
+    (N, 3) of q (world frame, Pinocchio's, as the fit last computed it), the last secant
+    slopes d(CoM)/d(root) (N, 2) of the CoM fit and its miss (N,), m: the largest horizontal
+    CoM error left (below TOLERANCE where the fit converged)."""
 
     q: np.ndarray
     legs: dict[str, LegSolution]
+    com: np.ndarray
     slope: np.ndarray
     miss: np.ndarray
 
@@ -63,7 +66,7 @@ class WholeBody:
         """The solution at the samples ``keep`` (a slice or an index array)."""
         return WholeBody(q=self.q[keep],
                          legs={side: leg.cropped(keep) for side, leg in self.legs.items()},
-                         slope=self.slope[keep], miss=self.miss[keep])
+                         com=self.com[keep], slope=self.slope[keep], miss=self.miss[keep])
 
     def start_for(self, com_shift: np.ndarray) -> Start:
         """The start of a fit of the CoM targets shifted by ``com_shift`` (N, 2): each root
@@ -93,7 +96,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     """
     key = np.column_stack([com_xy, root_height, root_yaw, joints]
                           + [feet.position[s] for s in robot.legs]
-                          + [feet.rotation(s).reshape(len(com_xy), -1) for s in robot.legs]
+                          + [feet.pitch[s] for s in robot.legs] + [feet.yaw[s] for s in robot.legs]
                           + ([] if start is None else [start.root_xy, start.slope]))
     new = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
     if not new.all():
@@ -106,8 +109,10 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     slope = np.full_like(com_xy, INITIAL_SLOPE) if start is None else start.slope.copy()
     q = configuration(robot, np.column_stack([root_xy, root_height]),
                       rotation_about("z", root_yaw), joints)
+    moving = locked_where_still(robot, q, sum((leg.joint_q for leg in robot.legs.values()), ()))
     root_rot = root_rotation(q)
     legs = {side: None for side in robot.legs}
+    com = np.empty((len(com_xy), 3))
     miss = np.zeros(len(com_xy))
     active = np.arange(len(com_xy))
     previous = None
@@ -119,22 +124,23 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                                  feet.position[side][active], sole_rot[side][active])
             q[np.ix_(active, leg.joint_q)] = solution.angles
             legs[side] = _merge(legs[side], solution, active)
-        com = com_positions(robot, q[active])[:, :2]
-        error = com_xy[active] - com
+        com[active] = com_positions(robot, q[active], moving)
+        com_now = com[active, :2]
+        error = com_xy[active] - com_now
         miss[active] = np.abs(error).max(axis=1)
         if previous is not None:
             moved = root_xy[active] - previous[0]
             ok = np.abs(moved) > MOVED
             rates = slope[active]
-            rates[ok] = np.clip((com - previous[1])[ok] / moved[ok], *SLOPE_RANGE)
+            rates[ok] = np.clip((com_now - previous[1])[ok] / moved[ok], *SLOPE_RANGE)
             slope[active] = rates
-        keep = np.abs(error).max(axis=1) >= TOLERANCE
+        keep = miss[active] >= TOLERANCE
         if not keep.any():
             break
-        previous = (root_xy[active][keep], com[keep])
+        previous = (root_xy[active][keep], com_now[keep])
         root_xy[active] += error / slope[active]
         active = active[keep]
-    return WholeBody(q=q, legs=legs, slope=slope, miss=miss)
+    return WholeBody(q=q, legs=legs, com=com, slope=slope, miss=miss)
 
 
 def check_fit(miss: np.ndarray, times: np.ndarray) -> None:

@@ -10,6 +10,7 @@ import numpy as np
 import pinocchio as pin
 
 from .model import Robot
+from .reduced import ReducedModel, carrying
 
 
 def configuration(robot: Robot, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -73,25 +74,28 @@ def half_sitting_joints(robot: Robot) -> np.ndarray:
 
 def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
                      ) -> tuple[np.ndarray, np.ndarray]:
-    """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames."""
+    """World positions (N, F, 3) and rotations (N, F, 3, 3) of the given Pinocchio frames
+    (computed on the model of the joints that carry them, robot/reduced.carrying)."""
     q = np.atleast_2d(q)
-    model = robot.model
+    part = carrying(robot, tuple(frames))
+    model = part.model
     data = model.createData()
-    xyz = np.empty((len(q), len(frames), 3))
-    rot = np.empty((len(q), len(frames), 3, 3))
-    for k, qk in enumerate(q):
+    ids = [part.frame(f, robot.model) for f in frames]
+    placements = np.empty((len(q), len(frames), 4, 4))
+    for k, qk in enumerate(q[:, part.q_index]):
         pin.forwardKinematics(model, data, qk)
-        for j, f in enumerate(frames):
-            placement = pin.updateFramePlacement(model, data, f)
-            xyz[k, j] = placement.translation
-            rot[k, j] = placement.rotation
-    return xyz, rot
+        placements[k] = [pin.updateFramePlacement(model, data, f).homogeneous for f in ids]
+    return placements[:, :, :3, 3], placements[:, :, :3, :3]
 
 
-def com_positions(robot: Robot, q: np.ndarray) -> np.ndarray:
-    """Whole-body centre of mass (N, 3) in the world frame."""
+def com_positions(robot: Robot, q: np.ndarray, part: ReducedModel | None = None
+                  ) -> np.ndarray:
+    """Whole-body centre of mass (N, 3) in the world frame, computed on ``part`` (a model
+    with joints that q holds still locked, robot/reduced.py) or on the full model."""
     q = np.atleast_2d(q)
-    model = robot.model
+    if part is not None:
+        q = q[:, part.q_index]
+    model = robot.model if part is None else part.model
     data = model.createData()
     return np.array([pin.centerOfMass(model, data, qk, False) for qk in q])
 
