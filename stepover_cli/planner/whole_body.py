@@ -105,41 +105,48 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
             robot, com_xy[first], root_height[first], root_yaw[first], feet.cropped(first),
             joints[first], None if start is None else start.cropped(first))
         return part.cropped(np.cumsum(new) - 1)
-    root_xy = com_xy.copy() if start is None else start.root_xy.copy()
-    slope = np.full_like(com_xy, INITIAL_SLOPE) if start is None else start.slope.copy()
-    q = configuration(robot, np.column_stack([root_xy, root_height]),
+    n = len(com_xy)
+    root_now = com_xy.copy() if start is None else start.root_xy.copy()
+    slope_now = np.full_like(com_xy, INITIAL_SLOPE) if start is None else start.slope.copy()
+    q = configuration(robot, np.column_stack([root_now, root_height]),
                       rotation_about("z", root_yaw), joints)
     moving = locked_where_still(robot, q, sum((leg.joint_q for leg in robot.legs.values()), ()))
-    root_rot = root_rotation(q)
-    legs = {side: None for side in robot.legs}
-    com = np.empty((len(com_xy), 3))
-    miss = np.zeros(len(com_xy))
-    active = np.arange(len(com_xy))
+    angles = {side: np.empty((n, len(leg.joint_q))) for side, leg in robot.legs.items()}
+    reachable = {side: np.empty(n, dtype=bool) for side in robot.legs}
+    reach = {side: np.empty(n) for side in robot.legs}
+    com, slope, miss = np.empty((n, 3)), np.empty((n, 2)), np.zeros(n)
+    # the samples still iterating, and their inputs and state, shrunk as samples converge
+    active = np.arange(n)
+    q_now, root_rot, target = q.copy(), root_rotation(q), com_xy
+    soles = {side: (feet.position[side], feet.rotation(side)) for side in robot.legs}
     previous = None
-    sole_rot = {side: feet.rotation(side) for side in robot.legs}
     for _ in range(ITERATIONS):
-        q[active, :2] = root_xy[active]
+        q_now[:, :2] = root_now
         for side, leg in robot.legs.items():
-            solution = solve_leg(robot, side, q[active], root_rot[active],
-                                 feet.position[side][active], sole_rot[side][active])
-            q[np.ix_(active, leg.joint_q)] = solution.angles
-            legs[side] = _merge(legs[side], solution, active)
-        com[active] = com_positions(robot, q[active], moving)
-        com_now = com[active, :2]
-        error = com_xy[active] - com_now
-        miss[active] = np.abs(error).max(axis=1)
+            solution = solve_leg(robot, side, q_now, root_rot, *soles[side])
+            q_now[:, leg.joint_q] = solution.angles
+            angles[side][active] = solution.angles
+            reachable[side][active], reach[side][active] = solution.reachable, solution.reach
+        com_now = com_positions(robot, q_now, moving)
+        q[active], com[active] = q_now, com_now
+        error = target - com_now[:, :2]
+        miss_now = np.abs(error).max(axis=1)
+        miss[active] = miss_now
         if previous is not None:
-            moved = root_xy[active] - previous[0]
+            moved = root_now - previous[0]
             ok = np.abs(moved) > MOVED
-            rates = slope[active]
-            rates[ok] = np.clip((com_now - previous[1])[ok] / moved[ok], *SLOPE_RANGE)
-            slope[active] = rates
-        keep = miss[active] >= TOLERANCE
+            slope_now[ok] = np.clip((com_now[:, :2] - previous[1])[ok] / moved[ok], *SLOPE_RANGE)
+        slope[active] = slope_now
+        keep = miss_now >= TOLERANCE
         if not keep.any():
             break
-        previous = (root_xy[active][keep], com_now[keep])
-        root_xy[active] += error / slope[active]
-        active = active[keep]
+        previous = (root_now[keep], com_now[keep, :2])
+        root_now = (root_now + error / slope_now)[keep]
+        active, q_now, root_rot, target, slope_now = (
+            active[keep], q_now[keep], root_rot[keep], target[keep], slope_now[keep])
+        soles = {side: (xyz[keep], rot[keep]) for side, (xyz, rot) in soles.items()}
+    legs = {side: LegSolution(angles=angles[side], reachable=reachable[side], reach=reach[side])
+            for side in robot.legs}
     return WholeBody(q=q, legs=legs, com=com, slope=slope, miss=miss)
 
 
@@ -151,15 +158,6 @@ def check_fit(miss: np.ndarray, times: np.ndarray) -> None:
     if miss[k] > CONVERGED:
         raise SolverError(f"the whole-body CoM misses its target by {miss[k] * 1000:.3f} mm "
                           f"after {ITERATIONS} iterations, at t = {times[k]:.3f} s")
-
-
-def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
-    """``into`` with the samples ``rows`` replaced by ``part``."""
-    if into is None:
-        return part
-    angles, reachable, reach = into.angles.copy(), into.reachable.copy(), into.reach.copy()
-    angles[rows], reachable[rows], reach[rows] = part.angles, part.reachable, part.reach
-    return LegSolution(angles=angles, reachable=reachable, reach=reach)
 
 
 def check_legs(robot: Robot, legs: dict[str, LegSolution], times: np.ndarray) -> None:
