@@ -294,6 +294,22 @@ def segment_box_distance_bounds(a_world: np.ndarray, b_world: np.ndarray, box: S
     return (gap(np.minimum(a, b), np.maximum(a, b)), np.minimum(gap(a, a), gap(b, b)))
 
 
+def segments_near_box(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox) -> np.ndarray:
+    """Whether each segment's axis-aligned bounding box in the obstacle frame meets the box
+    (closed), (...): the segments whose lower bound of `segment_box_distance_bounds` is 0,
+    the only ones that can touch the box.
+
+    Args:
+        a_world, b_world: end points (..., 3) of the segments in the world frame (m).
+        box: the safety box.
+    """
+    a = to_obstacle_frame(a_world, box)
+    b = to_obstacle_frame(b_world, box)
+    low = np.array([-box.half_width_x, -box.half_length_y, 0.0])
+    high = np.array([box.half_width_x, box.half_length_y, box.height_z])
+    return ((np.minimum(a, b) <= high) & (np.maximum(a, b) >= low)).all(axis=-1)
+
+
 def _frames_along(directions: np.ndarray) -> np.ndarray:
     """Rotations (M, 3, 3) whose z axis is each unit direction (M, 3).
 

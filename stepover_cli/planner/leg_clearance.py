@@ -22,6 +22,13 @@ from ..config.robot_config import Sole
 from ..errors import InfeasibleError, InputError
 from ..robot.geometry import SegmentId, Segments
 
+CEILING_STRIDE = 10
+"""The mid-point distances that bound the legs' clearance from above are taken on every this
+many samples (any pairs give a bound; these are a tenth of the work and near the minimum)."""
+GAP_SLACK = 1e-9
+"""m added to the upper bound against which the extents' gaps are tested: a gap and a distance
+computed for the same pair may round apart (two soles side by side are as far apart as their
+gap)."""
 PARALLEL = 1e-12
 """Relative size of |d1 x d2|^2 against |d1|^2 |d2|^2 below which two segments are taken as
 parallel (any closest pair then lies at an end point of one of them)."""
@@ -75,20 +82,30 @@ def leg_clearance(segments: Segments, times: np.ndarray) -> LegClearance:
     """The smallest distance between a right-leg and a left-leg segment of ``segments``
     (N samples at ``times`` (N,) s), world frame.
 
-    Bounding spheres first: a pair's distance lies between |m_a - m_b| - h_a - h_b and
-    |m_a - m_b| (m the mid-points, h the half lengths), so only the pairs whose lower bound is
-    within the smallest upper bound can hold the minimum; those get their exact distance.
+    Bounds first: the distance between the mid-points of any pair (on every CEILING_STRIDE-th
+    sample) bounds the smallest distance from above; a pair's distance is at least the gap
+    between the two segments' extents along the world y axis (the legs stand side by side
+    along it), and at least |m_a - m_b| - h_a - h_b (m the mid-points, h the half lengths).
+    Only the pairs whose lower bounds are within the smallest upper bound can hold the
+    minimum; those get their exact distance, the others cannot hold it.
     """
     right = np.flatnonzero(segments.of_side("right"))
     left = np.flatnonzero(segments.of_side("left"))
-    middle = 0.5 * (segments.start + segments.end)
-    half = 0.5 * np.linalg.norm(segments.end - segments.start, axis=-1)
-    apart = np.linalg.norm(middle[:, right, None] - middle[:, None, left], axis=-1)
-    lower = apart - half[:, right, None] - half[:, None, left]
-    k, i, j = np.nonzero(lower <= apart.min())
+    start, end = segments.start, segments.end
+    middle = 0.5 * (start + end)
+    sparse = middle[::CEILING_STRIDE]
+    ceiling = np.linalg.norm(sparse[:, right, None] - sparse[:, None, left], axis=-1).min()
+    low, high = np.minimum(start[..., 1], end[..., 1]), np.maximum(start[..., 1], end[..., 1])
+    gap_y = np.maximum(low[:, None, left] - high[:, right, None],
+                       low[:, right, None] - high[:, None, left])
+    k, i, j = np.nonzero(gap_y <= ceiling + GAP_SLACK)
     a, b = right[i], left[j]
-    exact = segment_distances(segments.start[k, a], segments.end[k, a], segments.start[k, b],
-                              segments.end[k, b])
+    apart = np.linalg.norm(middle[k, a] - middle[k, b], axis=-1)
+    lower = (apart - 0.5 * np.linalg.norm(end[k, a] - start[k, a], axis=-1)
+             - 0.5 * np.linalg.norm(end[k, b] - start[k, b], axis=-1))
+    near = lower <= min(ceiling, apart.min())
+    k, a, b = k[near], a[near], b[near]
+    exact = segment_distances(start[k, a], end[k, a], start[k, b], end[k, b])
     best = int(np.argmin(exact))
     return LegClearance(float(exact[best]), segments.ids[a[best]], segments.ids[b[best]],
                         float(times[k[best]]))

@@ -42,6 +42,7 @@ from .collision import (
     segment_box_distance,
     segment_box_distance_bounds,
     segments_hit_box,
+    segments_near_box,
 )
 from .delta_ds import delta_table
 from .feasibility import (
@@ -495,17 +496,18 @@ def motion_clearance(segments: Segments, times: np.ndarray, boxes: list[SafetyBo
     every CLEARANCE_PERIOD); InfeasibleError if any segment enters the first box (the safety
     box) anywhere in the motion (every sample).
 
-    Only the segments whose bounds (`segment_box_distance_bounds`) allow it are tested
-    exactly: those whose bounding box meets the safety box for the entry, those whose lower
-    bound is within the smallest upper bound for the clearance; the others cannot enter the
-    box or hold the minimum, so the results are those of testing every segment.
+    Only the segments whose bounds allow it are tested exactly: those whose bounding box
+    meets the safety box for the entry (`segments_near_box`), those whose lower bound
+    (`segment_box_distance_bounds`) is within the smallest upper bound for the clearance; the
+    others cannot enter the box or hold the minimum, so the results are those of testing
+    every segment.
     """
     a, b = segments.start, segments.end
     box = boxes[0]
     inner = dataclasses.replace(box, half_width_x=box.half_width_x - CONTACT_TOLERANCE,
                                 half_length_y=box.half_length_y - CONTACT_TOLERANCE,
                                 height_z=box.height_z - CONTACT_TOLERANCE)
-    near = segment_box_distance_bounds(a, b, inner)[0] == 0.0
+    near = segments_near_box(a, b, inner)
     hits = np.zeros(a.shape[:2], dtype=bool)
     hits[near] = segments_hit_box(a[near], b[near], inner)
     if hits.any():

@@ -12,6 +12,7 @@ from stepover_cli.planner.collision import (
     segment_box_distance,
     segments_hit_box,
     segments_intersect_2d,
+    segments_near_box,
     to_obstacle_frame,
 )
 
@@ -163,3 +164,19 @@ def test_segment_box_distance_is_zero_inside_and_through():
     a = np.array([[0.0, 0.0, 0.05], [-0.3, 0.0, 0.1]])
     b = np.array([[0.01, 0.1, 0.06], [0.3, 0.0, 0.1]])
     np.testing.assert_array_equal(segment_box_distance(_world(a), _world(b), BOX), [0.0, 0.0])
+
+
+def test_segments_near_box_holds_every_segment_that_touches_the_box():
+    """The bounding-box prefilter of the entry test: every segment coal finds touching the
+    box is near it, and a segment far from the box in its own axis-aligned extent is not."""
+    rng = np.random.default_rng(11)
+    low, high = np.array([-0.25, -0.8, -0.05]), np.array([0.25, 0.8, 0.35])
+    a = rng.uniform(low, high, size=(3000, 3))
+    b = a + rng.normal(scale=0.1, size=(3000, 3))
+    near = segments_near_box(_world(a), _world(b), BOX)
+    distance = segment_box_distance(_world(a), _world(b), BOX)
+    assert 0.1 < near.mean() < 0.9
+    assert np.all(near[distance < 1e-9])
+    assert np.all(segments_hit_box(_world(a[~near]), _world(b[~near]), BOX) == False)  # noqa: E712
+    above = np.array([[0.0, 0.0, BOX.height_z + 0.01]])
+    assert not segments_near_box(_world(above), _world(above + [0.1, 0.0, 0.0]), BOX)[0]

@@ -12,7 +12,7 @@ from stepover_cli.planner.leg_clearance import (
     leg_clearance,
     segment_distances,
 )
-from stepover_cli.robot.geometry import rotation_about, sole_segments
+from stepover_cli.robot.geometry import SegmentId, Segments, rotation_about, sole_segments
 
 
 def coal_distance(a0, a1, b0, b1) -> float:
@@ -93,3 +93,24 @@ def test_stance_width_narrower_than_the_soles_is_an_input_error(hrp2):
     with pytest.raises(InputError, match="walking.step_width: expected at least 0.160 m"):
         check_stance_width(sole, 0.0001, 0.02, "profile 'narrow'")
     check_stance_width(sole, 0.19, 0.02, "profile 'paper'")
+
+
+def test_closest_pair_is_the_one_of_every_pair_computed_exactly():
+    """Random legs of 12 segments each over 200 samples, drifting together: the bounds pick
+    the same pair, time and distance as the exact distance of every pair."""
+    rng = np.random.default_rng(3)
+    n, s = 200, 12
+    drift = np.linspace(0.0, 0.12, n)[:, None, None]
+    start = rng.uniform(-0.15, 0.15, (n, 2 * s, 3))
+    start[:, :s, 1] -= 0.2
+    start[:, s:, 1] += 0.2
+    start[:, :s, 1:2] += drift[:, :, :1]
+    end = start + rng.normal(scale=0.05, size=start.shape)
+    ids = tuple(SegmentId(side, "shin", i + 1) for side in ("right", "left") for i in range(s))
+    times = np.arange(n) * 0.005
+    clearance = leg_clearance(Segments(start, end, ids), times)
+    every = segment_distances(start[:, :s, None], end[:, :s, None], start[:, None, s:],
+                              end[:, None, s:])
+    k, i, j = np.unravel_index(np.argmin(every), every.shape)
+    assert clearance.distance == every[k, i, j]
+    assert (clearance.right, clearance.left, clearance.time) == (ids[i], ids[s + j], times[k])
