@@ -180,27 +180,31 @@ class Segments:
         return np.array([i.side == side for i in self.ids])
 
 
-def layout_segments_in_shank(layout: LegLayout) -> tuple[np.ndarray, np.ndarray, list]:
-    """The leg layout's segments in the shank frame (y = 0 plane): starts (S, 3), ends (S, 3)
-    and (part, index) of each, shin first."""
-    starts, ends, parts = [], [], []
-    for part, points in (("shin", layout.shin), ("calf", layout.calf)):
-        for i in range(len(points) - 1):
-            (xa, za), (xb, zb) = points[i], points[i + 1]
-            starts.append((xa, 0.0, za))
-            ends.append((xb, 0.0, zb))
+def layout_segments_in_shank(layout: LegLayout) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                         list]:
+    """The leg layout's segments in the shank frame (y = 0 plane): its points (P, 3), the
+    indices of each segment's start and end point (S,) and (part, index) of each, shin
+    first."""
+    points, starts, ends, parts = [], [], [], []
+    for part, outline in (("shin", layout.shin), ("calf", layout.calf)):
+        first = len(points)
+        points += [(x, 0.0, z) for x, z in outline]
+        for i in range(len(outline) - 1):
+            starts.append(first + i)
+            ends.append(first + i + 1)
             parts.append((part, i + 1))
-    return np.array(starts), np.array(ends), parts
+    return np.array(points), np.array(starts), np.array(ends), parts
 
 
-def _placed(local_a: np.ndarray, local_b: np.ndarray, parts: list, xyz: np.ndarray,
-            rot: np.ndarray) -> Segments:
-    """Local segments placed by one frame per side (N, 2, 3), (N, 2, 3, 3)."""
-    a = points_in_world(xyz, rot, local_a)
-    b = points_in_world(xyz, rot, local_b)
+def _placed(points: np.ndarray, starts: np.ndarray, ends: np.ndarray, parts: list,
+            xyz: np.ndarray, rot: np.ndarray) -> Segments:
+    """Local segments, from the points ``starts`` to the points ``ends`` of ``points``,
+    placed by one frame per side (N, 2, 3), (N, 2, 3, 3); each point placed once."""
+    placed = points_in_world(xyz, rot, points)
     n = len(xyz)
     ids = tuple(SegmentId(side, part, index) for side in SIDES for part, index in parts)
-    return Segments(a.reshape(n, -1, 3), b.reshape(n, -1, 3), ids)
+    return Segments(placed[:, :, starts].reshape(n, -1, 3), placed[:, :, ends].reshape(n, -1, 3),
+                    ids)
 
 
 def shank_segments(robot: Robot, shank_xyz: np.ndarray, shank_rot: np.ndarray) -> Segments:
@@ -214,7 +218,8 @@ def sole_segments(sole: Sole, sole_xyz: np.ndarray, sole_rot: np.ndarray) -> Seg
     (N, 2, 3, 3), right then left."""
     corners = sole.corners()
     parts = [("sole", i + 1) for i in range(len(corners))]
-    return _placed(corners, np.roll(corners, -1, axis=0), parts, sole_xyz, sole_rot)
+    order = np.arange(len(corners))
+    return _placed(corners, order, np.roll(order, -1), parts, sole_xyz, sole_rot)
 
 
 def thigh_segments(robot: Robot, q: np.ndarray, knee_xyz: np.ndarray) -> Segments:
