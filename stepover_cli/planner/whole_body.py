@@ -111,9 +111,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     q = configuration(robot, np.column_stack([root_now, root_height]),
                       rotation_about("z", root_yaw), joints)
     moving = locked_where_still(robot, q, sum((leg.joint_q for leg in robot.legs.values()), ()))
-    angles = {side: np.empty((n, len(leg.joint_q))) for side, leg in robot.legs.items()}
-    reachable = {side: np.empty(n, dtype=bool) for side in robot.legs}
-    reach = {side: np.empty(n) for side in robot.legs}
+    legs = {side: None for side in robot.legs}
     com, slope, miss = np.empty((n, 3)), np.empty((n, 2)), np.zeros(n)
     # the samples still iterating, and their inputs and state, shrunk as samples converge
     active = np.arange(n)
@@ -125,8 +123,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         for side, leg in robot.legs.items():
             solution = solve_leg(robot, side, q_now, root_rot, *soles[side])
             q_now[:, leg.joint_q] = solution.angles
-            angles[side][active] = solution.angles
-            reachable[side][active], reach[side][active] = solution.reachable, solution.reach
+            legs[side] = _merge(legs[side], solution, active)
         com_now = com_positions(robot, q_now, moving)
         q[active], com[active] = q_now, com_now
         error = target - com_now[:, :2]
@@ -145,8 +142,6 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
         active, q_now, root_rot, target, slope_now = (
             active[keep], q_now[keep], root_rot[keep], target[keep], slope_now[keep])
         soles = {side: (xyz[keep], rot[keep]) for side, (xyz, rot) in soles.items()}
-    legs = {side: LegSolution(angles=angles[side], reachable=reachable[side], reach=reach[side])
-            for side in robot.legs}
     return WholeBody(q=q, legs=legs, com=com, slope=slope, miss=miss)
 
 
@@ -158,6 +153,15 @@ def check_fit(miss: np.ndarray, times: np.ndarray) -> None:
     if miss[k] > CONVERGED:
         raise SolverError(f"the whole-body CoM misses its target by {miss[k] * 1000:.3f} mm "
                           f"after {ITERATIONS} iterations, at t = {times[k]:.3f} s")
+
+
+def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
+    """``into`` with the samples ``rows`` replaced by ``part``."""
+    if into is None:
+        return part
+    angles, reachable, reach = into.angles.copy(), into.reachable.copy(), into.reach.copy()
+    angles[rows], reachable[rows], reach[rows] = part.angles, part.reachable, part.reach
+    return LegSolution(angles=angles, reachable=reachable, reach=reach)
 
 
 def check_legs(robot: Robot, legs: dict[str, LegSolution], times: np.ndarray) -> None:
