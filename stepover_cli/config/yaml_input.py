@@ -29,13 +29,10 @@ class RefusedYAML(yaml.MarkedYAMLError):
         self.expected = expected
 
 
-class InputLoader(yaml.SafeLoader):
-    """PyYAML's safe loader without aliases and duplicate keys, with YAML 1.2 exponents."""
-
-    def compose_node(self, parent, index):
-        if self.check_event(yaml.AliasEvent):
-            raise RefusedYAML("YAML without aliases (*name)", self.peek_event().start_mark)
-        return super().compose_node(parent, index)
+class InputLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """PyYAML's safe loader without duplicate keys, with YAML 1.2 exponents: libyaml's parser
+    where PyYAML has it (some ten times faster), else PyYAML's own. Aliases are refused
+    before it composes anything (``refuse_aliases``)."""
 
     def construct_mapping(self, node, deep=False):
         seen = {}
@@ -50,6 +47,16 @@ class InputLoader(yaml.SafeLoader):
 
 InputLoader.add_implicit_resolver("tag:yaml.org,2002:float", EXPONENT_NUMBER,
                                   list("-+0123456789."))
+
+
+def refuse_aliases(text: str) -> None:
+    """RefusedYAML at the first alias (*name) of ``text``: an alias needs a '*', and only a
+    text with one is parsed for them (its events, nothing composed)."""
+    if "*" not in text:
+        return
+    for event in yaml.parse(text, Loader=InputLoader):
+        if isinstance(event, yaml.AliasEvent):
+            raise RefusedYAML("YAML without aliases (*name)", event.start_mark)
 
 
 def read_yaml(path: str | Path) -> dict:
@@ -69,6 +76,7 @@ def read_yaml(path: str | Path) -> dict:
     except UnicodeDecodeError as exc:
         raise InputError(path, "", f"UTF-8 text (byte {exc.start + 1} is not)") from None
     try:
+        refuse_aliases(text)
         data = yaml.load(text, Loader=InputLoader)
     except yaml.YAMLError as exc:
         raise InputError(path, "", _expected(exc)) from None
