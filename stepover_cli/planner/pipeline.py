@@ -67,6 +67,9 @@ CONTACT_TOLERANCE = 1e-3
 CLEARANCE_PERIOD = 0.02
 """s: the clearance to the boxes is measured on samples this far apart (the entry into the
 safety box is tested on every sample)."""
+DIFFERENCE_REACH = 2
+"""Samples back that the multibody ZMP of a sample depends on: its acceleration is the central
+difference of the velocities, each the central difference of the configurations."""
 GROUND_TOLERANCE = 1e-4
 """m: a sole corner this little below the ground counts as on it (a swing sole turning about
 its heel or toe at lift-off dips by micrometres between the samples of its splines)."""
@@ -239,25 +242,38 @@ def reference(robot: Robot, profile: Profile, box: SafetyBox, ds: DoubleSupport,
 
 
 def preview_stages(robot: Robot, preview: PreviewGains, settings: PreviewSettings,
-                   ref: Reference, stage1: PreviewResult, body: BodyMotion) -> Stages:
+                   ref: Reference, stage1: PreviewResult, body: BodyMotion,
+                   kept_from: int = 0) -> Stages:
     """Fig. 1: stage 1's CoM (``stage1 = track(preview, ref.zmp)``) through the whole-body IK
     to the multibody ZMP, then the second stage on the error Delta-ZMP = ZMP_multibody -
     ZMP_ref, its Delta-CoM subtracted from the CoM, and the IK again
     (``settings.second_stage_passes`` times on the remaining error). ``body`` is the
-    reference's or a variant of it (the arms held, for Fig. 5)."""
+    reference's or a variant of it (the arms held, for Fig. 5).
+
+    The samples before ``kept_from`` are planned for the preview stages to look ahead through
+    and are cut off afterwards: the last pass solves the samples from DIFFERENCE_REACH before
+    ``kept_from`` on (the multibody ZMP's differences reach that far back, so every kept
+    sample is what solving them all gives), and before them the Stages hold the previous
+    pass's motion."""
     joints = upper_body_joints(robot, body, len(ref.times))
     solution = solve_whole_body(robot, stage1.com, body.root_height, body.root_yaw, ref.feet,
                                 joints, None)
     miss = solution.miss
     zmp1, com = multibody_zmp(robot, solution.q, settings.dt, solution.com)
     zmp, target = zmp1, stage1
-    for _ in range(settings.second_stage_passes if settings.second_stage else 0):
+    passes = settings.second_stage_passes if settings.second_stage else 0
+    for done in range(1, passes + 1):
         previous, target = target, correct(preview, target, zmp - ref.zmp)
-        solution = solve_whole_body(robot, target.com, body.root_height, body.root_yaw,
-                                    ref.feet, joints,
-                                    solution.start_for(target.com - previous.com))
+        part = slice(max(0, kept_from - DIFFERENCE_REACH) if done == passes else 0, None)
+        start = solution.start_for(target.com - previous.com).cropped(part)
+        solution = solution.replaced(part, solve_whole_body(
+            robot, target.com[part], body.root_height[part], body.root_yaw[part],
+            ref.feet.cropped(part), joints[part], start))
         miss = np.maximum(miss, solution.miss)
-        zmp, com = multibody_zmp(robot, solution.q, settings.dt, solution.com)
+        solved = multibody_zmp(robot, solution.q[part], settings.dt, solution.com[part])
+        valid = slice(kept_from - part.start if part.start else 0, None)
+        zmp, com = zmp.copy(), com.copy()
+        zmp[part][valid], com[part][valid] = solved[0][valid], solved[1][valid]
     return Stages(q=solution.q, legs=solution.legs, zmp1=zmp1, zmp2=zmp, com=com,
                   com_stage1=stage1.com, miss=miss)
 
@@ -340,7 +356,7 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                                     GROUND_TOLERANCE)
         ref = reference(robot, profile, crossing.box, ds, steps, walking_root_height, pad)
         stage1 = track(preview, ref.zmp)
-        stages = preview_stages(robot, preview, profile.preview, ref, stage1, ref.body)
+        stages = preview_stages(robot, preview, profile.preview, ref, stage1, ref.body, pad)
         try:
             check_legs(robot, stages.legs, ref.times)
             check_fit(stages.miss, ref.times)
@@ -365,7 +381,7 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     no_arms = None
     if over.record_without_arms and over.arm_motion:
         held = dataclasses.replace(ref.body, arm_pitch=np.zeros_like(ref.body.arm_pitch))
-        without = preview_stages(robot, preview, pre, ref, stage1, held)
+        without = preview_stages(robot, preview, pre, ref, stage1, held, pad)
         check_fit(without.miss, ref.times)
         no_arms = without.q[keep, :2]
     ref, stages = ref.cropped(keep), stages.cropped(keep)

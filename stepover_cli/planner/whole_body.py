@@ -68,6 +68,17 @@ class WholeBody:
                          legs={side: leg.cropped(keep) for side, leg in self.legs.items()},
                          com=self.com[keep], slope=self.slope[keep], miss=self.miss[keep])
 
+    def replaced(self, rows: slice, part: WholeBody) -> WholeBody:
+        """This solution with the samples ``rows`` (a slice) replaced by ``part``."""
+        index = np.arange(len(self.q))[rows]
+        fields = {}
+        for name in ("q", "com", "slope", "miss"):
+            values = getattr(self, name).copy()
+            values[index] = getattr(part, name)
+            fields[name] = values
+        return WholeBody(legs={side: _merge(leg, part.legs[side], index)
+                               for side, leg in self.legs.items()}, **fields)
+
     def start_for(self, com_shift: np.ndarray) -> Start:
         """The start of a fit of the CoM targets shifted by ``com_shift`` (N, 2): each root
         shifted by the shift over its slope, the slopes carried on. The fit then needs fewer

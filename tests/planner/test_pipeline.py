@@ -303,3 +303,32 @@ def _reference_of(result):
     plan = result.plan
     return Reference(times=result.motion.times, zmp=result.motion.zmp_ref, feet=plan.feet,
                      body=plan.body)
+
+
+def test_the_last_pass_solves_only_what_is_kept(planned):
+    """The samples planned before t = 0 for the preview stages to look ahead through are
+    cut off: the last pass does not solve them, and the kept samples are those of solving
+    every sample, to the bit."""
+    from stepover_cli.planner.pipeline import (
+        gains,
+        padding,
+        preview_stages,
+        reference,
+        standing,
+    )
+    from stepover_cli.planner.preview_control import track
+
+    result, _ = planned
+    plan, robot, settings = result.plan, result.robot, result.profile.preview
+    preview = gains(settings)
+    pad = padding(settings, preview)
+    ref = reference(robot, result.profile, plan.box, plan.double_support, plan.footsteps,
+                    standing(robot).root_height, pad)
+    stage1 = track(preview, ref.zmp)
+    every = preview_stages(robot, preview, settings, ref, stage1, ref.body)
+    kept = preview_stages(robot, preview, settings, ref, stage1, ref.body, pad)
+    for name in ("q", "zmp1", "zmp2", "com", "miss"):
+        np.testing.assert_array_equal(getattr(kept, name)[pad:], getattr(every, name)[pad:])
+    for side, leg in kept.legs.items():
+        np.testing.assert_array_equal(leg.angles[pad:], every.legs[side].angles[pad:])
+    np.testing.assert_array_equal(kept.q[pad:, robot.pos_index], plan.motion.joints)
