@@ -21,6 +21,7 @@ import pinocchio as pin
 from ..constants import GRAVITY
 from ..robot.model import Robot
 from ..robot.reduced import locked_where_still
+from .runs import run_starts
 
 
 def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -56,8 +57,7 @@ def multibody_zmp(robot: Robot, q: np.ndarray, dt: float, com: np.ndarray | None
     model = part.model
     q = q[:, part.q_index]
     v, a = velocities(model, q, dt)
-    state = np.column_stack([q, v, a])
-    first = np.flatnonzero(np.concatenate([[True], (state[1:] != state[:-1]).any(axis=1)]))
+    first = np.flatnonzero(run_starts(q, v, a))
     run = np.repeat(np.arange(len(first)), np.diff(np.append(first, len(q))))
     data = model.createData()
     rate = pin.computeCentroidalMomentumTimeVariation

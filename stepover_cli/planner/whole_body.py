@@ -17,6 +17,7 @@ from ..robot import LegSolution, Robot, check_solution, root_rotation, solve_leg
 from ..robot.geometry import rotation_about
 from ..robot.posture import com_positions, configuration
 from ..robot.reduced import locked_where_still
+from .runs import run_starts
 from .trajectories import FeetMotion
 
 ITERATIONS = 12
@@ -105,11 +106,10 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     feet, joints and start: the robot standing still) is solved once: the fit of a sample
     does not depend on the others, so the result is the same as solving each.
     """
-    key = np.column_stack([com_xy, root_height, root_yaw, joints]
-                          + [feet.position[s] for s in robot.legs]
-                          + [feet.pitch[s] for s in robot.legs] + [feet.yaw[s] for s in robot.legs]
-                          + ([] if start is None else [start.root_xy, start.slope]))
-    new = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
+    new = run_starts(com_xy, root_height, root_yaw, joints,
+                     *[feet.position[s] for s in robot.legs], *[feet.pitch[s] for s in robot.legs],
+                     *[feet.yaw[s] for s in robot.legs],
+                     *([] if start is None else [start.root_xy, start.slope]))
     if not new.all():
         first = np.flatnonzero(new)
         part = solve_whole_body(
