@@ -1,16 +1,19 @@
 """The multibody ZMP of a planned motion (paper section II, Fig. 1).
 
-From the whole rigid-body model (every link's mass and inertia, Pinocchio): the rate of the
-centroidal momentum, dh_G = (m c'', dL_G/dt) about the CoM, gives the contact force
-f = m (c'' + g e_z) and the moment about the CoM dL_G/dt; the ZMP on the ground z = 0 is where
-the horizontal moment of the contact wrench vanishes:
+From the whole rigid-body model (every link's mass and inertia, Pinocchio): with no external
+force but the contact's, the recursive Newton-Euler algorithm's force on the free-flyer root
+joint is the contact wrench, the force f = m (c'' + g e_z) and its moment n_O about the world
+origin (from the root frame's (f, n): f_O = R f, n_O = p x R f + R n); the ZMP on the ground
+z = 0 is where the horizontal moment of that wrench vanishes:
 
-    p_x = c_x - (c_z f_x + dL_y) / f_z,    p_y = c_y - (c_z f_y - dL_x) / f_z.
+    p_x = -n_O,y / f_O,z,    p_y = n_O,x / f_O,z,
 
-For the cart-table model (dL = 0, f_z = m g) this is eq. (1): p = c - z_c c'' / g.
-Velocities and accelerations come from central differences of the configuration series in
-the tangent space of Pinocchio's configuration space (``pin.difference``: the free-flyer root
-on SE(3), the joints on R).
+the same point as from the rate of the centroidal momentum dh_G = (m c'', dL_G/dt):
+p_x = c_x - (c_z f_x + dL_y) / f_z, p_y = c_y - (c_z f_y - dL_x) / f_z. For the cart-table
+model (dL = 0, f_z = m g) this is eq. (1): p = c - z_c c'' / g. Velocities and accelerations
+come from central differences of the configuration series in the tangent space of
+Pinocchio's configuration space (``pin.difference``: the free-flyer root on SE(3), the joints
+on R).
 """
 
 from __future__ import annotations
@@ -18,8 +21,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from ..constants import GRAVITY
 from ..robot.model import Robot
+from ..robot.posture import com_positions, root_rotation
 from ..robot.reduced import locked_where_still
 from .runs import run_starts
 
@@ -49,33 +52,25 @@ def multibody_zmp(robot: Robot, q: np.ndarray, dt: float, com: np.ndarray | None
     """The multibody ZMP (N, 2) on the ground and the CoM (N, 3), world frame.
 
     ``com`` is the CoM of q when the caller has it (the whole-body IK's own: Pinocchio's
-    centerOfMass of the same configurations), else Pinocchio's of the momentum rate. A run
-    of samples with the same q, v and a (the robot standing still) has one centroidal
-    momentum rate, computed once; the joints the motion holds still are locked
+    centerOfMass of the same configurations), else Pinocchio's. The root joint's wrench is
+    Pinocchio's batched RNEA (``pin.rneaInParallel``, one thread) under the model's gravity
+    (GRAVITY); a run of samples with the same q, v and a (the robot standing still) has one
+    wrench, computed once; the joints the motion holds still are locked
     (robot/reduced.locked_where_still)."""
     part = locked_where_still(robot, q)
+    if com is None:
+        com = com_positions(robot, q, part)
     model = part.model
     q = q[:, part.q_index]
     v, a = velocities(model, q, dt)
     first = np.flatnonzero(run_starts(q, v, a))
     run = np.repeat(np.arange(len(first)), np.diff(np.append(first, len(q))))
-    data = model.createData()
-    rate = pin.computeCentroidalMomentumTimeVariation
-    if com is None:
-        com = np.empty((len(first), 3))
-        rates = []
-        for i, k in enumerate(first):
-            rates.append(rate(model, data, q[k], v[k], a[k]))
-            com[i] = data.com[0]
-        com = com[run]
-    else:
-        rates = [rate(model, data, qk, vk, ak) for qk, vk, ak in zip(q[first], v[first], a[first])]
-    # each Force returned is a copy whose .vector views its memory: kept alive until read
-    out = np.array([f.vector for f in rates])[run]
-    force = out[:, :3] + robot.mass * np.array([0.0, 0.0, GRAVITY])
-    moment = out[:, 3:]
-    zmp = np.column_stack([
-        com[:, 0] - (com[:, 2] * force[:, 0] + moment[:, 1]) / force[:, 2],
-        com[:, 1] - (com[:, 2] * force[:, 1] - moment[:, 0]) / force[:, 2],
-    ])
+    tau = np.zeros((model.nv, len(first)), order="F")
+    pin.rneaInParallel(1, pin.ModelPool(model, 1), *(np.asfortranarray(x[first].T)
+                                                     for x in (q, v, a)), tau)
+    rotation = root_rotation(q)
+    wrench = tau[:6].T[run]
+    force = np.einsum("nij,nj->ni", rotation, wrench[:, :3])
+    moment = np.cross(q[:, :3], force) + np.einsum("nij,nj->ni", rotation, wrench[:, 3:])
+    zmp = np.column_stack([-moment[:, 1] / force[:, 2], moment[:, 0] / force[:, 2]])
     return zmp, com

@@ -1,6 +1,8 @@
-"""The multibody ZMP from Pinocchio's centroidal dynamics, against hand-derived values."""
+"""The multibody ZMP from Pinocchio's dynamics, against hand-derived values and the
+centroidal momentum rate."""
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from stepover_cli.constants import GRAVITY
@@ -55,3 +57,28 @@ def test_velocities_of_a_yawing_root_are_in_the_root_frame(hrp2):
     assert v[5:-5, 5] == pytest.approx(rate, abs=1e-9)
     local_x = 0.2 * np.cos(rate * t)
     assert v[5:-5, 0] == pytest.approx(local_x[5:-5], abs=1e-6)
+
+
+def test_the_root_wrench_gives_the_zmp_of_the_centroidal_momentum_rate(hrp2):
+    """A walking-like series (legs, chest and arms turning, the root moving and yawing): the
+    ZMP of the root joint's RNEA wrench is that of the centroidal momentum rate about the CoM,
+    p = c - (c_z f + (dL_y, -dL_x)) / f_z, with f = m (c'' + g e_z)."""
+    rng = np.random.default_rng(4)
+    t = np.arange(80) * DT
+    q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (len(t), 1))
+    moving = list(hrp2.legs["right"].joint_q + hrp2.legs["left"].joint_q)
+    q[:, moving] += 0.1 * np.sin(np.outer(t, rng.uniform(2.0, 6.0, len(moving))))
+    q[:, :3] += np.column_stack([0.3 * t, 0.05 * np.sin(4 * t), 0.02 * np.cos(3 * t)])
+    q[:, 3:7] = np.column_stack([np.zeros((len(t), 2)), np.sin(0.2 * t), np.cos(0.2 * t)])
+    zmp, com = multibody_zmp(hrp2, q, DT)
+    v, a = velocities(hrp2.model, q, DT)
+    data = hrp2.model.createData()
+    for k in range(0, len(t), 9):
+        rate = pin.computeCentroidalMomentumTimeVariation(hrp2.model, data, q[k], v[k], a[k])
+        c = data.com[0].copy()
+        f = rate.linear + hrp2.mass * np.array([0.0, 0.0, GRAVITY])
+        expected = [c[0] - (c[2] * f[0] + rate.angular[1]) / f[2],
+                    c[1] - (c[2] * f[1] - rate.angular[0]) / f[2]]
+        assert zmp[k] == pytest.approx(expected, abs=1e-9)
+        assert com[k] == pytest.approx(c, abs=1e-12)
+    assert hrp2.model.gravity.linear == pytest.approx([0.0, 0.0, -GRAVITY])
