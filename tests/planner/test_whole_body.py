@@ -47,3 +47,34 @@ def test_an_unconverged_fit_is_a_solver_failure_at_its_worst_sample():
     check_fit(np.array([0.0, 0.5 * CONVERGED]), TIMES)
     with pytest.raises(SolverError, match=r"misses its target by 0\.003 mm .* at t = 0\.005 s"):
         check_fit(np.array([2 * CONVERGED, 3 * CONVERGED]), TIMES)
+
+
+def test_a_fit_started_from_a_previous_one_lands_where_a_fresh_fit_does(hrp2):
+    """A stance with the feet apart and turned, the waist yawing and the CoM target moving;
+    then the targets shifted by a few millimetres, as a second-stage pass shifts them: the
+    fit carried from the first (its Newton start and Broyden steps) and a fresh fit both put
+    the CoM on the new targets, and their joint angles agree within the tolerance stated in
+    WholeBody.start_for (1e-6 rad)."""
+    from stepover_cli.planner.whole_body import TOLERANCE
+
+    n = 40
+    q0 = stand(hrp2, half_sitting_joints(hrp2))
+    com0 = com_positions(hrp2, q0[None])[0]
+    yaw = np.linspace(0.0, 0.3, n)
+    soles = {"right": np.array([0.12, -0.1, 0.0]), "left": np.array([-0.1, 0.09, 0.0])}
+    feet = FeetMotion(position={s: np.tile(p, (n, 1)) for s, p in soles.items()},
+                      pitch={s: np.zeros(n) for s in soles},
+                      yaw={"right": np.full(n, 0.2), "left": np.full(n, -0.1)}, knots=())
+    target = com0[:2] + np.column_stack([np.linspace(-0.02, 0.03, n), 0.01 * np.sin(yaw)])
+    height, joints = np.full(n, q0[2] - 0.02), np.tile(half_sitting_joints(hrp2), (n, 1))
+    first = solve_whole_body(hrp2, target, height, yaw, feet, joints, None)
+    shift = np.column_stack([0.004 * np.cos(8 * yaw), -0.003 * np.sin(5 * yaw)])
+    carried = solve_whole_body(hrp2, target + shift, height, yaw, feet, joints,
+                               first.start_for(shift))
+    fresh = solve_whole_body(hrp2, target + shift, height, yaw, feet, joints, None)
+    for solution in (first, carried, fresh):
+        assert solution.miss.max() < TOLERANCE
+    np.testing.assert_allclose(com_positions(hrp2, carried.q)[:, :2], target + shift,
+                               atol=TOLERANCE)
+    np.testing.assert_allclose(carried.q[:, hrp2.pos_index], fresh.q[:, hrp2.pos_index],
+                               atol=1e-6, rtol=0)
