@@ -85,7 +85,8 @@ def frame_placements(robot: Robot, q: np.ndarray, frames: list[int]
     for k, qk in enumerate(q[:, part.q_index]):
         pin.forwardKinematics(model, data, qk)
         placements[k] = [pin.updateFramePlacement(model, data, f).homogeneous for f in ids]
-    return placements[:, :, :3, 3], placements[:, :, :3, :3]
+    return (np.ascontiguousarray(placements[:, :, :3, 3]),
+            np.ascontiguousarray(placements[:, :, :3, :3]))
 
 
 def com_positions(robot: Robot, q: np.ndarray, part: ReducedModel | None = None
