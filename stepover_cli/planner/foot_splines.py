@@ -389,27 +389,38 @@ def normal_step_knots(
 
 @dataclass(frozen=True)
 class SwingTrajectory:
-    """Clamped cubic splines of one swing, in the frame of its knots.
+    """Clamped cubic splines of one swing, in the frame of its knots: one spline of the
+    columns (x, y, z, pitch, yaw) over the knot times (each column its own clamped spline:
+    the same as splining each alone).
 
     Attributes:
-        position: spline of the tracked sole point (x, y, z), m, values (3,) per time.
-        pitch: spline of the foot pitch about +y (= -omega), rad.
-        yaw: spline of the foot yaw about +z, rad.
+        spline: the columns' spline: the tracked sole point (x, y, z), m, the foot pitch
+            about +y (= -omega) and its yaw about +z, rad.
     """
 
-    position: CubicSpline
-    pitch: CubicSpline
-    yaw: CubicSpline
+    spline: CubicSpline
 
     @property
     def t_start(self) -> float:
         """Lift-off time t0, s."""
-        return float(self.position.x[0])
+        return float(self.spline.x[0])
 
     @property
     def t_end(self) -> float:
         """Touch-down time t3, s."""
-        return float(self.position.x[-1])
+        return float(self.spline.x[-1])
+
+    def position(self, t: ArrayLike, nu: int = 0) -> np.ndarray:
+        """The sole point (..., 3), m (its ``nu``-th derivative), at times t, s."""
+        return self.spline(t, nu)[..., :3]
+
+    def pitch(self, t: ArrayLike, nu: int = 0) -> np.ndarray:
+        """The foot pitch (...), rad (its ``nu``-th derivative), at times t, s."""
+        return self.spline(t, nu)[..., 3]
+
+    def yaw(self, t: ArrayLike, nu: int = 0) -> np.ndarray:
+        """The foot yaw (...), rad (its ``nu``-th derivative), at times t, s."""
+        return self.spline(t, nu)[..., 4]
 
     def evaluate(self, t: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Pose at times t (N,), s, held at the end values outside [t0, t3].
@@ -417,8 +428,8 @@ class SwingTrajectory:
         Returns:
             positions (N, 3) in m, pitch (N,) and yaw (N,) in rad, frame of the knots.
         """
-        clamped = np.clip(np.asarray(t, float), self.t_start, self.t_end)
-        return self.position(clamped), self.pitch(clamped), self.yaw(clamped)
+        pose = self.spline(np.clip(np.asarray(t, float), self.t_start, self.t_end))
+        return pose[:, :3], pose[:, 3], pose[:, 4]
 
 
 def swing_trajectory(knots: SwingKnots) -> SwingTrajectory:
@@ -430,8 +441,5 @@ def swing_trajectory(knots: SwingKnots) -> SwingTrajectory:
     Returns:
         The swing's splines, in the frame of the knots.
     """
-    return SwingTrajectory(
-        position=_clamped(knots.times, np.column_stack((knots.x, knots.y, knots.z))),
-        pitch=_clamped(knots.times, knots.pitch),
-        yaw=_clamped(knots.times, knots.yaw),
-    )
+    return SwingTrajectory(_clamped(knots.times, np.column_stack(
+        (knots.x, knots.y, knots.z, knots.pitch, knots.yaw))))

@@ -347,3 +347,16 @@ def test_plain_7a_spline_overshoots_the_foothold_that_the_heel_mode_avoids():
     heel = swing_trajectory(first_leg_knots()).evaluate(SAMPLES)[0]
     assert plain[:, 0].max() > X_ADS + 0.01
     assert heel[:, 0].max() <= X_ADS + 1e-4
+
+
+def test_the_swing_splines_each_column_as_if_alone():
+    """One spline of (x, y, z, pitch, yaw) over the knot times: each column is the clamped
+    spline through its own knots, as splining it alone gives, derivatives included."""
+    knots = first_leg_knots()
+    trajectory = swing_trajectory(knots)
+    for values, got in ((np.column_stack([knots.x, knots.y, knots.z]), trajectory.position),
+                        (knots.pitch, trajectory.pitch), (knots.yaw, trajectory.yaw)):
+        alone = CubicSpline(knots.times, values, bc_type="clamped")
+        for nu in (0, 1, 2):
+            np.testing.assert_allclose(got(SAMPLES, nu), alone(SAMPLES, nu), rtol=0,
+                                       atol=1e-12)
