@@ -1,6 +1,8 @@
 """Speed of ``stepover plan``: the planner in-process, its stages, and the whole command.
 
-Prints, each beside its target (min and median of several runs; the machine may be shared):
+Prints, each beside its target (min and median of several runs, wall time and CPU time: the
+machine may be shared, and on a loaded one the CPU time is the steadier figure; a command's
+CPU time is its process's, user and system):
   - ``plan(sample)`` in-process after the imports (target <= 0.25 s on paper-15x5), and
     ``plan_motion`` alone (without reading the inputs and loading the robot), with one
     OpenBLAS thread as the command runs, and ``plan_motion`` with OpenBLAS's own default;
@@ -78,31 +80,41 @@ from stepover_cli.robot import load_robot
 spec = load_obstacle(resolve_obstacle({SAMPLE!r}))
 robot, profile = load_robot(resolve_robot(spec.robot)), resolve_profile(spec.profile)
 for run in range({RUNS} + 1):
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     plan_motion(robot, spec.obstacle, profile)
-    print(time.perf_counter() - start if run else "")
+    if run:
+        print(time.perf_counter() - start, time.process_time() - cpu)
 """
 """plan_motion timed in a process of its own, where OpenBLAS picks its thread count."""
 
 
-def timings(function, runs: int) -> list[float]:
-    """Wall times (s) of ``runs`` calls of ``function``."""
+def cpu_time() -> float:
+    """CPU time (s), user and system, of this process and of its finished children."""
+    times = os.times()
+    return times.user + times.system + times.children_user + times.children_system
+
+
+def timings(function, runs: int) -> list[tuple[float, float]]:
+    """Wall and CPU times (s) of ``runs`` calls of ``function``."""
     out = []
     for _ in range(runs):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), cpu_time()
         function()
-        out.append(time.perf_counter() - start)
+        out.append((time.perf_counter() - start, cpu_time() - cpu))
     return out
 
 
-def line(label: str, seconds: list[float], target: float | None = None) -> str:
-    """``label``: min and median of ``seconds``, and the target if any."""
-    text = f"{label:58s} min {min(seconds):6.3f} s  median {statistics.median(seconds):6.3f} s"
+def line(label: str, runs: list[tuple[float, float]], target: float | None = None) -> str:
+    """``label``: min and median of the wall and the CPU times of ``runs``, and the target
+    if any."""
+    wall, cpu = zip(*runs)
+    text = (f"{label:52s} min {min(wall):6.3f} s  median {statistics.median(wall):6.3f} s  "
+            f"(CPU {min(cpu):6.3f}, {statistics.median(cpu):6.3f} s)")
     return text + (f"  (target <= {target:.2f} s)" if target is not None else "")
 
 
 def command(*args: str) -> list[float]:
-    """Wall times of ``python -m stepover_cli ARGS`` run from the repository root."""
+    """Wall and CPU times of ``python -m stepover_cli ARGS`` run from the repository root."""
     def run():
         subprocess.run([sys.executable, "-m", "stepover_cli", *args], cwd=ROOT, check=True,
                        capture_output=True)
@@ -122,7 +134,8 @@ def in_process() -> None:
         [sys.executable, "-c", DEFAULT_THREADS], cwd=ROOT, check=True, capture_output=True,
         text=True, env={k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"})
     print(line("  plan_motion with OpenBLAS's default threads",
-               [float(v) for v in default.stdout.split()]))
+               [tuple(map(float, row.split())) for row in default.stdout.splitlines()
+                if row.strip()]))
     for name in OTHER_SAMPLES:
         print(line(f"plan({name!r}) in-process{' (refused)' if refused(name) else ''}",
                    timings(lambda n=name: refused(n), 2)))
