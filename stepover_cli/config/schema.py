@@ -15,6 +15,7 @@ Errors name the file, the dotted field path and what was expected; unknown keys 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import types
 import typing
@@ -42,7 +43,7 @@ def from_mapping(cls: type[T], data: Any, source: str, path: str, base: Any = No
     the field's default; a nested section given in part keeps the rest of its default."""
     if not isinstance(data, dict):
         raise InputError(source, path, "a mapping", data)
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     keys = {}
     for f in dataclasses.fields(cls):
         if f.init:
@@ -63,6 +64,12 @@ def from_mapping(cls: type[T], data: Any, source: str, path: str, base: Any = No
             raise InputError(source, where, f"a value ({_describe(f, hints[f.name])}); the "
                              "field is missing")
     return cls(**values)
+
+
+@functools.cache
+def _type_hints(cls: type) -> dict[str, Any]:
+    """The resolved annotations of the dataclass ``cls`` (resolved once: they are code)."""
+    return typing.get_type_hints(cls)
 
 
 def _default(f: dataclasses.Field) -> Any:
