@@ -37,14 +37,37 @@ def velocities(model: pin.Model, q: np.ndarray, dt: float) -> tuple[np.ndarray, 
     once: log(q_k^-1 q_{k-1}) = -log(q_{k-1}^-1 q_k), the logarithm of the inverse motion.
     """
     n = len(q)
-    steps = np.array([pin.difference(model, q[k], q[k + 1]) for k in range(n - 1)]).reshape(
-        n - 1, model.nv)
+    steps = _steps(model, q).reshape(n - 1, model.nv)
     zero = np.zeros((1, model.nv))
     ahead = np.concatenate([steps, zero])
     behind = np.concatenate([zero, -steps])
     span = (np.minimum(np.arange(n) + 1, n - 1) - np.maximum(np.arange(n) - 1, 0)) * dt
     v = (ahead - behind) / span[:, None]
     return v, np.gradient(v, dt, axis=0)
+
+
+LINE_JOINTS = frozenset({"JointModelRX", "JointModelRY", "JointModelRZ",
+                         "JointModelRevoluteUnaligned", "JointModelPX", "JointModelPY",
+                         "JointModelPZ", "JointModelPrismaticUnaligned"})
+"""Pinocchio's joints of one coordinate on a line (a revolute or a prismatic joint): their
+difference is the plain q_1 - q_0."""
+
+
+def _steps(model: pin.Model, q: np.ndarray) -> np.ndarray:
+    """pin.difference(model, q_k, q_{k+1}) (N - 1, nv) for each step of the series q (N, nq).
+    A model of a free-flyer root and joints on a line (a robot's, reduced or not) is
+    differenced by parts, the root on a model of the root alone and the joints as the plain
+    differences Pinocchio takes for them: the same values, a Pinocchio call fewer for
+    most of each step."""
+    joints = [model.joints[j].shortname() for j in range(2, model.njoints)]
+    if (model.njoints < 2 or model.joints[1].shortname() != "JointModelFreeFlyer"
+            or not set(joints) <= LINE_JOINTS):
+        return np.array([pin.difference(model, q[k], q[k + 1]) for k in range(len(q) - 1)])
+    root = pin.Model()
+    root.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root")
+    pose = list(q[:, :7])
+    moves = np.array([pin.difference(root, a, b) for a, b in zip(pose[:-1], pose[1:])])
+    return np.column_stack([moves.reshape(-1, 6), q[1:, 7:] - q[:-1, 7:]])
 
 
 def multibody_zmp(robot: Robot, q: np.ndarray, dt: float, com: np.ndarray | None = None

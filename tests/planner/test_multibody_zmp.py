@@ -82,3 +82,17 @@ def test_the_root_wrench_gives_the_zmp_of_the_centroidal_momentum_rate(hrp2):
         assert zmp[k] == pytest.approx(expected, abs=1e-9)
         assert com[k] == pytest.approx(c, abs=1e-12)
     assert hrp2.model.gravity.linear == pytest.approx([0.0, 0.0, -GRAVITY])
+
+
+def test_the_steps_are_pinocchios_differences_to_the_bit(hrp2):
+    """The series differenced by parts (the root on its own, the joints on a line as plain
+    differences) is what pin.difference gives step by step on the whole model."""
+    rng = np.random.default_rng(9)
+    q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (30, 1))
+    q[:, 7:] += np.cumsum(rng.normal(scale=0.01, size=(30, hrp2.model.nq - 7)), axis=0)
+    q[:, :3] += np.cumsum(rng.normal(scale=0.01, size=(30, 3)), axis=0)
+    yaw = np.cumsum(rng.normal(scale=0.05, size=30))
+    q[:, 3:7] = np.column_stack([np.zeros((30, 2)), np.sin(yaw / 2), np.cos(yaw / 2)])
+    v, _ = velocities(hrp2.model, q, DT)
+    steps = np.array([pin.difference(hrp2.model, q[k], q[k + 1]) for k in range(29)])
+    np.testing.assert_array_equal(v[1:-1], (steps[1:] + steps[:-1]) / (2 * DT))
