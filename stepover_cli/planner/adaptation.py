@@ -55,8 +55,9 @@ from .trajectories import FeetMotion, swing_knots_in_world
 
 LEGS = {"over1": "leading", "over2": "trailing"}
 """The step-over steps and the profile's settings of the leg each one swings."""
-BISECTION_STEPS = 30
-"""Halvings of the rotation scale: 2**-30 of the profile's rotation."""
+BISECTION_STEPS = 16
+"""Halvings of the rotation scale: 2**-16 of the profile's rotation, 0.0003 deg of the
+paper's 20 deg (each halving rebuilds the swing's splines)."""
 ANKLE_MARGIN = 0.2
 """Eq. (A) aims 20 % past the ankle's excess: the preview-controlled root also moves a
 little with the new swing (chosen)."""
@@ -90,17 +91,26 @@ def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np
     if not over.adapt_rotations:
         return profile
     for kind, name in LEGS.items():
-        step, leg = steps.step(kind), getattr(over, name)
-        short, when = _shortfall(step, box, sole, times, over, name, leg)
-        if short <= tolerance:
-            continue
-        cap = split_times(step.t_start, step.t_end, leg.time_factors)[1]
-        for which in ("omega1", "omega2") if when < cap else ("omega2", "omega1"):
-            over = _with_leg(over, name, _scaled_rotation(step, box, sole, times, over, name,
-                                                          which, tolerance))
-            if _shortfall(step, box, sole, times, over, name, getattr(over, name))[0] <= tolerance:
-                break
+        over = _with_leg(over, name, _grounded(steps.step(kind), box, sole, times, over, name,
+                                               tolerance))
     return dataclasses.replace(profile, step_over=over)
+
+
+def _grounded(step: Step, box: SafetyBox, sole: Sole, times: np.ndarray, over, name: str,
+              tolerance: float) -> LegSwingSettings:
+    """The settings of the leg ``name`` swinging in ``step`` with the rule of
+    ``adapted_rotations`` applied: unchanged when its sole keeps its lift."""
+    leg = getattr(over, name)
+    short, when = _shortfall(step, box, sole, times, over, name, leg)
+    if short <= tolerance:
+        return leg
+    cap = split_times(step.t_start, step.t_end, leg.time_factors)[1]
+    for which in ("omega1", "omega2") if when < cap else ("omega2", "omega1"):
+        leg = _scaled_rotation(step, box, sole, times, over, name, which, tolerance)
+        over = _with_leg(over, name, leg)
+        if _shortfall(step, box, sole, times, over, name, leg)[0] <= tolerance:
+            break
+    return leg
 
 
 def _shortfall(step: Step, box: SafetyBox, sole: Sole, times: np.ndarray, over, name: str,
@@ -146,8 +156,8 @@ def _with_leg(over, name: str, leg: LegSwingSettings):
 
 
 def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
-            times: np.ndarray, q: np.ndarray, profile: Profile, tolerance: float
-            ) -> Profile | None:
+            times: np.ndarray, q: np.ndarray, profile: Profile, tolerance: float,
+            ground_tolerance: float) -> Profile | None:
     """``profile`` with the root lowered where the planned motion ``q`` (N, nq) at ``times``
     (s), with the ``feet``, overstretches a leg (eq. (H)), the step-over swings it shows too
     fast re-timed (eq. (R)) and those whose ankle pitch leaves its range re-rotated (eq. (A));
@@ -160,7 +170,8 @@ def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
         step = steps.step(kind)
         leg = getattr(over, name)
         timed = _retimed(step, leg, times, use, profile) or leg
-        turned = _rerotated(robot, step, box, over, name, times, q, tolerance)
+        turned = _rerotated(robot, step, box, over, name, times, q, tolerance,
+                            ground_tolerance)
         if turned is not None:
             timed = dataclasses.replace(timed, omega1=turned.omega1, omega2=turned.omega2)
         over = _with_leg(over, name, timed)
@@ -229,7 +240,8 @@ def _factors(durations: np.ndarray, overuse: np.ndarray, shortest: float,
 
 
 def _rerotated(robot: Robot, step: Step, box: SafetyBox, over, name: str, times: np.ndarray,
-               q: np.ndarray, tolerance: float) -> LegSwingSettings | None:
+               q: np.ndarray, tolerance: float, ground_tolerance: float
+               ) -> LegSwingSettings | None:
     """The leg's settings with one foot rotation moved by eq. (A) when the swinging leg's
     ankle pitch leaves its range by more than ``tolerance`` (rad) during ``step``'s swing,
     else None.
@@ -237,8 +249,12 @@ def _rerotated(robot: Robot, step: Step, box: SafetyBox, over, name: str, times:
     Eq. (A): a Newton step on the ankle angle at the worst sample t*, the root held where the
     motion ``q`` has it: omega += e (1 + ANKLE_MARGIN) / (d q_ankle / d omega), e the excess
     and the derivative a finite difference through the swing's knots and the leg's IK (the
-    rotation also moves P1 or P2, eq. (6), so the shank turns with the foot); the rotation
-    of the larger derivative moves, by at most ANKLE_STEP."""
+    rotation also moves P1 or P2, eq. (6), so the shank turns with the foot), by at most
+    ANKLE_STEP. Each rotation's step is taken through the ground rule of
+    ``adapted_rotations`` (``ground_tolerance``, m), which scales a rotation back where the
+    sole would come too low (over 0.20 m the trailing toe-down omega_2 that the ankle wants
+    is held at about -11 deg by the ground at touch-down): the rotation whose step, so held,
+    brings the ankle furthest towards its range moves; None when neither does."""
     leg = getattr(over, name)
     column = robot.joint_names.index(robot.config.leg(step.side).joint("ankle_pitch"))
     index = robot.pos_index[column]
@@ -259,11 +275,23 @@ def _rerotated(robot: Robot, step: Step, box: SafetyBox, over, name: str, times:
                              position, sole_rotation(pitch, yaw))
         return float(solution.angles[0, LEG_ROLES.index("ankle_pitch")])
 
+    def held(settings: LegSwingSettings) -> LegSwingSettings:
+        if not over.adapt_rotations:
+            return settings
+        return _grounded(step, box, robot.config.sole, times, _with_leg(over, name, settings),
+                         name, ground_tolerance)
+
     here = ankle(leg)
-    slopes = {which: (ankle(dataclasses.replace(leg, **{which: getattr(leg, which) + DELTA}))
-                      - here) / DELTA for which in ("omega1", "omega2")}
-    which = max(slopes, key=lambda w: abs(slopes[w]))
-    if abs(slopes[which]) < MIN_SLOPE:
-        return None
-    change = float(np.clip(wanted / slopes[which], -ANKLE_STEP, ANKLE_STEP))
-    return dataclasses.replace(leg, **{which: _in_degrees(getattr(leg, which) + change)})
+    best, gain = None, 0.0
+    for which in ("omega1", "omega2"):
+        slope = (ankle(dataclasses.replace(leg, **{which: getattr(leg, which) + DELTA}))
+                 - here) / DELTA
+        if abs(slope) < MIN_SLOPE:
+            continue
+        change = float(np.clip(wanted / slope, -ANKLE_STEP, ANKLE_STEP))
+        moved = held(dataclasses.replace(leg, **{which: _in_degrees(getattr(leg, which)
+                                                                    + change)}))
+        achieved = (ankle(moved) - here) * np.sign(wanted)
+        if achieved > gain:
+            best, gain = moved, achieved
+    return best

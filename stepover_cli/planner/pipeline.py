@@ -25,6 +25,7 @@ from ..robot.posture import com_positions, half_sitting_joints, stand
 from .adaptation import adapted_rotations, refined
 from .bounds import (
     Assessment,
+    Margin,
     clearance_margin,
     ground_margins,
     inverse_dynamics,
@@ -34,6 +35,7 @@ from .bounds import (
     joint_torque_margins,
     knee_margins,
     reach_margins,
+    signed_box_clearance,
     stance,
 )
 from .collision import (
@@ -297,9 +299,11 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     # fit gives way to the next configuration of the search.
     failures = []
     for ds in candidates:
+        floor = max((m for _, e in failures if (m := getattr(e, "margin", None)) is not None),
+                    default=-np.inf)
         try:
             return _plan_over(robot, obstacle, profile, crossing, table, ds, preview,
-                              still.root_height)
+                              still.root_height, floor)
         except (InfeasibleError, SolverError) as exc:
             failures.append((ds, exc))
     raise _no_motion(failures)
@@ -322,43 +326,80 @@ def _no_motion(failures: list[tuple[DoubleSupport, StepoverError]]) -> StepoverE
                            joint=getattr(exc, "joint", None), margin=getattr(exc, "margin", None))
 
 
+@dataclass(frozen=True, eq=False)
+class _Round:
+    """One round of the adaptive motion: its profile, steps, reference, preview stages (not
+    cropped), the refusal of its legs or CoM fit (None when they hold) and, when it was
+    assessed, its worst normalised margin (planner/bounds.py)."""
+
+    profile: Profile
+    steps: FootstepPlan
+    ref: Reference
+    stage1: PreviewResult
+    stages: Stages
+    refused: StepoverError | None
+    margin: float = -np.inf
+
+
+def _one_round(robot: Robot, profile: Profile, crossing: CrossingFrame, ds: DoubleSupport,
+               preview: PreviewGains, walking_root_height: float, pad: int) -> _Round:
+    """The motion over ``ds`` with ``profile`` (the foot rotations kept above the ground
+    first), its legs and CoM fit checked."""
+    steps = footsteps(ds, profile)
+    profile = adapted_rotations(steps, crossing.box, robot.config.sole,
+                                sample_times(steps, profile.preview, pad), profile,
+                                GROUND_TOLERANCE)
+    ref = reference(robot, profile, crossing.box, ds, steps, walking_root_height, pad)
+    stage1 = track(preview, ref.zmp)
+    stages = preview_stages(robot, preview, profile.preview, ref, stage1, ref.body)
+    try:
+        check_legs(robot, stages.legs, ref.times)
+        check_fit(stages.miss, ref.times)
+        refused = None
+    except (InfeasibleError, SolverError) as exc:
+        refused = exc
+    return _Round(profile, steps, ref, stage1, stages, refused)
+
+
 def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: CrossingFrame,
                table: DeltaTable, ds: DoubleSupport, preview: PreviewGains,
-               walking_root_height: float) -> Plan:
+               walking_root_height: float, floor: float) -> Plan:
     """The motion over the double support ``ds``, every stage in turn, with the adaptive
-    motion (planner/adaptation.py): the foot rotations kept above the ground, and the swings
-    re-timed from their joint speeds up to ``step_over.adaptation_rounds`` times. The Plan's
-    profile is the effective one: adapted, with ``ds`` pinned."""
+    motion (planner/adaptation.py): the foot rotations kept above the ground, and the root,
+    the swings' timing and their foot rotations refined from the planned motion up to
+    ``step_over.adaptation_rounds`` times. A round that does not raise the worst normalised
+    margin (``assessment``) above that of the best round before it, or above ``floor`` (the
+    best of the motions over the double supports tried before), ends the rounds, and the
+    best round is kept: refining a motion no better than one already refused chases, most
+    often, the artefacts of a leg at full reach (speed and torque spikes of its IK).
+    The Plan's profile is the effective one: adapted, with ``ds`` pinned."""
     pad = padding(profile.preview, preview)
     keep = slice(pad, None)
     rounds = profile.step_over.adaptation_rounds
+    best = None
     for round_ in range(rounds + 1):
-        steps = footsteps(ds, profile)
-        profile = adapted_rotations(steps, crossing.box, robot.config.sole,
-                                    sample_times(steps, profile.preview, pad), profile,
-                                    GROUND_TOLERANCE)
-        ref = reference(robot, profile, crossing.box, ds, steps, walking_root_height, pad)
-        stage1 = track(preview, ref.zmp)
-        stages = preview_stages(robot, preview, profile.preview, ref, stage1, ref.body)
-        try:
-            check_legs(robot, stages.legs, ref.times)
-            check_fit(stages.miss, ref.times)
-            refused = None
-        except (InfeasibleError, SolverError) as exc:
-            refused = exc
-        times = ref.times[keep]
-        better = (refined(robot, steps, crossing.box, ref.feet.cropped(keep), times,
-                           stages.q[keep], profile, BOUND_TOLERANCE)
-                  if round_ < rounds else None)
-        if better is not None:
-            profile = better
-        elif isinstance(refused, InfeasibleError):
-            raise assessed(robot, profile, ref.cropped(keep), stages.cropped(keep), steps,
-                           refused) from None
-        elif refused is not None:
-            raise refused
-        else:
+        this = _one_round(robot, profile, crossing, ds, preview, walking_root_height, pad)
+        better = (refined(robot, this.steps, crossing.box, this.ref.feet.cropped(keep),
+                          this.ref.times[keep], this.stages.q[keep], this.profile,
+                          BOUND_TOLERANCE, GROUND_TOLERANCE) if round_ < rounds else None)
+        if better is None and (best is None or round_ < rounds):
+            best = this
             break
+        margin = assessment(robot, this.profile, crossing.box, this.ref.cropped(keep),
+                            this.stages.cropped(keep), this.steps).objective
+        improved = best is None or margin > best.margin
+        if improved:
+            best = dataclasses.replace(this, margin=margin)
+        if not improved or margin <= floor or better is None:
+            break
+        profile = better
+    profile, steps, ref, stage1, stages = (best.profile, best.steps, best.ref, best.stage1,
+                                           best.stages)
+    if isinstance(best.refused, InfeasibleError):
+        raise assessed(robot, profile, crossing.box, ref.cropped(keep), stages.cropped(keep),
+                       steps, best.refused) from None
+    if best.refused is not None:
+        raise best.refused
     profile = pinned(profile, ds)
     pre, over = profile.preview, profile.step_over
     no_arms = None
@@ -371,7 +412,7 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     try:
         clearances = guards(robot, obstacle, crossing.box, stages.q, ref.times, steps, profile)
     except InfeasibleError as exc:
-        raise assessed(robot, profile, ref, stages, steps, exc) from None
+        raise assessed(robot, profile, crossing.box, ref, stages, steps, exc) from None
     return Plan(obstacle=obstacle, profile=profile, box=crossing.box, crossing=crossing,
                 delta_table=table, double_support=ds, footsteps=steps, feet=ref.feet,
                 body=ref.body, motion=motion_record(robot, ref, stages, no_arms),
@@ -381,31 +422,65 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                 min_leg_clearance=clearances.legs, min_leg_clearance_where=clearances.legs_where)
 
 
-def assessed(robot: Robot, profile: Profile, ref: Reference, stages: Stages,
-             steps: FootstepPlan, exc: InfeasibleError) -> InfeasibleError:
-    """The error of a motion a guard refused (``exc``), as the worst violation over the
-    whole motion (planner/bounds.py: joint ranges; joint speeds and torques, from inverse
-    dynamics, with the reserve verify demands; knees; leg reach; soles above the ground;
-    the legs' clearance), with its normalised margin; ``exc`` itself when none of those is
-    broken (the guard's bound is another, the safety box), else noted beside the worst."""
+def assessment(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, stages: Stages,
+               steps: FootstepPlan) -> Assessment:
+    """The margins of a (cropped) motion to the bounds planner/bounds.py normalises: joint
+    ranges; joint speeds and torques, from inverse dynamics, with the reserve verify demands;
+    knees; leg reach; the shanks and soles against the safety ``box``; soles above the
+    ground; the legs' clearance."""
     times, q = ref.times, stages.q
     reserve = profile.verify.joint_utilisation_max
     v, a = velocities(robot.model, q, float(times[1] - times[0]))
     torques = inverse_dynamics(robot, q, v, a, stance(steps, times), stages.zmp2).torques
     bodies = leg_and_sole_segments(robot, q)
     legs = leg_clearance(bodies, times)
-    assessment = Assessment(
+    return Assessment(
         joint_range_margins(robot, q, times) + joint_speed_margins(robot, v, times, reserve)
         + joint_torque_margins(robot, torques, times, reserve)
         + knee_margins(robot, stages.legs, times) + reach_margins(robot, stages.legs, times)
+        + (box_margin(bodies.of_parts(("shin", "calf", "sole")), times, box, profile),)
         + ground_margins(bodies, times, GROUND_TOLERANCE)
         + (clearance_margin("leg clearance", [legs.distance], [legs.where], [legs.time],
                             profile.margins.leg_clearance, _clearance_scale(robot, profile)),))
-    if not assessment.violations:
+
+
+def box_margin(segments: Segments, times: np.ndarray, box: SafetyBox, profile: Profile
+               ) -> Margin:
+    """The safety box's margin (planner/bounds.py) of ``segments`` at ``times``: their signed
+    clearance to ``box`` (the depth inside it measured against the obstacle, the box less the
+    profile's margins), CONTACT_TOLERANCE of touching allowed as ``guards`` allows it, over
+    the larger safety margin. Only the segments whose distance bounds allow it to be the
+    smallest are measured exactly (``motion_clearance``)."""
+    margins = profile.margins
+    depth = max(margins.width, margins.height)
+    obstacle_box = dataclasses.replace(box, half_width_x=box.half_width_x - margins.width,
+                                       half_length_y=box.half_length_y - margins.width,
+                                       height_z=box.height_z - margins.height)
+    lower, upper = segment_box_distance_bounds(segments.start, segments.end, box)
+    near = lower <= upper.min()
+    to_box = np.full(lower.shape, np.inf)
+    to_box[near] = segment_box_distance(segments.start[near], segments.end[near], box)
+    inside = to_box == 0.0
+    to_obstacle = np.full(lower.shape, np.inf)
+    to_obstacle[inside] = segment_box_distance(segments.start[inside], segments.end[inside],
+                                               obstacle_box)
+    signed = signed_box_clearance(to_box, to_obstacle, depth)
+    k, j = np.unravel_index(np.argmin(signed), signed.shape)
+    return clearance_margin("safety box", [signed[k, j]], [segments.ids[j].label], [times[k]],
+                            -CONTACT_TOLERANCE, depth)
+
+
+def assessed(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, stages: Stages,
+             steps: FootstepPlan, exc: InfeasibleError) -> InfeasibleError:
+    """The error of a motion a guard refused (``exc``), as the worst violation over the
+    whole motion (``assessment``), with its normalised margin; ``exc`` itself when none of
+    those is broken (the guard's bound is another), else noted beside the worst."""
+    found = assessment(robot, profile, box, ref, stages, steps)
+    if not found.violations:
         return exc
-    worst = assessment.worst
-    also = "" if exc.bound in {m.kind for m in assessment.violations} else f" (also: {exc})"
-    return InfeasibleError(assessment.reason() + also, bound=worst.kind, joint=worst.subject,
+    worst = found.worst
+    also = "" if exc.bound in {m.kind for m in found.violations} else f" (also: {exc})"
+    return InfeasibleError(found.reason() + also, bound=worst.kind, joint=worst.subject,
                            margin=worst.margin)
 
 

@@ -276,9 +276,10 @@ def test_a_refused_motion_is_assessed_whole_torques_included(planned):
     stages = _stages_of(result)
     ref = _reference_of(result)
     guard = InfeasibleError("the right shin enters the safety box", bound="safety box")
-    assert assessed(result.robot, plan.profile, ref, stages, plan.footsteps, guard) is guard
+    assert assessed(result.robot, plan.profile, plan.box, ref, stages, plan.footsteps,
+                    guard) is guard
     quick = dc.replace(ref, times=ref.times / 4.0)
-    error = assessed(result.robot, plan.profile, quick, stages, plan.footsteps, guard)
+    error = assessed(result.robot, plan.profile, plan.box, quick, stages, plan.footsteps, guard)
     assert error.bound in ("joint speed", "joint torque") and error.margin < 0
     assert "(also: the right shin enters the safety box)" in str(error)
 
