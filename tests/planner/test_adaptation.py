@@ -168,3 +168,101 @@ def test_an_obstacle_no_larger_than_one_that_plans_plans_too(hrp2, height, width
 
     if plans(height, width):
         assert plans(height * shrink_h, width * shrink_w)
+
+
+@pytest.fixture(scope="module")
+def trailing_ankle_round(hrp2):
+    """The first round over 0.20 m x 0.05 m (the paper's simulation result) on the double
+    support 0.475 m, root 0.645 m: its trailing ankle pitch passes HRP-2's -75 deg while the
+    foot crosses the obstacle, the knee folded to 131 deg."""
+    obstacle = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 0.0))
+    profile = dataclasses.replace(PAPER, feasibility=dataclasses.replace(
+        PAPER.feasibility, step_length=0.475, root_height=0.645))
+    box, ds = first_double_support(hrp2, obstacle, profile)
+    preview = pipeline.gains(profile.preview)
+    pad = pipeline.padding(profile.preview, preview)
+    still = pipeline.standing(hrp2)
+    crossing = pipeline.crossing_frame(obstacle, profile, hrp2.config.sole.width)
+    this = pipeline._one_round(hrp2, profile, crossing, ds, preview, still.root_height, pad)
+    keep = slice(pad, None)
+    return box, this, this.ref.times[keep], this.stages.q[keep], keep
+
+
+def _trailing_ankle(robot, box, steps, profile, times, q, k):
+    """The trailing leg's ankle pitch (rad) at sample ``k`` with ``profile``'s swing, the root
+    where ``q`` has it."""
+    from stepover_cli.config.robot_config import LEG_ROLES
+    from stepover_cli.robot import root_rotation, solve_leg
+
+    step = steps.step("over2")
+    knots, _ = swing_knots_in_world(step, box, robot.config.sole, 0.0, profile.step_over)
+    position, pitch, yaw = swing_trajectory(knots).evaluate(times[k:k + 1])
+    solution = solve_leg(robot, step.side, q[k:k + 1], root_rotation(q[k:k + 1]), position,
+                         sole_rotation(pitch, yaw))
+    return float(solution.angles[0, LEG_ROLES.index("ankle_pitch")])
+
+
+def test_the_ankle_step_brings_the_trailing_ankle_back_through_rotations_the_ground_allows(
+        hrp2, trailing_ankle_round):
+    """Eq. (A) over 0.20 m: the new foot rotations, re-solved through the leg IK with the root
+    held, bring the worst trailing ankle sample at least half-way back to its -75 deg bound,
+    and they are ones the ground rule leaves as they are (a rotation it would scale back
+    towards flat does not count)."""
+    from stepover_cli.planner.adaptation import refined
+
+    box, this, times, q, keep = trailing_ankle_round
+    steps, profile = this.steps, this.profile
+    step = steps.step("over2")
+    index = hrp2.pos_index[hrp2.joint_names.index(hrp2.config.leg(step.side).joint(
+        "ankle_pitch"))]
+    low = hrp2.model.lowerPositionLimit[index]
+    inside = np.flatnonzero((times >= step.t_start) & (times <= step.t_end))
+    k = inside[np.argmin(q[inside, index])]
+    assert q[k, index] < low - np.radians(3.0)
+    made = refined(hrp2, steps, box, this.ref.feet.cropped(keep), times, q, profile,
+                   1e-6, GROUND)
+    assert made is not None
+    before = _trailing_ankle(hrp2, box, steps, profile, times, q, k)
+    after = _trailing_ankle(hrp2, box, steps, made, times, q, k)
+    assert after - low > 0.5 * (before - low)
+    sample_times = pipeline.sample_times(steps, profile.preview, 0)
+    assert adapted_rotations(steps, box, hrp2.config.sole, sample_times, made,
+                             GROUND).step_over.trailing == made.step_over.trailing
+
+
+def test_rounds_end_when_they_stop_raising_the_worst_margin_and_the_best_is_reported(
+        hrp2, monkeypatch):
+    """Over 0.20 m x 0.05 m no double support of three plans. Within each, a round is refined
+    further only while its worst normalised margin rises above every round before it (of
+    this double support and of the ones before); the refusal reports the best motion of all."""
+    obstacle = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 0.0))
+    profile = dataclasses.replace(PAPER, feasibility=dataclasses.replace(
+        PAPER.feasibility, motion_attempts=3))
+    attempts, assess, over = [], pipeline.assessment, pipeline._plan_over
+
+    def recorded(*args):
+        found = assess(*args)
+        attempts[-1].append(found.objective)
+        return found
+
+    def attempt(*args):
+        attempts.append([])
+        return over(*args)
+
+    monkeypatch.setattr(pipeline, "assessment", recorded)
+    monkeypatch.setattr(pipeline, "_plan_over", attempt)
+    with pytest.raises(InfeasibleError) as caught:
+        pipeline.plan_motion(hrp2, obstacle, profile)
+    rounds = profile.step_over.adaptation_rounds
+    best = -math.inf
+    for margins in attempts:
+        looped = margins[:-1]  # the last assessment is the refusal's, of the best round
+        assert 1 <= len(looped) <= rounds + 1
+        assert all(b > a for a, b in zip(looped[:-2], looped[1:-1]))
+        assert all(m > best for m in looped[:-1])
+        ended = looped[-1]
+        assert (len(looped) == rounds + 1 or ended <= max(looped[:-1], default=-math.inf)
+                or ended <= best)
+        assert margins[-1] == max(looped)
+        best = max(best, margins[-1])
+    assert caught.value.margin == pytest.approx(best)

@@ -304,3 +304,33 @@ def _reference_of(result):
     plan = result.plan
     return Reference(times=result.motion.times, zmp=result.motion.zmp_ref, feet=plan.feet,
                      body=plan.body)
+
+
+def test_the_safety_box_margin_is_the_depth_inside_it_over_the_safety_margin():
+    """A vertical segment dipping 10 mm into the top of a 0.20 x 0.05 m obstacle's safety
+    box (S_h = S_w = 3 cm) at one sample and 20 mm above it at the other is 20 mm from the
+    obstacle at its worst: signed clearance -10 mm, margin (-10 + 1) / 30 with the 1 mm of
+    touching the guard allows; lifted 5 mm above the box it is +5 mm, margin 6 / 30."""
+    from stepover_cli.config import resolve_profile
+    from stepover_cli.planner.pipeline import box_margin
+    from stepover_cli.robot.geometry import SegmentId, Segments
+
+    paper = resolve_profile("paper")
+    box = safety_box((0.8, 0.0), 0.0, 0.20, 0.05, 1.0, paper.margins.height,
+                     paper.margins.width)
+    top = box.height_z
+
+    def shin(lowest):
+        start = np.array([[[0.8, 0.0, z + 0.1]] for z in lowest])
+        end = np.array([[[0.8, 0.0, z]] for z in lowest])
+        return Segments(start, end, (SegmentId("left", "shin", 3),))
+
+    times = np.array([1.0, 2.0])
+    inside = box_margin(shin([top + 0.02, top - 0.01]), times, box, paper)
+    assert inside.kind == "safety box" and inside.subject == "left shin 3"
+    assert inside.time == 2.0
+    assert inside.value == pytest.approx(-0.01, abs=1e-6)
+    assert inside.margin == pytest.approx((-0.01 + 0.001) / 0.03, abs=1e-4)
+    outside = box_margin(shin([top + 0.005, top + 0.02]), times, box, paper)
+    assert outside.value == pytest.approx(0.005, abs=1e-6)
+    assert outside.margin == pytest.approx(0.006 / 0.03, abs=1e-4)
