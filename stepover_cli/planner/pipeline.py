@@ -330,7 +330,7 @@ def _no_motion(failures: list[tuple[DoubleSupport, StepoverError]]) -> StepoverE
 class _Round:
     """One round of the adaptive motion: its profile, steps, reference, preview stages (not
     cropped), the refusal of its legs or CoM fit (None when they hold) and, when it was
-    assessed, its worst normalised margin (planner/bounds.py)."""
+    assessed, its margins to every bound (``assessment``)."""
 
     profile: Profile
     steps: FootstepPlan
@@ -338,7 +338,12 @@ class _Round:
     stage1: PreviewResult
     stages: Stages
     refused: StepoverError | None
-    margin: float = -np.inf
+    found: Assessment | None = None
+
+    @property
+    def margin(self) -> float:
+        """The worst normalised margin of the assessed round."""
+        return self.found.objective
 
 
 def _one_round(robot: Robot, profile: Profile, crossing: CrossingFrame, ds: DoubleSupport,
@@ -371,33 +376,45 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
     margin (``assessment``) above that of the best round before it, or above ``floor`` (the
     best of the motions over the double supports tried before), ends the rounds, and the
     best round is kept: refining a motion no better than one already refused chases, most
-    often, the artefacts of a leg at full reach (speed and torque spikes of its IK).
+    often, the artefacts of a leg at full reach (speed and torque spikes of its IK). A first
+    round no better than ``floor`` is not refined at all.
     The Plan's profile is the effective one: adapted, with ``ds`` pinned."""
     pad = padding(profile.preview, preview)
     keep = slice(pad, None)
     rounds = profile.step_over.adaptation_rounds
     best = None
+
+    def assessed_round(this: _Round) -> _Round:
+        return dataclasses.replace(this, found=assessment(
+            robot, this.profile, crossing.box, this.ref.cropped(keep),
+            this.stages.cropped(keep), this.steps))
+
     for round_ in range(rounds + 1):
         this = _one_round(robot, profile, crossing, ds, preview, walking_root_height, pad)
+        if round_ == 0 and floor > -np.inf:
+            this = assessed_round(this)
+            if not this.margin > floor:
+                best = this
+                break
         better = (refined(robot, this.steps, crossing.box, this.ref.feet.cropped(keep),
                           this.ref.times[keep], this.stages.q[keep], this.profile,
                           BOUND_TOLERANCE, GROUND_TOLERANCE) if round_ < rounds else None)
         if better is None and (best is None or round_ < rounds):
             best = this
             break
-        margin = assessment(robot, this.profile, crossing.box, this.ref.cropped(keep),
-                            this.stages.cropped(keep), this.steps).objective
-        improved = best is None or margin > best.margin
+        this = assessed_round(this) if this.found is None else this
+        improved = best is None or this.margin > best.margin
         if improved:
-            best = dataclasses.replace(this, margin=margin)
-        if not improved or margin <= floor or better is None:
+            best = this
+        if not improved or this.margin <= floor or better is None:
             break
         profile = better
     profile, steps, ref, stage1, stages = (best.profile, best.steps, best.ref, best.stage1,
                                            best.stages)
     if isinstance(best.refused, InfeasibleError):
-        raise assessed(robot, profile, crossing.box, ref.cropped(keep), stages.cropped(keep),
-                       steps, best.refused) from None
+        found = best.found or assessment(robot, profile, crossing.box, ref.cropped(keep),
+                                         stages.cropped(keep), steps)
+        raise refusal(found, best.refused) from None
     if best.refused is not None:
         raise best.refused
     profile = pinned(profile, ds)
@@ -475,7 +492,11 @@ def assessed(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, sta
     """The error of a motion a guard refused (``exc``), as the worst violation over the
     whole motion (``assessment``), with its normalised margin; ``exc`` itself when none of
     those is broken (the guard's bound is another), else noted beside the worst."""
-    found = assessment(robot, profile, box, ref, stages, steps)
+    return refusal(assessment(robot, profile, box, ref, stages, steps), exc)
+
+
+def refusal(found: Assessment, exc: InfeasibleError) -> InfeasibleError:
+    """``assessed``'s error from the motion's assessment ``found``."""
     if not found.violations:
         return exc
     worst = found.worst

@@ -234,35 +234,49 @@ def test_rounds_end_when_they_stop_raising_the_worst_margin_and_the_best_is_repo
         hrp2, monkeypatch):
     """Over 0.20 m x 0.05 m no double support of three plans. Within each, a round is refined
     further only while its worst normalised margin rises above every round before it (of
-    this double support and of the ones before); the refusal reports the best motion of all."""
+    this double support and of the ones before); each refusal reports its best round, and
+    the whole refusal the best motion of all."""
     obstacle = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 0.0))
     profile = dataclasses.replace(PAPER, feasibility=dataclasses.replace(
         PAPER.feasibility, motion_attempts=3))
-    attempts, assess, over = [], pipeline.assessment, pipeline._plan_over
+    assess, over, guarded = pipeline.assessment, pipeline._plan_over, pipeline.assessed
+    attempts, reported, in_guard = [], [], []
 
     def recorded(*args):
         found = assess(*args)
-        attempts[-1].append(found.objective)
+        if not in_guard:
+            attempts[-1].append(found.objective)
         return found
+
+    def guard_refusal(*args):
+        in_guard.append(True)
+        try:
+            return guarded(*args)
+        finally:
+            in_guard.pop()
 
     def attempt(*args):
         attempts.append([])
-        return over(*args)
+        try:
+            return over(*args)
+        except InfeasibleError as exc:
+            reported.append(exc.margin)
+            raise
 
     monkeypatch.setattr(pipeline, "assessment", recorded)
+    monkeypatch.setattr(pipeline, "assessed", guard_refusal)
     monkeypatch.setattr(pipeline, "_plan_over", attempt)
     with pytest.raises(InfeasibleError) as caught:
         pipeline.plan_motion(hrp2, obstacle, profile)
     rounds = profile.step_over.adaptation_rounds
     best = -math.inf
-    for margins in attempts:
-        looped = margins[:-1]  # the last assessment is the refusal's, of the best round
-        assert 1 <= len(looped) <= rounds + 1
-        assert all(b > a for a, b in zip(looped[:-2], looped[1:-1]))
-        assert all(m > best for m in looped[:-1])
-        ended = looped[-1]
-        assert (len(looped) == rounds + 1 or ended <= max(looped[:-1], default=-math.inf)
+    for margins, margin in zip(attempts, reported, strict=True):
+        assert 1 <= len(margins) <= rounds + 1
+        assert all(b > a for a, b in zip(margins[:-2], margins[1:-1]))
+        assert all(m > best for m in margins[:-1])
+        ended = margins[-1]
+        assert (len(margins) == rounds + 1 or ended <= max(margins[:-1], default=-math.inf)
                 or ended <= best)
-        assert margins[-1] == max(looped)
-        best = max(best, margins[-1])
+        assert margin == max(margins)
+        best = max(best, margin)
     assert caught.value.margin == pytest.approx(best)
