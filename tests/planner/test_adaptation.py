@@ -182,7 +182,7 @@ def trailing_ankle_round(hrp2):
     preview = pipeline.gains(profile.preview)
     pad = pipeline.padding(profile.preview, preview)
     still = pipeline.standing(hrp2)
-    crossing = pipeline.crossing_frame(obstacle, profile, hrp2.config.sole.width)
+    crossing = pipeline.crossing_frame(obstacle, profile, hrp2.config.sole)
     this = pipeline._one_round(hrp2, profile, crossing, ds, preview, still.root_height, pad)
     keep = slice(pad, None)
     return box, this, this.ref.times[keep], this.stages.q[keep], keep
