@@ -1,25 +1,35 @@
-"""Convergence of the verification's simulation settings: every check's figure at a candidate
-rate against a 2 kHz reference, on the paper-15x5 sample and on the broken motions of
-tests/verification/test_verify_faults.py (built the same way), with the tolerance of each
-check and whether the verdicts agree.
+"""Convergence of the verification's simulation settings: every check's figure at candidate
+rates against a 2 kHz, 200-iteration reference, on the paper-15x5 sample and on the broken
+motions of tests/verification/test_verify_faults.py (built the same way), with the tolerance
+of each check and whether the verdicts agree.
 
 The servo's position gain is scaled with the time step so that its time constant dt / kp
-(3.3 ms at 1 kHz, kp = 0.3) stays that of the profile: a POSITION_CONTROL motor asks for
-kp (q_d - q) / dt, so the same kp at another rate is another servo, not a finer simulation.
-The LCP (Dantzig) solver is exact at each step: its iteration count does not enter.
+(3.3 ms: kp = 0.5 at 600 Hz, 0.3 at 1 kHz) stays that of the profile: a POSITION_CONTROL
+motor asks for kp (q_d - q) / dt, so the same kp at another rate is another servo, not a
+finer simulation. The reference also asks the solver for 200 iterations: the LCP (Dantzig)
+solver is exact at each step and does not iterate, so its figures are those of the default
+(checked: one iteration and 50 give the same report, to the bit).
 
-Run: python bench/verify_convergence.py [RATE_HZ ...]      (default 400)
+Criteria, per motion and candidate rate: every check's verdict the reference's; every figure
+within its tolerance on the motions that stay up without a contact between the robot's own
+links (the sample, the fast wrist); the others (a fall, the feet pushing each other) are
+chaotic after the fault: their figures are listed, and the fall time compared.
+
+Run: python bench/verify_convergence.py [RATE_HZ ...]      (default 600 1000)
 """
 
 import shutil
 import sys
 import tempfile
+import time
+from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
 
 from stepover_cli import plan
 from stepover_cli.config import resolve_profile
-from stepover_cli.verification import verify_motion
+from stepover_cli.verification import run, verify_motion
+from stepover_cli.verification.bullet import pybullet
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -33,6 +43,11 @@ from tests.verification.conftest import (  # noqa: E402
 )
 
 REFERENCE_RATE = 2000.0
+REFERENCE_ITERATIONS = 200
+FELL = "fell at"
+"""The key of a run's fall time (s, None when it stayed up) among its checks."""
+STEADY = ("sample", "fast-wrist")
+"""The motions whose figures must converge: up to the end, no self contact."""
 TOLERANCE = {
     "root height error": 0.005, "root tilt": 0.01, "final stance": 0.0, "obstacle contact": 0.05,
     "obstacle clearance": 0.002, "self collision": 0.05, "foot contact lost": 0.05,
@@ -69,38 +84,102 @@ def at_rate(rate: float):
     return replace(profile, verify=replace(profile.verify, sim_rate=rate, position_gain=gain))
 
 
+@contextmanager
+def solver_iterations(count: int):
+    """Worlds built inside the block ask the solver for ``count`` iterations."""
+    build = run.build_world
+
+    def built(*args, **kwargs):
+        world = build(*args, **kwargs)
+        pybullet.setPhysicsEngineParameter(numSolverIterations=count,
+                                           physicsClientId=world.client)
+        return world
+
+    run.build_world = built
+    try:
+        yield
+    finally:
+        run.build_world = build
+
+
+def verified(directory: Path, rate: float) -> tuple[dict, float]:
+    """The checks (by name) of ``directory`` simulated at ``rate`` Hz, and the CPU time (s);
+    the reference rate with the reference's solver iterations."""
+    iterations = REFERENCE_ITERATIONS if rate == REFERENCE_RATE else None
+    start = time.process_time()
+    with solver_iterations(iterations) if iterations else _nothing():
+        report = verify_motion(directory, profile=at_rate(rate), progress=False)
+    spent = time.process_time() - start
+    shutil.rmtree(directory / "verify")
+    return {c.name: c for c in report.checks} | {FELL: report.run["fell_at"]}, spent
+
+
+@contextmanager
+def _nothing():
+    yield
+
+
 def tolerance(name: str) -> float:
     return TOLERANCE.get(name, USE_TOLERANCE.get(name.split()[-1], 0.0))
 
 
-def main() -> None:
-    rates = [float(r) for r in sys.argv[1:]] or [400.0]
-    with tempfile.TemporaryDirectory() as folder:
-        sample = Path(folder) / "paper-15x5"
-        plan(ROOT / "samples" / "paper-15x5.yaml", output=sample)
-        runs = {}
-        for name, directory in motions(sample).items():
-            for rate in [REFERENCE_RATE, *rates]:
-                report = verify_motion(directory, profile=at_rate(rate), progress=False)
-                runs[name, rate] = {c.name: c for c in report.checks}
-                shutil.rmtree(directory / "verify")
+def _cell(check) -> str:
+    return f"{check.value:.4g} {'pass' if check.passed else 'FAIL'}"
+
+
+def table(runs: dict, rates: list[float]) -> None:
+    """Every check of every motion at the reference and the candidate rates."""
     print(f"| motion | check | {REFERENCE_RATE:.0f} Hz | "
-          + " | ".join(f"{r:.0f} Hz" for r in rates) + " | tolerance | within, same verdict |")
-    print("|---|---|---|" + "---|" * len(rates) + "---|---|")
-    agree = True
+          + " | ".join(f"{r:.0f} Hz" for r in rates) + " | tolerance |")
+    print("|---|---|---|" + "---|" * len(rates) + "---|")
     for (name, rate), checks in runs.items():
         if rate != REFERENCE_RATE:
             continue
         for check, ref in checks.items():
-            others = [runs[name, r][check] for r in rates]
-            ok = all(abs(o.value - ref.value) <= tolerance(check) and o.passed == ref.passed
-                     for o in others)
-            agree &= ok
-            print(f"| {name} | {check} | {ref.value:.4g} {'pass' if ref.passed else 'FAIL'} | "
-                  + " | ".join(f"{o.value:.4g} {'pass' if o.passed else 'FAIL'}"
-                               for o in others)
-                  + f" | {tolerance(check):g} {ref.unit} | {'yes' if ok else 'NO'} |")
-    print(f"all within tolerance with the same verdicts: {agree}")
+            if check == FELL:
+                continue
+            print(f"| {name} | {check} | {_cell(ref)} | "
+                  + " | ".join(_cell(runs[name, r][check]) for r in rates)
+                  + f" | {tolerance(check):g} {ref.unit} |")
+
+
+def summary(runs: dict, rates: list[float]) -> bool:
+    """Per motion and rate: verdicts that differ, figures outside tolerance, fall time;
+    whether every criterion holds at every rate."""
+    print("| motion | rate | verdicts differing | figures outside tolerance | fell at (s) |")
+    print("|---|---|---|---|---|")
+    agree = True
+    for (name, rate), checks in runs.items():
+        if rate == REFERENCE_RATE:
+            continue
+        ref = runs[name, REFERENCE_RATE]
+        named = [c for c in checks if c != FELL]
+        flipped = [c for c in named if checks[c].passed != ref[c].passed]
+        outside = [c for c in named if abs(checks[c].value - ref[c].value) > tolerance(c)]
+        agree &= not flipped and (name not in STEADY or not outside)
+        fell = [ref[FELL], checks[FELL]]
+        print(f"| {name} | {rate:.0f} Hz | {', '.join(flipped) or 'none'} | "
+              f"{', '.join(outside) or 'none'}{'' if name in STEADY else ' (not required)'} | "
+              + " against ".join("-" if t is None else f"{t:.3f}" for t in fell[::-1]) + " |")
+    return agree
+
+
+def main() -> None:
+    rates = [float(r) for r in sys.argv[1:]] or [600.0, 1000.0]
+    with tempfile.TemporaryDirectory() as folder:
+        sample = Path(folder) / "paper-15x5"
+        plan(ROOT / "samples" / "paper-15x5.yaml", output=sample)
+        runs, cpu = {}, {}
+        for name, directory in motions(sample).items():
+            for rate in [REFERENCE_RATE, *rates]:
+                runs[name, rate], cpu[name, rate] = verified(directory, rate)
+    table(runs, rates)
+    print()
+    agree = summary(runs, rates)
+    print(f"\nsame verdicts everywhere, steady motions within tolerance: {agree}")
+    for rate in [REFERENCE_RATE, *rates]:
+        print(f"{rate:.0f} Hz: verify CPU " + ", ".join(
+            f"{name} {cpu[name, r]:.1f} s" for name, r in cpu if r == rate))
 
 
 if __name__ == "__main__":

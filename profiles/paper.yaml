@@ -82,10 +82,10 @@ feasibility:                  # section III-A
   root_height: null           # m: Z_hDS pinned (null: searched)
 verify:                       # stepover verify: PyBullet dynamics and the bounds of its checks
   friction: 0.8               # ground friction coefficient (chosen)
-  sim_rate: 1000.0            # Hz: the simulation step; the 5 ms samples are interpolated
+  sim_rate: 600.0             # Hz: the simulation step; the 5 ms samples are interpolated
   settle_time: 0.5            # s standing before the motion starts
   hold_time: 2.0              # s simulated after the last sample, last posture held
-  position_gain: 0.3          # PyBullet positionGain: position error decays in 1/(rate x gain)
+  position_gain: 0.5          # PyBullet positionGain: position error decays in 1/(rate x gain)
                               # = 3.3 ms, a stiff servo like HRP-2's (chosen)
   velocity_gain: 1.0          # PyBullet velocityGain: the desired joint velocity is tracked
   fall_height: 0.25           # m of WAIST below its plan at which the run stops: fallen

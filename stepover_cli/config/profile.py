@@ -147,13 +147,13 @@ class VerifySettings:
     of ``stepover verify`` (profiles/paper.yaml says what each one is)."""
 
     friction: float = spec(0.8, check="positive", doc="a positive friction coefficient")
-    sim_rate: float = spec(1000.0, check="positive", maximum=MAX_SIM_RATE,
+    sim_rate: float = spec(600.0, check="positive", maximum=MAX_SIM_RATE,
                            doc=f"a positive rate in Hz, at most {MAX_SIM_RATE:g}")
     settle_time: float = spec(0.5, check="non_negative", maximum=MAX_DURATION,
                               doc=f"a duration in seconds from 0 to {MAX_DURATION:g}")
     hold_time: float = spec(2.0, check="non_negative", maximum=MAX_DURATION,
                             doc=f"a duration in seconds from 0 to {MAX_DURATION:g}")
-    position_gain: float = spec(0.3, check="fraction", doc="PyBullet's positionGain, 0..1")
+    position_gain: float = spec(0.5, check="fraction", doc="PyBullet's positionGain, 0..1")
     velocity_gain: float = spec(1.0, check="non_negative", doc="PyBullet's velocityGain, >= 0")
     fall_height: float = length(0.25)
     stabilizer: bool = spec(False)

@@ -7,7 +7,7 @@ limit. Such a motor solves, within the step's constraint solver, for the joint v
 
 kp = ``position_gain``, kd = ``velocity_gain``, dt the time step: with kd = 1 the joint is
 asked to move at the desired velocity plus kp of the position error per step, a stiff servo
-whose position error decays with a time constant dt / kp (3.3 ms at 1 kHz, kp = 0.3), as the
+whose position error decays with a time constant dt / kp (3.3 ms at 600 Hz, kp = 0.5), as the
 high-gain position servos of HRP-2. The motors' velocity is not capped at the URDF's
 velocity limit: a capped motor would hide a demand beyond the limit behind a tracking lag,
 whereas the velocity check reports it.

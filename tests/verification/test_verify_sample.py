@@ -19,8 +19,9 @@ STANDING = 1.5
 
 
 @pytest.fixture(scope="module")
-def verified_motion(sample_motion):
-    """A copy of the sample, verified: the one simulation of the sample in the test run."""
+def verified_motion(sample_motion, shared_simulation):
+    """A copy of the sample, verified: the one simulation of the sample in the test run
+    (shared with the README's commands)."""
     return copy_motion(sample_motion, "verified")
 
 
@@ -66,7 +67,7 @@ def test_report_json_lists_every_check_with_its_figures(verified_motion, sample_
                                    else check["value"] >= check["threshold"])
     assert document["passed"] == all(c["passed"] for c in document["checks"])
     settings = document["settings"]
-    assert settings["sim_rate"] == 1000.0 and settings["stabilizer"] == {"on": False}
+    assert settings["sim_rate"] == 600.0 and settings["stabilizer"] == {"on": False}
     assert {"position_gain", "velocity_gain"} <= set(settings["servo"])
     assert {"pybullet_api", "pybullet", "stepover"} <= set(settings["versions"])
 
