@@ -12,6 +12,9 @@ from stepover_cli.cli import main
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text(encoding="utf-8")
 
+pytestmark = pytest.mark.usefixtures("shared_simulation")
+"""The README verifies the sample as tests/verification does: one simulation of it a run."""
+
 
 def blocks(language: str) -> list[str]:
     return re.findall(rf"```{language}\n(.*?)```", README, flags=re.S)
