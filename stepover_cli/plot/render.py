@@ -83,10 +83,15 @@ _worker_job: Job | None = None
 
 
 def _start_worker(job: Job) -> None:
+    """Set up a worker: its job, the signals, and no cyclic garbage collection. A worker
+    draws three figures and exits; the collector would walk the figures' young artists
+    again and again (a tenth of the drawing time) to free at most their cycles, some 30 MB,
+    which the worker's exit frees anyway."""
     global _worker_job
     _worker_job = job
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    gc.disable()
 
 
 def _draw_in_worker(name: str) -> FigureData:
