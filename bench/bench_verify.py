@@ -19,6 +19,7 @@ from pathlib import Path
 
 from stepover_cli import plan
 from stepover_cli.verification import playback, run
+from stepover_cli.verification.bullet import pybullet
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = ROOT / "samples" / "paper-15x5.yaml"
@@ -30,6 +31,8 @@ STAGES = (("read motion", run, "read_motion"), ("build world", run, "build_world
           ("figures, report", run, "write_report"))
 """The stages timed in the process: each a function of the verification, looked up by name
 at call time; "simulate" is reported without its "settle"."""
+STEP = "stepSimulation"
+"""PyBullet's step, timed inside "settle" and "simulate" (calls counted)."""
 
 
 def _children_cpu() -> float:
@@ -60,6 +63,14 @@ def start_up(runs: int) -> list[float]:
     return times
 
 
+def counted(calls: list, function):
+    """``function``, appending to ``calls`` at each call."""
+    def wrapper(*args, **kwargs):
+        calls.append(None)
+        return function(*args, **kwargs)
+    return wrapper
+
+
 def stages(motion: Path, runs: int) -> dict[str, list[float]]:
     """Per-stage wall times (s) of ``runs`` in-process verifications, and their totals."""
     spent: dict[str, list[float]] = defaultdict(list)
@@ -75,11 +86,13 @@ def stages(motion: Path, runs: int) -> dict[str, list[float]]:
                 spent[label][-1] += time.perf_counter() - start
         return wrapper
 
+    step, calls = pybullet.stepSimulation, []
     try:
-        for label, module, name in STAGES:
-            setattr(module, name, timed(label, originals[module, name]))
+        for label, module, name in STAGES + ((STEP, pybullet, STEP),):
+            setattr(module, name, timed(label, getattr(module, name)))
+        pybullet.stepSimulation = counted(calls, pybullet.stepSimulation)
         for _ in range(runs):
-            for label, _, _ in STAGES:
+            for label, _, _ in STAGES + ((STEP, None, None),):
                 spent[label].append(0.0)
             start = time.perf_counter()
             run.verify_motion(motion, progress=False)
@@ -88,6 +101,8 @@ def stages(motion: Path, runs: int) -> dict[str, list[float]]:
     finally:
         for (module, name), function in originals.items():
             setattr(module, name, function)
+        pybullet.stepSimulation = step
+    spent["step calls"] = [len(calls) / runs]
     spent["other"] = [t - sum(spent[label][i] for label, _, _ in STAGES)
                       for i, t in enumerate(spent["total"])]
     return spent
@@ -115,6 +130,10 @@ def main() -> None:
         times = spent[label]
         print(f"  {label:22s} min {min(times):6.3f} s  median {statistics.median(times):6.3f} s"
               f"  ({statistics.median(times) / duration:.3f} per second of motion)")
+    steps, times = spent["step calls"][0], spent[STEP]
+    print(f"  of settle and simulate: {STEP} {steps:.0f} calls x "
+          f"{1e6 * min(times) / steps:.0f} us (min) = {min(times):.3f} s, median "
+          f"{statistics.median(times):.3f} s")
 
 
 if __name__ == "__main__":
