@@ -2,7 +2,9 @@
 (all figures, start-up included) and the in-process time of each figure.
 
 Target (issue "fast enough to search"): `stepover plot` under 2 s of wall time on a 2-core
-machine. Prints min and median of several runs (the machine may be shared), the target beside.
+machine. Prints min and median of several runs (the machine may be shared), the target beside,
+and the CPU time beside the wall time (the command's: its own and its figure workers'; which
+other work on a shared machine inflates less).
 
 Run: python bench/bench_plot.py
 """
@@ -10,6 +12,7 @@ Run: python bench/bench_plot.py
 from __future__ import annotations
 
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -28,17 +31,24 @@ def summary(times: list[float]) -> str:
     return f"min {min(times):6.3f} s  median {statistics.median(times):6.3f} s"
 
 
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def whole_command(motion: Path) -> None:
-    times = []
+    times, cpu = [], []
     for _ in range(RUNS):
-        start = time.perf_counter()
+        start, used = time.perf_counter(), _children_cpu()
         proc = subprocess.run([sys.executable, "-m", "stepover_cli", "plot", str(motion)],
                               cwd=ROOT, capture_output=True, text=True)
         times.append(time.perf_counter() - start)
+        cpu.append(_children_cpu() - used)
         if proc.returncode:
             sys.exit(f"stepover plot failed ({proc.returncode}): {proc.stderr}")
     print(f"stepover plot paper-15x5, all figures, {RUNS} runs: {summary(times)}  "
           f"(target <= {TARGET_COMMAND:.1f} s)")
+    print(f"  CPU of the command and its workers: {summary(cpu)}")
 
 
 def per_figure(motion: Path) -> None:
@@ -55,12 +65,14 @@ def per_figure(motion: Path) -> None:
     with tempfile.TemporaryDirectory() as folder:
         job = Job(scene, robot, Path(folder), "png")
         for name in DRAWERS:
-            times = []
+            times, cpu = [], []
             for _ in range(RUNS):
-                start = time.perf_counter()
+                start, used = time.perf_counter(), time.process_time()
                 job.draw(name)
                 times.append(time.perf_counter() - start)
-            print(f"  {name:14s} build, draw, save, describe  {summary(times)}")
+                cpu.append(time.process_time() - used)
+            print(f"  {name:14s} build, draw, save, describe  {summary(times)}  "
+                  f"CPU {summary(cpu)}")
 
 
 def main() -> None:
