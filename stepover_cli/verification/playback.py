@@ -22,6 +22,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import chain
+from operator import itemgetter
 
 import numpy as np
 
@@ -33,6 +34,8 @@ STANCE_DELAY = 0.025
 """s a foot must have stood alone on the ground before the stabilizer corrects its ankle."""
 CLEARANCE_CAP = 0.3
 """m: robot-obstacle distances beyond this are not resolved (getClosestPoints' search)."""
+_POSITION, _DISTANCE = itemgetter(0), itemgetter(8)
+"""The CoM position of a getLinkStates link state; the distance of a getClosestPoints point."""
 
 
 @dataclass(frozen=True)
@@ -270,12 +273,12 @@ def _read_period(world: World, log: dict[str, np.ndarray], period: int, links: l
     client, robot = world.client, world.robot
     base_xyz, base_quat = pybullet.getBasePositionAndOrientation(robot, physicsClientId=client)
     frames = pybullet.getLinkStates(robot, links, physicsClientId=client)
-    coms = np.array([base_xyz, *(f[0] for f in frames)])
+    coms = np.array([base_xyz, *map(_POSITION, frames)])
     log["base_xyz"][period], log["base_quat"][period] = base_xyz, base_quat
     log["sole_xyz"][period] = [frames[s][4] for s in world.soles]
     log["sole_quat"][period] = [frames[s][5] for s in world.soles]
     log["com"][period] = world.masses @ coms / world.mass
-    log["clearance"][period] = min((c[8] for c in pybullet.getClosestPoints(
+    log["clearance"][period] = min(map(_DISTANCE, pybullet.getClosestPoints(
         robot, world.obstacle, CLEARANCE_CAP, physicsClientId=client)), default=CLEARANCE_CAP)
 
 
