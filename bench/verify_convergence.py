@@ -8,7 +8,8 @@ The servo's position gain is scaled with the time step so that its time constant
 motor asks for kp (q_d - q) / dt, so the same kp at another rate is another servo, not a
 finer simulation. The reference also asks the solver for 200 iterations: the LCP (Dantzig)
 solver is exact at each step and does not iterate, so its figures are those of the default
-(checked: one iteration and 50 give the same report, to the bit).
+(checked: 1, 50 and 200 iterations give the same checks and timeseries.csv, to the
+bit).
 
 Criteria, per motion and candidate rate: every check's verdict the reference's; every figure
 within its tolerance on the motions that stay up without a contact between the robot's own
