@@ -6,6 +6,8 @@ and its ``exit_code``, never a traceback.
 
 from __future__ import annotations
 
+import math
+
 MAX_QUOTED = 80
 """Characters of a value quoted in a message at most (a long value is cut)."""
 
@@ -66,3 +68,27 @@ class SolverError(StepoverError):
     the planner, not a property of the obstacle (exit code 4)."""
 
     exit_code = 4
+
+
+class IKSolverError(SolverError):
+    """The numerical leg IK did not bring a sole to its target (exit code 4): a limitation of
+    the solver, not a property of the obstacle. Names the leg, the first sample it missed
+    (index, and time in s when known), the miss (``miss`` m, ``turn`` rad), how many samples
+    it missed, and what held it (``cause``, e.g. a joint at a limit; "" when nothing did).
+
+    The constructor's arguments are the exception's ``args``, so it pickles as it is.
+    """
+
+    def __init__(self, leg: str, sample: int, time: float | None, miss: float, turn: float,
+                 missed: int = 1, cause: str = ""):
+        super().__init__(leg, sample, time, miss, turn, missed, cause)
+        self.leg, self.sample, self.time = leg, sample, time
+        self.miss, self.turn, self.missed, self.cause = miss, turn, missed, cause
+
+    def __str__(self) -> str:
+        when = f"sample {self.sample}" + ("" if self.time is None else f" (t = {self.time:.3f} s)")
+        more = f" and {self.missed - 1} later samples" if self.missed > 1 else ""
+        held = f", {self.cause}" if self.cause else ""
+        return (f"the {self.leg} leg's numerical IK misses its sole target by "
+                f"{self.miss * 1000:.3f} mm and {math.degrees(self.turn):.3f} deg at {when}"
+                f"{more}{held}")

@@ -149,11 +149,7 @@ def check_fit(miss: np.ndarray, times: np.ndarray) -> None:
 
 def _merge(into: LegSolution | None, part: LegSolution, rows: np.ndarray) -> LegSolution:
     """``into`` with the samples ``rows`` replaced by ``part``."""
-    if into is None:
-        return part
-    angles, reachable, reach = into.angles.copy(), into.reachable.copy(), into.reach.copy()
-    angles[rows], reachable[rows], reach[rows] = part.angles, part.reachable, part.reach
-    return LegSolution(angles=angles, reachable=reachable, reach=reach)
+    return part if into is None else into.replaced(rows, part)
 
 
 def check_legs(robot: Robot, legs: dict[str, LegSolution], times: np.ndarray) -> None:

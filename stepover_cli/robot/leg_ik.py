@@ -1,8 +1,10 @@
 """Leg inverse kinematics: root pose and sole pose to the six leg angles.
 
-The closed form holds for legs whose three hip axes (yaw z, roll x, pitch y) meet in a point
-and whose ankle axes (pitch y, roll x) meet in a point, with thigh and shank straight along z
-(HRP-2's layout). Other legs fall back to damped least squares on Pinocchio's Jacobians.
+The closed form holds for legs whose joints run hip yaw (z), roll (x), pitch (y), knee,
+ankle pitch (y), roll (x) from the root, whose three hip axes and two ankle axes meet in a
+point each, with thigh and shank straight along z (HRP-2's layout); the model decides, and
+checks it by a round trip at load (robot/model.py). Other legs are solved numerically:
+Levenberg-Marquardt on Pinocchio's frame Jacobian of the leg chain, inside the joint ranges.
 All poses are in the world frame; arrays carry a leading time axis N.
 """
 
@@ -14,9 +16,9 @@ import numpy as np
 import pinocchio as pin
 
 from ..config.robot_config import LEG_ROLES
-from ..errors import InfeasibleError
+from ..errors import IKSolverError, InfeasibleError
 from .geometry import turned_about
-from .model import LegGeometry, Robot
+from .model import LegChain, LegGeometry, Robot
 from .posture import root_rotation
 
 REACH_TOLERANCE = 1e-12
@@ -28,14 +30,23 @@ SINE_RULE_GUARD = 1e-12
 """m: smallest hip-to-ankle distance divided by in the knee's sine rule (no 0/0)."""
 BOUND_TOLERANCE = 1e-9
 """rad: a joint this close outside its range or below q_min still counts as inside."""
-NUMERICAL_ITERATIONS = 100
-"""Damped least-squares iterations per sample at most."""
-NUMERICAL_DAMPING = 1e-6
-"""lambda of the damped least squares (m^2, rad^2)."""
-NUMERICAL_TOLERANCE = 1e-10
-"""Norm of the sole-pose error (log6, m and rad) at which the iterations stop."""
+NUMERICAL_ITERATIONS = 60
+"""Levenberg-Marquardt iterations per sample at most."""
+NUMERICAL_DAMPING = 1e-9
+"""The constant part of the Levenberg-Marquardt damping (m^2, rad^2): keeps a step finite
+at a singular pose (a straight knee)."""
+NUMERICAL_TOLERANCE = 1e-12
+"""Norm of the sole-pose error (log6, m and rad) at which a sample's iterations stop."""
+STALLED = 1e-14
+"""rad: a sample whose step (inside the ranges) moves no joint by more than this stops: it
+rests at a limit or at the nearest pose it can reach."""
 NUMERICAL_REACHED = 1e-6
-"""Norm of the remaining sole-pose error under which a sample counts as reached."""
+"""m and rad: a sample whose sole ends within this of its target's position and rotation
+is reached."""
+CONTINUITY = 0.1
+"""rad: a sample whose solution turns a joint by more than this from both its own start
+and the previous sample's solution is solved again from the previous sample (20 rad/s at
+a 5 ms sampling: another branch, not a motion)."""
 KNEE = LEG_ROLES.index("knee")
 """Column of the knee in the leg's angles."""
 
@@ -44,7 +55,8 @@ class IKError(InfeasibleError):
     """A sole pose the leg cannot reach, or that breaks a joint bound; says which and when.
 
     An InfeasibleError (exit code 3): the planned feet, which the obstacle dictates, ask
-    for more than the leg can do; it is not a solver failure.
+    for more than the leg can do; it is not a solver failure. (A numerical solution that
+    misses its target raises IKSolverError, exit code 4: the solver's limitation.)
     """
 
 
@@ -53,11 +65,18 @@ class LegSolution:
     """Leg angles (N, 6) in the order hip yaw, roll, pitch, knee, ankle pitch, roll, and checks.
 
     ``reach`` is the hip-to-ankle distance over the sum of thigh and shank (1 = straight leg).
+    ``miss_distance`` (m) and ``miss_angle`` (rad) are how far the sole the angles place is
+    from its target, in position and rotation. ``numerical`` says the numerical solver made
+    it: a sample not ``reachable`` is then one it did not reach, not one proven out of reach
+    (the closed form's: farther than the straight leg, or nearer than the folded one).
     """
 
     angles: np.ndarray
     reachable: np.ndarray
     reach: np.ndarray
+    miss_distance: np.ndarray
+    miss_angle: np.ndarray
+    numerical: bool
 
     @property
     def knee(self) -> np.ndarray:
@@ -67,7 +86,17 @@ class LegSolution:
     def cropped(self, keep) -> LegSolution:
         """The solution at the samples ``keep`` (a slice or an index array)."""
         return LegSolution(angles=self.angles[keep], reachable=self.reachable[keep],
-                           reach=self.reach[keep])
+                           reach=self.reach[keep], miss_distance=self.miss_distance[keep],
+                           miss_angle=self.miss_angle[keep], numerical=self.numerical)
+
+    def replaced(self, rows: np.ndarray, part: LegSolution) -> LegSolution:
+        """This solution with the samples ``rows`` (an index array) replaced by ``part``."""
+        fields = {}
+        for name in ("angles", "reachable", "reach", "miss_distance", "miss_angle"):
+            values = getattr(self, name).copy()
+            values[rows] = getattr(part, name)
+            fields[name] = values
+        return LegSolution(**fields, numerical=self.numerical or part.numerical)
 
 
 def hip_from_ankle(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -87,7 +116,8 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
     the law of cosines C^2 = A^2 + B^2 + 2AB cos(q_k); the ankle roll (kept within +/-90 deg)
     and pitch align the ankle with r; the hip yaw, roll and pitch are read off
     R = R_root^T R_ankle Rx(-q5) Ry(-(q3+q4)) = Rz(q0) Rx(q1) Ry(q2). A pose out of reach is
-    clipped to the straight leg and flagged. Frames: positions and rotations in the world.
+    clipped to the straight leg and flagged, its miss the distance past it (the sole's
+rotation is kept). Frames: positions and rotations in the world.
     """
     a, b = leg.thigh, leg.shank
     r = np.einsum("nji,nj->ni", sole_rot, hip_from_ankle(leg, root_xyz, root_rot, sole_xyz,
@@ -108,47 +138,145 @@ def solve_closed_form(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarr
                           + hip_rot[:, 1, 1] * np.cos(hip_yaw))
     hip_pitch = np.arctan2(-hip_rot[:, 2, 0], hip_rot[:, 2, 2])
     angles = np.stack([hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll], axis=1)
-    return LegSolution(angles=angles, reachable=reachable, reach=reach)
+    miss = np.maximum(np.maximum(c - (a + b), abs(a - b) - c), 0.0)
+    return LegSolution(angles=angles, reachable=reachable, reach=reach, miss_distance=miss,
+                       miss_angle=np.zeros(len(c)), numerical=False)
 
 
 def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.ndarray,
                     sole_rot: np.ndarray) -> LegSolution:
-    """Damped least squares on the leg's sole-frame Jacobian (any leg layout).
+    """Leg IK of any leg layout: Levenberg-Marquardt on the leg chain, inside its ranges.
 
-    ``q`` (N, nq) holds the root pose and the initial guess of the leg; the root stays fixed.
-    Each sample iterates dq = J^T (J J^T + lambda I)^-1 e with e = log6(oMsole^-1 oMtarget)
-    (NUMERICAL_ITERATIONS at most, NUMERICAL_DAMPING, NUMERICAL_TOLERANCE).
+    ``q`` (N, nq) holds the root poses and each sample's start (its leg angles, e.g. a
+    previous solution of the same sample; brought into the joint ranges). All samples are
+    solved together from their starts (``levenberg_marquardt``); then, in time order, a
+    sample left unreached, or whose solution jumps (CONTINUITY) from both its start and the
+    previous sample's solution, is solved again warm-started from the previous sample's
+    solution, and the better of the two kept. Frames: ``q``'s root and the sole poses
+    (N, 3), (N, 3, 3) in the world; the chain works in the root frame. ``robot`` is the
+    leg's robot (its model is the one ``leg`` was measured on).
     """
-    model = robot.model
-    data = model.createData()
-    cols = list(leg.joint_v)
-    rows = list(leg.joint_q)
-    out = np.empty((len(q), 6))
-    ok = np.ones(len(q), dtype=bool)
-    for k in range(len(q)):
-        qk = q[k].copy()
-        target = pin.SE3(sole_rot[k], sole_xyz[k])
-        for _ in range(NUMERICAL_ITERATIONS):
-            pin.framesForwardKinematics(model, data, qk)
-            err = pin.log6(data.oMf[leg.sole_frame].actInv(target)).vector
-            if np.linalg.norm(err) < NUMERICAL_TOLERANCE:
-                break
-            jac = pin.computeFrameJacobian(model, data, qk, leg.sole_frame, pin.LOCAL)[:, cols]
-            step = jac.T @ np.linalg.solve(jac @ jac.T + NUMERICAL_DAMPING * np.eye(6), err)
-            qk[rows] = qk[rows] + step
-        ok[k] = np.linalg.norm(err) < NUMERICAL_REACHED
-        out[k] = qk[rows]
-    span = hip_from_ankle(leg, q[:, :3], root_rotation(q), sole_xyz, sole_rot)
-    return LegSolution(angles=out, reachable=ok,
-                       reach=np.linalg.norm(span, axis=1) / (leg.thigh + leg.shank))
+    chain = leg.chain
+    columns = list(chain.roles)
+    lower, upper = leg.lower[columns], leg.upper[columns]
+    root_rot = root_rotation(q)
+    target_rot = np.swapaxes(root_rot, 1, 2) @ sole_rot
+    target_xyz = np.einsum("nji,nj->ni", root_rot, sole_xyz - q[:, :3])
+    starts = in_range(q[:, list(leg.joint_q)][:, columns], lower, upper)
 
+    def solve(rows, start):
+        return levenberg_marquardt(chain, lower, upper, target_xyz[rows], target_rot[rows],
+                                   start)
+
+    theta, distance, angle = solve(slice(None), starts)
+    reached = (distance <= NUMERICAL_REACHED) & (angle <= NUMERICAL_REACHED)
+    k = _doubtful(starts, theta, reached, 1)
+    while k < len(theta):
+        again, again_distance, again_angle = solve(slice(k, k + 1), theta[k - 1:k])
+        again_reached = again_distance[0] <= NUMERICAL_REACHED and again_angle[0] <= NUMERICAL_REACHED
+        if _better(again[0], again_reached, again_distance[0], theta[k - 1], theta[k],
+                   reached[k], distance[k]):
+            theta[k], distance[k], angle[k], reached[k] = again[0], again_distance[0], \
+                again_angle[0], again_reached
+        k = _doubtful(starts, theta, reached, k + 1)
+    angles = np.empty_like(theta)
+    angles[:, columns] = theta
+    span = hip_from_ankle(leg, q[:, :3], root_rot, sole_xyz, sole_rot)
+    return LegSolution(angles=angles, reachable=reached,
+                       reach=np.linalg.norm(span, axis=1) / (leg.thigh + leg.shank),
+                       miss_distance=distance, miss_angle=angle, numerical=True)
+
+
+def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
+                        target_xyz: np.ndarray, target_rot: np.ndarray, start: np.ndarray
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The chain's angles (N, 6, chain order) placing its sole at the targets (N, 3),
+    (N, 3, 3) in the chain's base (root) frame, from ``start`` (N, 6), all samples at once.
+
+    The error is e = log6(oMsole^-1 oMtarget) in the sole frame, its Jacobian
+    J_e = -Jlog6(oMtarget^-1 oMsole) J_sole (Pinocchio's frame Jacobian, local frame); the step
+    dq = -(J_e^T J_e + lambda I)^-1 J_e^T e with lambda = e^T e / 2 + NUMERICAL_DAMPING
+    (Sugihara, "Solvability-unconcerned inverse kinematics by the Levenberg-Marquardt
+    method", IEEE T-RO 27(5), 2011: the damping follows the error, so a far or unreachable
+    target takes short steps and a near one Gauss-Newton's), then wrapped and clipped into
+    [lower, upper] (``in_range``). A sample stops at NUMERICAL_TOLERANCE, when it STALLED, or
+    after NUMERICAL_ITERATIONS. Returns the angles and the sole's remaining distance (m) and
+    rotation (rad) from its target.
+    """
+    model, frame = chain.model, chain.sole_frame
+    data = model.createData()
+    targets = [pin.SE3(rot, xyz) for rot, xyz in zip(target_rot, target_xyz)]
+    theta = in_range(np.array(start, dtype=float), lower, upper)
+    n = len(theta)
+    error, jacobian, distance = np.zeros((n, 6)), np.zeros((n, 6, 6)), np.zeros(n)
+    active = np.arange(n)
+    for iteration in range(NUMERICAL_ITERATIONS + 1):
+        for k in active:
+            pin.computeJointJacobians(model, data, theta[k])
+            sole = pin.updateFramePlacement(model, data, frame)
+            gap = sole.actInv(targets[k])
+            error[k] = pin.log6(gap).vector
+            jacobian[k] = -pin.Jlog6(gap.inverse()) @ pin.getFrameJacobian(model, data, frame,
+                                                                            pin.LOCAL)
+            distance[k] = np.linalg.norm(targets[k].translation - sole.translation)
+        active = active[np.linalg.norm(error[active], axis=1) >= NUMERICAL_TOLERANCE]
+        if iteration == NUMERICAL_ITERATIONS or not active.size:
+            break
+        jac, err = jacobian[active], error[active]
+        jac_t = np.swapaxes(jac, 1, 2)
+        damping = 0.5 * np.einsum("ni,ni->n", err, err) + NUMERICAL_DAMPING
+        normal = jac_t @ jac + damping[:, None, None] * np.eye(6)
+        step = -np.linalg.solve(normal, jac_t @ err[:, :, None])[:, :, 0]
+        moved = in_range(theta[active] + step, lower, upper)
+        going = np.abs(moved - theta[active]).max(axis=1) > STALLED
+        theta[active] = moved
+        active = active[going]
+    return theta, distance, np.linalg.norm(error[:, 3:], axis=1)
+
+
+def in_range(angles: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """``angles`` (rad, (N, 6)) brought into [lower, upper]: an angle outside its range is
+    turned by a multiple of 2 pi into it where it fits (the same joint position), else
+    clipped to the range."""
+    turned = lower + np.mod(angles - lower, 2.0 * np.pi)
+    inside = (angles >= lower) & (angles <= upper)
+    return np.where(inside, angles, np.where(turned <= upper, turned,
+                                             np.clip(angles, lower, upper)))
+
+
+def _doubtful(starts: np.ndarray, theta: np.ndarray, reached: np.ndarray, first: int) -> int:
+    """The first sample from ``first`` on that is unreached or jumps by more than CONTINUITY
+    from both its start and the previous sample's solution; len(theta) when none is."""
+    rows = np.arange(first, len(theta))
+    jumps = ((np.abs(theta[rows] - starts[rows]).max(axis=1) > CONTINUITY)
+             & (np.abs(theta[rows] - theta[rows - 1]).max(axis=1) > CONTINUITY))
+    found = np.flatnonzero(~reached[rows] | jumps)
+    return int(rows[found[0]]) if found.size else len(theta)
+
+
+def _better(again: np.ndarray, again_reached: bool, again_distance: float,
+            previous: np.ndarray, current: np.ndarray, reached: bool, distance: float) -> bool:
+    """Whether the solution warm-started from the ``previous`` sample's replaces the
+    ``current`` one: it reaches the target where the current does not, or both do and it
+    is nearer the previous sample, or neither does and it misses less."""
+    if again_reached:
+        return not reached or (np.abs(again - previous).max()
+                               < np.abs(current - previous).max())
+    return not reached and again_distance < distance
 
 def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,
                    times: np.ndarray | None = None) -> None:
-    """Raise IKError naming the first sample out of reach, below q_min, or past a joint limit."""
+    """Raise IKError naming the first sample out of reach, below q_min, or past a joint
+    limit; IKSolverError naming the first sample a numerical solution did not reach (its
+    index, its time from ``times`` (s) when given, the miss and the joints at a limit)."""
     t = np.arange(len(solution.angles)) if times is None else times
     unit = "sample" if times is None else "t ="
     bad = np.flatnonzero(~solution.reachable)
+    if bad.size and solution.numerical:
+        k = int(bad[0])
+        raise IKSolverError(leg.side, k, None if times is None else float(times[k]),
+                            float(solution.miss_distance[k]), float(solution.miss_angle[k]),
+                            int(bad.size), _at_limits(leg, solution.angles[k]))
     if bad.size:
         k = bad[0]
         raise IKError(f"{leg.side} sole out of reach at {unit} {t[k]:.3f} "
@@ -171,3 +299,15 @@ def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,
                       f"is outside its range [{np.degrees(leg.lower[j]):.1f}, "
                       f"{np.degrees(leg.upper[j]):.1f}] at {unit} {t[k]:.3f}",
                       bound="joint range", joint=f"{leg.side} {LEG_ROLES[j]}")
+
+
+def _at_limits(leg: LegGeometry, angles: np.ndarray) -> str:
+    """The joints of ``angles`` (6,) that rest on a limit of their range, as a message says
+    them ("" when none does)."""
+    held = []
+    for j, angle in enumerate(angles):
+        for name, limit in (("lower", leg.lower[j]), ("upper", leg.upper[j])):
+            if abs(angle - limit) <= BOUND_TOLERANCE:
+                held.append(f"the {LEG_ROLES[j].replace('_', ' ')} at its {name} limit "
+                            f"{np.degrees(limit):.1f} deg")
+    return f"with {' and '.join(held)}" if held else ""

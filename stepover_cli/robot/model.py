@@ -7,7 +7,7 @@ maps the .pos column order of robot.yaml onto q.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pinocchio as pin
@@ -17,19 +17,52 @@ from ..errors import InputError
 
 ANKLE_HEIGHT_TOLERANCE = 1e-6
 """m: robot.yaml's ankle_height and the URDF's ankle-to-sole distance agree to this."""
+KNEE = LEG_ROLES.index("knee")
+"""Column of the knee in a leg's angles."""
 COINCIDENT = 1e-9
 """m: joint centres this close count as one point (the closed-form IK's layout test)."""
+CLOSED_FORM_CHAIN = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
+"""The joint order from the root to the sole that the closed-form IK assumes."""
+CLOSED_FORM_AXES = ("JointModelRZ", "JointModelRX", "JointModelRY", "JointModelRY",
+                    "JointModelRY", "JointModelRX")
+"""The joint axes of the closed-form IK in CLOSED_FORM_CHAIN order (Pinocchio's joint types)."""
+ROUND_TRIP_POSES = 200
+"""Random leg poses of the closed form's round trip at load."""
+ROUND_TRIP_TOLERANCE = 1e-9
+"""m and rad: the closed form is used only if every round-trip pose comes back this close."""
+ROUND_TRIP_SEED = 0
+"""Seed of the round trip's poses: a robot loads the same way every time."""
+ROUND_TRIP_ANGLE = 1.2
+"""rad: round-trip poses keep every joint within this of zero (away from the hip roll's
+gimbal lock at 90 deg), inside its range."""
+ROUND_TRIP_KNEE = (0.1, 2.5)
+"""rad: the knee range of the round-trip poses, inside the knee's range (a straight or fully
+folded knee has no unique solution)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
+class LegChain:
+    """The leg alone, as Pinocchio sees it in the root (waist) frame: a fixed-base model of
+    its six joints (every other joint locked), its sole frame, and for each of its joints
+    (chain order, root to sole) the column of that joint in ``LEG_ROLES`` order."""
+
+    model: pin.Model
+    sole_frame: int
+    roles: tuple[int, ...]
+
+
+@dataclass(frozen=True, eq=False)
 class LegGeometry:
     """The dimensions of one leg, measured on the model at zero joint angles.
 
     ``hip_joint_offset`` is the hip joints' centre in the root (waist) frame; ``thigh`` and
     ``shank`` the
     hip-pitch-axis-to-knee and knee-to-ankle lengths; ``ankle_height`` the ankle axes above the
-    sole. ``closed_form`` says whether the hip axes and the ankle axes intersect with the links
-    straight along z, as the closed-form inverse kinematics assumes.
+    sole. ``closed_form`` says whether the closed-form inverse kinematics holds for this leg:
+    its joints ordered and turning as it assumes, the hip axes and the ankle axes meeting in
+    points with the links straight along z, and a round trip through it on random poses
+    exact (``closed_form_refusal`` says why not, "" when it holds). ``chain`` is the leg
+    for the numerical IK.
     """
 
     side: str
@@ -44,6 +77,8 @@ class LegGeometry:
     closed_form: bool
     lower: np.ndarray
     upper: np.ndarray
+    chain: LegChain
+    closed_form_refusal: str
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,7 +106,8 @@ class Robot:
 
 
 def load_robot(config: RobotConfig) -> Robot:
-    """Build the Pinocchio model of ``config``'s URDF with a free-flyer root."""
+    """Build the Pinocchio model of ``config``'s URDF with a free-flyer root; each leg gets
+    the closed-form IK where it holds (``LegGeometry.closed_form``), else the numerical one."""
     try:
         model = pin.buildModelFromUrdf(str(config.urdf_path), pin.JointModelFreeFlyer())
     except (RuntimeError, ValueError) as exc:
@@ -86,6 +122,7 @@ def load_robot(config: RobotConfig) -> Robot:
             raise InputError(config.path, "ankle_height",
                              f"the URDF's ankle-to-sole height ({leg.ankle_height:.4f} m, "
                              f"{side} leg)", config.ankle_height)
+    legs = {side: _with_solver(model, leg) for side, leg in legs.items()}
     return Robot(config=config, model=model, pos_index=pos_index, legs=legs,
                  mass=float(pin.computeTotalMass(model)))
 
@@ -107,19 +144,8 @@ def _leg_geometry(model: pin.Model, config: RobotConfig, side: str) -> LegGeomet
     shank = _frame(model, leg.shank_link, config.path, f"{side}_leg.shank_link")
     sole_xyz = data.oMf[sole].translation
     root = data.oMi[1].translation
-    axes = [model.joints[i].shortname() for i in ids]
-
-    def same(roles, point, dims=slice(None)) -> bool:
-        return all(np.allclose(centre[r][dims], point[dims], atol=COINCIDENT) for r in roles)
-
-    hip = centre["hip_yaw"]
-    straight = (same(("hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"), hip,
-                     slice(0, 2))
-                and same(("hip_pitch",), centre["hip_roll"])
-                and same(("ankle_roll",), centre["ankle_pitch"])
-                and np.allclose(sole_xyz[:2], hip[:2], atol=COINCIDENT))
-    closed_form = straight and axes == ["JointModelRZ", "JointModelRX", "JointModelRY",
-                                        "JointModelRY", "JointModelRY", "JointModelRX"]
+    chain = _leg_chain(model, ids, sole, config.path, side)
+    refusal = _layout_refusal(model, ids, chain, centre, sole_xyz)
     return LegGeometry(
         side=side,
         joint_q=tuple(model.joints[i].idx_q for i in ids),
@@ -130,7 +156,99 @@ def _leg_geometry(model: pin.Model, config: RobotConfig, side: str) -> LegGeomet
         ankle_height=float(np.linalg.norm(centre["ankle_roll"] - sole_xyz)),
         sole_frame=sole,
         shank_frame=shank,
-        closed_form=closed_form,
+        closed_form=not refusal,
         lower=np.array([model.lowerPositionLimit[model.joints[i].idx_q] for i in ids]),
         upper=np.array([model.upperPositionLimit[model.joints[i].idx_q] for i in ids]),
+        chain=chain,
+        closed_form_refusal=refusal,
     )
+
+
+def _leg_chain(model: pin.Model, ids: list[int], sole: int, source: str, side: str) -> LegChain:
+    """The leg's LegChain; InputError unless the joints from the root to the sole frame are
+    the leg's six joints, each a one-angle joint (in any order)."""
+    path = [int(j) for j in model.supports[model.frames[sole].parentJoint]][2:]
+    if sorted(path) != sorted(ids) or any(model.joints[j].nq != 1 for j in ids):
+        raise InputError(source, f"{side}_leg.joints", "the six one-angle joints of the chain "
+                         "from the root to the sole frame, in any order",
+                         [model.names[j] for j in path])
+    locked = [j for j in range(1, model.njoints) if j not in ids]
+    alone = pin.buildReducedModel(model, locked, pin.neutral(model))
+    return LegChain(model=alone, sole_frame=alone.getFrameId(model.frames[sole].name),
+                    roles=tuple(ids.index(j) for j in path))
+
+
+def _layout_refusal(model: pin.Model, ids: list[int], chain: LegChain, centre: dict,
+                    sole_xyz: np.ndarray) -> str:
+    """Why the leg's layout is not the closed form's ("" when it is): its joints in
+    CLOSED_FORM_CHAIN order from the root, turning about CLOSED_FORM_AXES, the three hip
+    axes through one point and the two ankle axes through another, straight above the sole."""
+    order = tuple(LEG_ROLES[r] for r in chain.roles)
+    if order != CLOSED_FORM_CHAIN:
+        return (f"its joints run {', '.join(order)} from the root, the closed form needs "
+                f"{', '.join(CLOSED_FORM_CHAIN)}")
+    axes = tuple(model.joints[i].shortname() for i in ids)
+    if axes != CLOSED_FORM_AXES:
+        return f"its joints are {', '.join(axes)}, the closed form needs {', '.join(CLOSED_FORM_AXES)}"
+
+    def same(roles, point, dims=slice(None)) -> bool:
+        return all(np.allclose(centre[r][dims], point[dims], atol=COINCIDENT) for r in roles)
+
+    hip = centre["hip_yaw"]
+    if not (same(("hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"), hip,
+                 slice(0, 2))
+            and same(("hip_pitch",), centre["hip_roll"])
+            and same(("ankle_roll",), centre["ankle_pitch"])
+            and np.allclose(sole_xyz[:2], hip[:2], atol=COINCIDENT)):
+        return ("its hip or ankle axes do not meet in a point, or its knee and ankle are not "
+                "straight below the hip")
+    return ""
+
+
+def _with_solver(model: pin.Model, leg: LegGeometry) -> LegGeometry:
+    """``leg`` with the closed form kept only if a round trip through it holds: random poses
+    inside the joint ranges, their sole placed by Pinocchio, solved in closed form and placed
+    again, must come back within ROUND_TRIP_TOLERANCE with angles inside the ranges."""
+    if not leg.closed_form:
+        return leg
+    refusal = _round_trip_refusal(leg)
+    return replace(leg, closed_form=not refusal, closed_form_refusal=refusal)
+
+
+def _round_trip_refusal(leg: LegGeometry) -> str:
+    """Why the round trip of ``_with_solver`` fails ("" when it holds); poses in the root
+    frame (the leg chain's base)."""
+    from .leg_ik import solve_closed_form  # the IK builds on this module's LegGeometry
+
+    low = np.maximum(leg.lower, -ROUND_TRIP_ANGLE)
+    high = np.minimum(leg.upper, ROUND_TRIP_ANGLE)
+    low[KNEE] = max(leg.lower[KNEE], ROUND_TRIP_KNEE[0])
+    high[KNEE] = min(leg.upper[KNEE], ROUND_TRIP_KNEE[1])
+    if (low > high).any():
+        return "its knee does not bend forwards (positive angles), as the closed form's does"
+    angles = np.random.default_rng(ROUND_TRIP_SEED).uniform(low, high, (ROUND_TRIP_POSES, 6))
+    xyz, rot = chain_placements(leg.chain, angles)
+    n = len(angles)
+    solution = solve_closed_form(leg, np.zeros((n, 3)), np.tile(np.eye(3), (n, 1, 1)), xyz, rot)
+    back_xyz, back_rot = chain_placements(leg.chain, solution.angles)
+    miss = max(np.abs(back_xyz - xyz).max(), np.abs(back_rot - rot).max())
+    if not solution.reachable.all() or miss > ROUND_TRIP_TOLERANCE:
+        return (f"a round trip through the closed form on {n} random poses misses by up to "
+                f"{miss * 1000:.3f} mm")
+    if ((solution.angles < leg.lower - ROUND_TRIP_TOLERANCE)
+            | (solution.angles > leg.upper + ROUND_TRIP_TOLERANCE)).any():
+        return "the closed form leaves the joint ranges on poses inside them"
+    return ""
+
+
+def chain_placements(chain: LegChain, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The sole's positions (N, 3) and rotations (N, 3, 3) in the root frame for leg angles
+    (N, 6) in ``LEG_ROLES`` order (Pinocchio's forward kinematics of the leg chain)."""
+    data = chain.model.createData()
+    xyz = np.empty((len(angles), 3))
+    rot = np.empty((len(angles), 3, 3))
+    for k, theta in enumerate(np.asarray(angles)[:, list(chain.roles)]):
+        pin.forwardKinematics(chain.model, data, theta)
+        placement = pin.updateFramePlacement(chain.model, data, chain.sole_frame)
+        xyz[k], rot[k] = placement.translation, placement.rotation
+    return xyz, rot
