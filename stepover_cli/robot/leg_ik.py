@@ -169,15 +169,13 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
                                    start)
 
     theta, distance, angle = solve(slice(None), starts)
-    reached = (distance <= NUMERICAL_REACHED) & (angle <= NUMERICAL_REACHED)
+    reached = _reached(distance, angle)
     k = _doubtful(starts, theta, reached, 1)
     while k < len(theta):
-        again, again_distance, again_angle = solve(slice(k, k + 1), theta[k - 1:k])
-        again_reached = again_distance[0] <= NUMERICAL_REACHED and again_angle[0] <= NUMERICAL_REACHED
-        if _better(again[0], again_reached, again_distance[0], theta[k - 1], theta[k],
-                   reached[k], distance[k]):
-            theta[k], distance[k], angle[k], reached[k] = again[0], again_distance[0], \
-                again_angle[0], again_reached
+        again = solve(slice(k, k + 1), theta[k - 1:k])
+        if _better(again, theta[k - 1], theta[k], reached[k], distance[k]):
+            theta[k], distance[k], angle[k] = again[0][0], again[1][0], again[2][0]
+            reached[k] = _reached(distance[k], angle[k])
         k = _doubtful(starts, theta, reached, k + 1)
     angles = np.empty_like(theta)
     angles[:, columns] = theta
@@ -208,21 +206,21 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
     targets = [pin.SE3(rot, xyz) for rot, xyz in zip(target_rot, target_xyz)]
     theta = in_range(np.array(start, dtype=float), lower, upper)
     n = len(theta)
-    error, jacobian, distance = np.zeros((n, 6)), np.zeros((n, 6, 6)), np.zeros(n)
+    error, offset = np.zeros((n, 6)), np.zeros((n, 3))
+    jacobian, jlog = np.zeros((n, 6, 6)), np.zeros((n, 6, 6))
     active = np.arange(n)
     for iteration in range(NUMERICAL_ITERATIONS + 1):
         for k in active:
             pin.computeJointJacobians(model, data, theta[k])
-            sole = pin.updateFramePlacement(model, data, frame)
-            gap = sole.actInv(targets[k])
+            gap = pin.updateFramePlacement(model, data, frame).actInv(targets[k])
             error[k] = pin.log6(gap).vector
-            jacobian[k] = -pin.Jlog6(gap.inverse()) @ pin.getFrameJacobian(model, data, frame,
-                                                                            pin.LOCAL)
-            distance[k] = np.linalg.norm(targets[k].translation - sole.translation)
+            offset[k] = gap.translation
+            jlog[k] = pin.Jlog6(gap.inverse())
+            jacobian[k] = pin.getFrameJacobian(model, data, frame, pin.LOCAL)
         active = active[np.linalg.norm(error[active], axis=1) >= NUMERICAL_TOLERANCE]
         if iteration == NUMERICAL_ITERATIONS or not active.size:
             break
-        jac, err = jacobian[active], error[active]
+        jac, err = -jlog[active] @ jacobian[active], error[active]
         jac_t = np.swapaxes(jac, 1, 2)
         damping = 0.5 * np.einsum("ni,ni->n", err, err) + NUMERICAL_DAMPING
         normal = jac_t @ jac + damping[:, None, None] * np.eye(6)
@@ -231,7 +229,7 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
         going = np.abs(moved - theta[active]).max(axis=1) > STALLED
         theta[active] = moved
         active = active[going]
-    return theta, distance, np.linalg.norm(error[:, 3:], axis=1)
+    return theta, np.linalg.norm(offset, axis=1), np.linalg.norm(error[:, 3:], axis=1)
 
 
 def in_range(angles: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
@@ -254,15 +252,23 @@ def _doubtful(starts: np.ndarray, theta: np.ndarray, reached: np.ndarray, first:
     return int(rows[found[0]]) if found.size else len(theta)
 
 
-def _better(again: np.ndarray, again_reached: bool, again_distance: float,
-            previous: np.ndarray, current: np.ndarray, reached: bool, distance: float) -> bool:
-    """Whether the solution warm-started from the ``previous`` sample's replaces the
-    ``current`` one: it reaches the target where the current does not, or both do and it
-    is nearer the previous sample, or neither does and it misses less."""
-    if again_reached:
-        return not reached or (np.abs(again - previous).max()
+def _reached(distance, angle):
+    """Whether a sole ``distance`` (m) and ``angle`` (rad) from its target is on it."""
+    return (distance <= NUMERICAL_REACHED) & (angle <= NUMERICAL_REACHED)
+
+
+def _better(again: tuple[np.ndarray, np.ndarray, np.ndarray], previous: np.ndarray,
+            current: np.ndarray, reached: bool, distance: float) -> bool:
+    """Whether ``again``, one sample's (angles, distance, angle) warm-started from the
+    ``previous`` sample's solution, replaces its ``current`` one: it reaches the target
+    where the current does not, or both do and it is nearer the previous sample, or
+    neither does and it misses less."""
+    angles, again_distance, again_angle = again[0][0], again[1][0], again[2][0]
+    if _reached(again_distance, again_angle):
+        return not reached or (np.abs(angles - previous).max()
                                < np.abs(current - previous).max())
     return not reached and again_distance < distance
+
 
 def check_solution(leg: LegGeometry, solution: LegSolution, knee_min: float,
                    times: np.ndarray | None = None) -> None:

@@ -185,11 +185,12 @@ def _layout_refusal(model: pin.Model, ids: list[int], chain: LegChain, centre: d
     axes through one point and the two ankle axes through another, straight above the sole."""
     order = tuple(LEG_ROLES[r] for r in chain.roles)
     if order != CLOSED_FORM_CHAIN:
-        return (f"its joints run {', '.join(order)} from the root, the closed form needs "
-                f"{', '.join(CLOSED_FORM_CHAIN)}")
+        return (f"its joints run {_roles(order)} from the root, the closed form needs "
+                f"{_roles(CLOSED_FORM_CHAIN)}")
     axes = tuple(model.joints[i].shortname() for i in ids)
     if axes != CLOSED_FORM_AXES:
-        return f"its joints are {', '.join(axes)}, the closed form needs {', '.join(CLOSED_FORM_AXES)}"
+        return (f"its joints are {', '.join(axes)}, the closed form needs "
+                f"{', '.join(CLOSED_FORM_AXES)}")
 
     def same(roles, point, dims=slice(None)) -> bool:
         return all(np.allclose(centre[r][dims], point[dims], atol=COINCIDENT) for r in roles)
@@ -205,6 +206,10 @@ def _layout_refusal(model: pin.Model, ids: list[int], chain: LegChain, centre: d
     return ""
 
 
+def _roles(roles: tuple[str, ...]) -> str:
+    return ", ".join(role.replace("_", " ") for role in roles)
+
+
 def _with_solver(model: pin.Model, leg: LegGeometry) -> LegGeometry:
     """``leg`` with the closed form kept only if a round trip through it holds: random poses
     inside the joint ranges, their sole placed by Pinocchio, solved in closed form and placed
@@ -216,29 +221,48 @@ def _with_solver(model: pin.Model, leg: LegGeometry) -> LegGeometry:
 
 
 def _round_trip_refusal(leg: LegGeometry) -> str:
-    """Why the round trip of ``_with_solver`` fails ("" when it holds); poses in the root
-    frame (the leg chain's base)."""
-    from .leg_ik import solve_closed_form  # the IK builds on this module's LegGeometry
+    """Why the round trip of ``_with_solver`` fails ("" when it holds)."""
+    poses = round_trip_poses(leg)
+    if poses is None:
+        return "its knee does not bend forwards (positive angles), as the closed form's does"
+    miss, inside = closed_form_round_trip(leg, poses)
+    if miss > ROUND_TRIP_TOLERANCE:
+        return (f"a round trip through the closed form on {len(poses)} random poses misses "
+                f"by up to {miss * 1000:.3f} mm")
+    if not inside:
+        return "the closed form leaves the joint ranges on poses inside them"
+    return ""
 
+
+def round_trip_poses(leg: LegGeometry) -> np.ndarray | None:
+    """ROUND_TRIP_POSES random leg angles (N, 6), ``LEG_ROLES`` order, inside the joint
+    ranges, ROUND_TRIP_ANGLE and ROUND_TRIP_KNEE (seeded: ROUND_TRIP_SEED); None when the
+    knee's range holds no ROUND_TRIP_KNEE angle."""
     low = np.maximum(leg.lower, -ROUND_TRIP_ANGLE)
     high = np.minimum(leg.upper, ROUND_TRIP_ANGLE)
     low[KNEE] = max(leg.lower[KNEE], ROUND_TRIP_KNEE[0])
     high[KNEE] = min(leg.upper[KNEE], ROUND_TRIP_KNEE[1])
     if (low > high).any():
-        return "its knee does not bend forwards (positive angles), as the closed form's does"
-    angles = np.random.default_rng(ROUND_TRIP_SEED).uniform(low, high, (ROUND_TRIP_POSES, 6))
+        return None
+    return np.random.default_rng(ROUND_TRIP_SEED).uniform(low, high, (ROUND_TRIP_POSES, 6))
+
+
+def closed_form_round_trip(leg: LegGeometry, angles: np.ndarray) -> tuple[float, bool]:
+    """The round trip of the closed form through the leg angles (N, 6), ``LEG_ROLES``
+    order: their soles placed by Pinocchio (the leg chain, root frame), solved in closed
+    form, placed again. Returns the largest difference of the two placements (m, and the
+    rotation matrices' entries), infinite where the closed form finds a pose out of
+    reach, and whether every angle of the closed form lies inside the joint ranges."""
+    from .leg_ik import solve_closed_form  # the IK builds on this module's LegGeometry
+
     xyz, rot = chain_placements(leg.chain, angles)
     n = len(angles)
     solution = solve_closed_form(leg, np.zeros((n, 3)), np.tile(np.eye(3), (n, 1, 1)), xyz, rot)
     back_xyz, back_rot = chain_placements(leg.chain, solution.angles)
     miss = max(np.abs(back_xyz - xyz).max(), np.abs(back_rot - rot).max())
-    if not solution.reachable.all() or miss > ROUND_TRIP_TOLERANCE:
-        return (f"a round trip through the closed form on {n} random poses misses by up to "
-                f"{miss * 1000:.3f} mm")
-    if ((solution.angles < leg.lower - ROUND_TRIP_TOLERANCE)
-            | (solution.angles > leg.upper + ROUND_TRIP_TOLERANCE)).any():
-        return "the closed form leaves the joint ranges on poses inside them"
-    return ""
+    inside = ((solution.angles >= leg.lower - ROUND_TRIP_TOLERANCE)
+              & (solution.angles <= leg.upper + ROUND_TRIP_TOLERANCE)).all()
+    return (float(miss) if solution.reachable.all() else np.inf), bool(inside)
 
 
 def chain_placements(chain: LegChain, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

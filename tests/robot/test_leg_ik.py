@@ -1,9 +1,17 @@
-"""Leg inverse kinematics against Pinocchio's forward kinematics."""
+"""Leg inverse kinematics against Pinocchio's forward kinematics: the closed form on HRP-2,
+the numerical IK on HRP-2 with JVRC-1's leg chain (tests/robot/conftest.py)."""
+
+import pickle
 
 import numpy as np
 import pytest
+from click.testing import CliRunner
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
+from stepover_cli.cli import main
 from stepover_cli.config import resolve_robot
+from stepover_cli.errors import IKSolverError, InfeasibleError, SolverError
 from stepover_cli.robot import (
     IKError,
     check_solution,
@@ -27,12 +35,12 @@ def random_poses(robot, n, seed):
     joints = np.tile(half_sitting_joints(robot), (n, 1))
     root = np.column_stack([rng.uniform(-0.2, 0.2, (n, 2)), rng.uniform(0.5, 0.7, n)])
     root_rot = rpy_to_matrix(rng.uniform(-0.3, 0.3, (n, 3)))
-    for side, offset in (("right", 0), ("left", 6)):
-        leg = robot.legs[side]
+    q = configuration(robot, root, root_rot, joints)
+    for leg in robot.legs.values():
         angles = rng.uniform(np.maximum(leg.lower, -1.0), np.minimum(leg.upper, 1.0), (n, 6))
         angles[:, 3] = rng.uniform(0.3, 2.0, n)
-        joints[:, offset:offset + 6] = angles
-    return configuration(robot, root, root_rot, joints)
+        q[:, list(leg.joint_q)] = angles
+    return q
 
 
 @pytest.mark.parametrize("side", ["right", "left"])
@@ -104,3 +112,153 @@ def test_knee_below_bound_is_reported(robot):
     assert np.degrees(sol.knee[0]) == pytest.approx(10.0, abs=1e-6)
     with pytest.raises(IKError, match="below q_min"):
         check_solution(leg, sol, knee_min=np.radians(15))
+
+
+# The numerical IK, on HRP-2 with JVRC-1's leg chain (hip pitch, roll, yaw; knee offset).
+
+REACHED = 1e-9
+"""m and rad: a reached sole is this close to its target (NUMERICAL_REACHED is 1e-6)."""
+
+
+def half_sitting_starts(robot, q):
+    """``q`` with every leg at half-sitting: a cold start, as the whole-body fit's first pass."""
+    starts = q.copy()
+    starts[:, robot.pos_index] = half_sitting_joints(robot)
+    return starts
+
+
+def sole_miss(robot, q, leg, angles, xyz, rot):
+    """The largest distance (m) and rotation-matrix difference of the sole that ``angles``
+    place (Pinocchio's forward kinematics of the whole model) from ``xyz``, ``rot``."""
+    placed = q.copy()
+    placed[:, list(leg.joint_q)] = angles
+    xyz2, rot2 = frame_placements(robot, placed, [leg.sole_frame])
+    return (np.linalg.norm(xyz2[:, 0] - xyz, axis=1).max(), np.abs(rot2[:, 0] - rot).max())
+
+
+def inside_ranges(leg, angles):
+    return ((angles >= leg.lower - 1e-12) & (angles <= leg.upper + 1e-12)).all()
+
+
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_numerical_ik_reaches_random_reachable_targets_from_half_sitting(jvrc1_ordered, side):
+    robot = jvrc1_ordered
+    leg = robot.legs[side]
+    assert not leg.closed_form
+    q = random_poses(robot, 200, seed=11 if side == "right" else 12)
+    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
+    sol = solve_leg(robot, side, half_sitting_starts(robot, q), root_rotation(q), xyz[:, 0],
+                    rot[:, 0])
+    assert sol.numerical and sol.reachable.all()
+    assert max(sole_miss(robot, q, leg, sol.angles, xyz[:, 0], rot[:, 0])) < REACHED
+    assert sol.miss_distance.max() < REACHED and sol.miss_angle.max() < REACHED
+    assert inside_ranges(leg, sol.angles)
+    check_solution(leg, sol, knee_min=0.0)
+
+
+@settings(max_examples=25, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(fractions=st.lists(st.floats(0.0, 1.0), min_size=6, max_size=6),
+       turns=st.lists(st.integers(-40, 40), min_size=6, max_size=6))
+def test_numerical_ik_inverts_pinocchio_inside_the_ranges_from_any_turn(jvrc1_ordered,
+                                                                         fractions, turns):
+    """Any pose inside the joint ranges, started from the same angles turned by whole turns
+    (a knee start of -23667 deg is 65.7 turns off): the IK comes back to the pose."""
+    robot = jvrc1_ordered
+    leg = robot.legs["left"]
+    angles = leg.lower + np.array(fractions) * (leg.upper - leg.lower)
+    angles[3] = max(angles[3], 0.2)
+    q = stand(robot, half_sitting_joints(robot))[None]
+    q[0, list(leg.joint_q)] = angles
+    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
+    starts = q.copy()
+    starts[0, list(leg.joint_q)] = angles + 2 * np.pi * np.array(turns)
+    sol = solve_leg(robot, "left", starts, root_rotation(q), xyz[:, 0], rot[:, 0])
+    assert sol.reachable[0] and inside_ranges(leg, sol.angles)
+    assert max(sole_miss(robot, q, leg, sol.angles, xyz[:, 0], rot[:, 0])) < REACHED
+
+
+def swing(robot, side, n):
+    """An HRP-2-like step-over swing of ``side``'s leg over ``n`` samples: from half-sitting,
+    the hip flexed to -85 deg and the knee to 115 deg with the foot pitched, and back (a
+    smooth joint motion inside the ranges), the root moving forward; returns q (n, nq)."""
+    s = 0.5 - 0.5 * np.cos(2 * np.pi * np.linspace(0.0, 1.0, n))
+    hs = np.radians([0.0, 0.0, -26.0, 50.0, -24.0, 0.0])
+    top = np.radians([8.0, 6.0, -85.0, 115.0, -20.0, -4.0])
+    joints = np.tile(half_sitting_joints(robot), (n, 1))
+    q = configuration(robot, np.column_stack([np.linspace(0, 0.3, n), np.zeros(n),
+                                              np.full(n, 0.65)]),
+                      rpy_to_matrix(np.column_stack([np.zeros((n, 2)), 0.2 * s])), joints)
+    q[:, list(robot.legs[side].joint_q)] = hs + s[:, None] * (top - hs)
+    return q
+
+
+@pytest.mark.parametrize("fixture", ["jvrc1_ordered", "hrp2"])
+def test_numerical_ik_follows_a_swing_without_jumps(fixture, request):
+    """Cold-started from half-sitting at every sample, the IK follows the swing's soles to
+    its joint motion: no jump between samples beyond the motion's own."""
+    robot = request.getfixturevalue(fixture)
+    leg = robot.legs["left"]
+    q = swing(robot, "left", 240)
+    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
+    sol = solve_numerical(robot, leg, half_sitting_starts(robot, q), xyz[:, 0], rot[:, 0])
+    assert sol.reachable.all()
+    assert max(sole_miss(robot, q, leg, sol.angles, xyz[:, 0], rot[:, 0])) < REACHED
+    truth = q[:, list(leg.joint_q)]
+    assert np.abs(np.diff(sol.angles, axis=0)).max() <= np.abs(np.diff(truth, axis=0)).max() + 1e-8
+    assert np.abs(sol.angles - truth).max() < 1e-8
+
+
+def test_numerical_ik_stays_inside_the_ranges_and_names_the_joint_at_its_limit(jvrc1_ordered):
+    """A sole pitched further than the ankle can turn: the IK holds the ankle at its limit
+    and, missing the target, says so as a solver failure, not an infeasible obstacle."""
+    robot = jvrc1_ordered
+    leg = robot.legs["right"]
+    q = stand(robot, half_sitting_joints(robot))[None]
+    past = q.copy()
+    past[0, leg.joint_q[4]] = leg.lower[4] - np.radians(10)
+    xyz, rot = frame_placements(robot, past, [leg.sole_frame])
+    sol = solve_leg(robot, "right", q, root_rotation(q), xyz[:, 0], rot[:, 0])
+    assert not sol.reachable[0] and inside_ranges(leg, sol.angles)
+    assert sol.angles[0, 4] == pytest.approx(leg.lower[4], abs=1e-9)
+    with pytest.raises(IKSolverError, match="ankle pitch at its lower limit -75.0 deg"):
+        check_solution(leg, sol, knee_min=np.radians(15))
+
+
+def test_an_unreachable_target_is_a_solver_error_naming_its_sample_and_miss(jvrc1_ordered):
+    robot = jvrc1_ordered
+    leg = robot.legs["left"]
+    n, k, drop = 12, 7, 0.2
+    q = np.repeat(stand(robot, half_sitting_joints(robot))[None], n, axis=0)
+    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
+    target = xyz[:, 0].copy()
+    target[k:, 2] -= drop
+    times = 0.005 * np.arange(n)
+    sol = solve_leg(robot, "left", q, root_rotation(q), target, rot[:, 0])
+    assert sol.reachable[:k].all() and not sol.reachable[k:].any()
+    # No nearer than the hip-to-ankle distance past thigh + shank, no farther than standing.
+    beyond = (sol.reach[k] - 1) * (leg.thigh + leg.shank)
+    assert 0 < beyond - 1e-9 < sol.miss_distance[k] < drop
+    with pytest.raises(IKSolverError) as caught:
+        check_solution(leg, sol, knee_min=0.0, times=times)
+    error = caught.value
+    assert (error.sample, error.time, error.missed) == (k, times[k], n - k)
+    assert f"{sol.miss_distance[k] * 1000:.3f} mm" in str(error)
+    assert f"sample {k} (t = {times[k]:.3f} s)" in str(error)
+    assert isinstance(error, SolverError) and not isinstance(error, InfeasibleError)
+    assert error.exit_code == 4
+    assert str(pickle.loads(pickle.dumps(error))) == str(error)
+
+
+def test_the_command_line_exits_4_on_an_ik_solver_error(monkeypatch):
+    import stepover_cli.api
+
+    def fail(*args, **kwargs):
+        raise IKSolverError("left", 7, 0.035, 0.0123, 0.0, 3, "")
+
+    monkeypatch.setattr(stepover_cli.api, "plan", fail)
+    result = CliRunner().invoke(main, ["plan", "paper-15x5", "--json"])
+    assert result.exit_code == 4
+    assert result.stderr.strip().splitlines() == [
+        "stepover: the left leg's numerical IK misses its sole target by 12.300 mm and "
+        "0.000 deg at sample 7 (t = 0.035 s) and 2 later samples"]

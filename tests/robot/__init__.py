@@ -1,0 +1,1 @@
+"""Tests of the robot layer (a package, so that its tests share conftest.py helpers)."""

@@ -1,0 +1,68 @@
+"""Robots with other leg chains than HRP-2's, built with the project's URDF builder from
+HRP-2's description (robots/hrp2/model.yaml), so that no download is needed.
+
+JVRC-1's legs run hip pitch, roll, yaw from the waist (HRP-2's: yaw, roll, pitch) and its
+knee sits ahead of the hip and ankle. ``reordered_robot`` builds HRP-2 with its leg joints
+in JVRC-1's order, each turning about its role's axis within its role's limits, the knee
+``knee_offset`` (m) ahead of the hip and the ankle back below the hip; the links keep HRP-2's
+masses and shapes, by their place in the chain.
+"""
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from stepover_cli.config.robot_config import load_robot_config
+from stepover_cli.robot import load_robot
+from stepover_cli.robot.urdf_builder import load_params, write_robot
+
+HRP2_DIR = Path(__file__).resolve().parents[2] / "robots" / "hrp2"
+JVRC1_ORDER = ("hip_pitch", "hip_roll", "hip_yaw", "knee", "ankle_pitch", "ankle_roll")
+"""JVRC-1's leg joints from the waist to the sole, by role."""
+HRP2_ORDER = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
+"""HRP-2's leg joints from the waist to the sole: the roles of robot.yaml's order."""
+JVRC1_KNEE_OFFSET = 0.02
+"""m: how far the knee axis of the JVRC-1-ordered leg sits ahead of the hip and ankle."""
+ROLE_FIELDS = ("axis", "limit_deg", "velocity", "effort")
+"""What a joint takes from its role; the rest (offset, mass, shapes) is its chain place's."""
+
+
+def reordered_robot(directory: Path, order: tuple[str, ...], knee_offset: float):
+    """HRP-2 with its legs' joints in ``order`` from the waist and the knee ``knee_offset``
+    (m) ahead: its model.yaml, URDF and robot.yaml written into ``directory``, loaded."""
+    params = load_params(HRP2_DIR / "model.yaml")
+    leg = next(chain for chain in params["chains"] if chain["prefix"] == "LEG")
+    by_role = dict(zip(HRP2_ORDER, leg["joints"]))
+    joints = []
+    for place, role in zip(leg["joints"], order):
+        joints.append(dict(place, **{field: by_role[role][field] for field in ROLE_FIELDS}))
+    joints[3]["xyz"] = [knee_offset, 0.0, joints[3]["xyz"][2]]
+    joints[4]["xyz"] = [-knee_offset, 0.0, joints[4]["xyz"][2]]
+    leg["joints"] = joints
+    params["name"] = "reordered"
+    params["urdf_file"] = "reordered.urdf"
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "model.yaml").write_text(yaml.safe_dump(params), encoding="utf-8")
+    write_robot(directory)
+    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
+    config.update(name="reordered", urdf="reordered.urdf")
+    for side in "RL":
+        names = [f"{side}LEG_JOINT{order.index(role)}" for role in HRP2_ORDER]
+        config[f"{'right' if side == 'R' else 'left'}_leg"]["joints"] = names
+    (directory / "robot.yaml").write_text(yaml.safe_dump(config), encoding="utf-8")
+    return load_robot(load_robot_config(directory / "robot.yaml"))
+
+
+@pytest.fixture(scope="session")
+def jvrc1_ordered(tmp_path_factory):
+    """HRP-2 with JVRC-1's leg order (hip pitch, roll, yaw) and knee offset."""
+    return reordered_robot(tmp_path_factory.mktemp("jvrc1-ordered"), JVRC1_ORDER,
+                           JVRC1_KNEE_OFFSET)
+
+
+@pytest.fixture(scope="session")
+def straight_pitch_first(tmp_path_factory):
+    """HRP-2 with JVRC-1's leg order but straight legs (no knee offset): each joint turns
+    about its role's axis and the leg is straight, yet the closed form does not hold."""
+    return reordered_robot(tmp_path_factory.mktemp("straight-pitch-first"), JVRC1_ORDER, 0.0)
