@@ -9,7 +9,8 @@ __all__ = ["IKError", "LegGeometry", "LegSolution", "Robot", "check_solution", "
 
 
 def solve_leg(robot: Robot, side: str, q, root_rot, sole_xyz, sole_rot) -> LegSolution:
-    """Leg IK for ``side``: closed form where the leg allows it, damped least squares otherwise.
+    """Leg IK for ``side``: closed form where the model allows it (``LegGeometry.closed_form``),
+    the numerical solver otherwise.
 
     ``q`` (N, nq) gives the root pose (and the initial guess for the numerical solver),
     ``root_rot`` (N, 3, 3) its root rotations, ``root_rotation(q)`` (a caller moving only the

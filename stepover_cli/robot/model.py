@@ -122,7 +122,7 @@ def load_robot(config: RobotConfig) -> Robot:
             raise InputError(config.path, "ankle_height",
                              f"the URDF's ankle-to-sole height ({leg.ankle_height:.4f} m, "
                              f"{side} leg)", config.ankle_height)
-    legs = {side: _with_solver(model, leg) for side, leg in legs.items()}
+    legs = {side: _with_solver(leg) for side, leg in legs.items()}
     return Robot(config=config, model=model, pos_index=pos_index, legs=legs,
                  mass=float(pin.computeTotalMass(model)))
 
@@ -210,7 +210,7 @@ def _roles(roles: tuple[str, ...]) -> str:
     return ", ".join(role.replace("_", " ") for role in roles)
 
 
-def _with_solver(model: pin.Model, leg: LegGeometry) -> LegGeometry:
+def _with_solver(leg: LegGeometry) -> LegGeometry:
     """``leg`` with the closed form kept only if a round trip through it holds: random poses
     inside the joint ranges, their sole placed by Pinocchio, solved in closed form and placed
     again, must come back within ROUND_TRIP_TOLERANCE with angles inside the ranges."""
