@@ -17,6 +17,7 @@ from stepover_cli.robot import (
     check_solution,
     load_robot,
     root_rotation,
+    solve_closed_form,
     solve_leg,
     solve_numerical,
 )
@@ -262,3 +263,24 @@ def test_the_command_line_exits_4_on_an_ik_solver_error(monkeypatch):
     assert result.stderr.strip().splitlines() == [
         "stepover: the left leg's numerical IK misses its sole target by 12.300 mm and "
         "0.000 deg at sample 7 (t = 0.035 s) and 2 later samples"]
+
+
+def test_the_papers_step_over_feet_on_pitch_first_legs(paper_plan, straight_pitch_first):
+    """HRP-2's planned soles of the paper's step-over, asked of the straight legs with
+    JVRC-1's hip order from the same root poses: the numerical IK lands on every one (the
+    closed form, which such legs got before, lands up to decimetres off)."""
+    result, _ = paper_plan
+    robot, m, feet = straight_pitch_first, result.motion, result.plan.feet
+    every = slice(None, None, 5)
+    q = configuration(robot, m.root_xyz[every], rpy_to_matrix(m.root_rpy[every]),
+                      np.tile(half_sitting_joints(robot), (len(m.times[every]), 1)))
+    closed_form_miss = 0.0
+    for side, leg in robot.legs.items():
+        xyz, rot = feet.position[side][every], feet.rotation(side)[every]
+        sol = solve_leg(robot, side, q, root_rotation(q), xyz, rot)
+        assert sol.reachable.all()
+        assert max(sole_miss(robot, q, leg, sol.angles, xyz, rot)) < REACHED
+        wrong = solve_closed_form(leg, q[:, :3], root_rotation(q), xyz, rot)
+        closed_form_miss = max(closed_form_miss,
+                               sole_miss(robot, q, leg, wrong.angles, xyz, rot)[0])
+    assert closed_form_miss > 0.05
