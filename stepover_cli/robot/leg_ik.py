@@ -47,6 +47,9 @@ CONTINUITY = 0.1
 """rad: a sample whose solution turns a joint by more than this from both its own start
 and the previous sample's solution is solved again from the previous sample (20 rad/s at
 a 5 ms sampling: another branch, not a motion)."""
+PAST_LIMITS = np.pi
+"""rad: how far past its range a joint may turn when a sample is solved again because it is
+reachable only past a range (half a turn each way)."""
 KNEE = LEG_ROLES.index("knee")
 """Column of the knee in the leg's angles."""
 
@@ -152,7 +155,10 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
     solved together from their starts (``levenberg_marquardt``); then, in time order, a
     sample left unreached, or whose solution jumps (CONTINUITY) from both its start and the
     previous sample's solution, is solved again warm-started from the previous sample's
-    solution, and the better of the two kept. Frames: ``q``'s root and the sole poses
+    solution, and the better of the two kept. A sample still unreached with a joint held at
+    a limit is solved once more from there with the ranges widened by PAST_LIMITS: when that
+    reaches the target, the solution is that one, its joints past their ranges for
+    check_solution to name (as the closed form's would be). Frames: ``q``'s root and the sole poses
     (N, 3), (N, 3, 3) in the world; the chain works in the root frame. ``robot`` is the
     leg's robot (its model is the one ``leg`` was measured on).
     """
@@ -177,6 +183,15 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
             theta[k], distance[k], angle[k] = again[0][0], again[1][0], again[2][0]
             reached[k] = _reached(distance[k], angle[k])
         k = _doubtful(starts, theta, reached, k + 1)
+    held = np.flatnonzero(~reached & ((theta <= lower + BOUND_TOLERANCE)
+                                      | (theta >= upper - BOUND_TOLERANCE)).any(axis=1))
+    if held.size:
+        past = levenberg_marquardt(chain, lower - PAST_LIMITS, upper + PAST_LIMITS,
+                                   target_xyz[held], target_rot[held], theta[held])
+        hit = _reached(past[1], past[2])
+        rows = held[hit]
+        theta[rows], distance[rows], angle[rows], reached[rows] = (
+            past[0][hit], past[1][hit], past[2][hit], True)
     angles = np.empty_like(theta)
     angles[:, columns] = theta
     span = hip_from_ankle(leg, q[:, :3], root_rot, sole_xyz, sole_rot)

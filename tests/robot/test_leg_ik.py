@@ -210,9 +210,12 @@ def test_numerical_ik_follows_a_swing_without_jumps(fixture, request):
     assert np.abs(sol.angles - truth).max() < 1e-8
 
 
-def test_numerical_ik_stays_inside_the_ranges_and_names_the_joint_at_its_limit(jvrc1_ordered):
-    """A sole pitched further than the ankle can turn: the IK holds the ankle at its limit
-    and, missing the target, says so as a solver failure, not an infeasible obstacle."""
+def test_a_target_only_reachable_past_a_range_is_named_as_the_closed_form_does(
+        jvrc1_ordered):
+    """A sole pitched 10 deg further than the ankle can turn: the IK, held at the ankle's
+    limit inside the ranges, solves on past it and reaches the target; check_solution names
+    the ankle past its range (an infeasible obstacle, as for a closed-form leg), which the
+    planner's adaptation reads to turn the foot less."""
     robot = jvrc1_ordered
     leg = robot.legs["right"]
     q = stand(robot, half_sitting_joints(robot))[None]
@@ -220,9 +223,25 @@ def test_numerical_ik_stays_inside_the_ranges_and_names_the_joint_at_its_limit(j
     past[0, leg.joint_q[4]] = leg.lower[4] - np.radians(10)
     xyz, rot = frame_placements(robot, past, [leg.sole_frame])
     sol = solve_leg(robot, "right", q, root_rotation(q), xyz[:, 0], rot[:, 0])
+    assert sol.reachable[0]
+    assert max(sole_miss(robot, q, leg, sol.angles, xyz[:, 0], rot[:, 0])) < REACHED
+    assert np.degrees(sol.angles[0, 4]) == pytest.approx(np.degrees(leg.lower[4]) - 10, abs=1e-6)
+    with pytest.raises(IKError, match=r"right ankle pitch at -85.0 deg is outside its range"):
+        check_solution(leg, sol, knee_min=np.radians(15))
+
+
+def test_a_joint_held_at_its_limit_is_named_when_the_target_stays_out_of_reach(jvrc1_ordered):
+    """The sole too low for the straight leg and pitched past the ankle's range: unreached,
+    the solver failure names the joints resting on a limit."""
+    robot = jvrc1_ordered
+    leg = robot.legs["right"]
+    q = stand(robot, half_sitting_joints(robot))[None]
+    past = q.copy()
+    past[0, leg.joint_q[4]] = leg.lower[4] - np.radians(10)
+    xyz, rot = frame_placements(robot, past, [leg.sole_frame])
+    sol = solve_leg(robot, "right", q, root_rotation(q), xyz[:, 0] - [0.0, 0.0, 0.3], rot[:, 0])
     assert not sol.reachable[0] and inside_ranges(leg, sol.angles)
-    assert sol.angles[0, 4] == pytest.approx(leg.lower[4], abs=1e-9)
-    with pytest.raises(IKSolverError, match="ankle pitch at its lower limit -75.0 deg"):
+    with pytest.raises(IKSolverError, match="at its lower limit"):
         check_solution(leg, sol, knee_min=np.radians(15))
 
 
