@@ -47,6 +47,12 @@ CONTINUITY = 0.1
 """rad: a sample whose solution turns a joint by more than this from both its own start
 and the previous sample's solution is solved again from the previous sample (20 rad/s at
 a 5 ms sampling: another branch, not a motion)."""
+HELD = 0.5
+"""A sample with a joint on a limit whose error norm keeps more than this share of itself
+HELD_ITERATIONS iterations in a row rests against that limit and stops (away from the
+limits the error falls quadratically)."""
+HELD_ITERATIONS = 8
+"""Iterations in a row of HELD progress on a limit that stop a sample."""
 PAST_LIMITS = np.pi
 """rad: how far past its range a joint may turn when a sample is solved again because it is
 reachable only past a range (half a turn each way)."""
@@ -183,8 +189,7 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
             theta[k], distance[k], angle[k] = again[0][0], again[1][0], again[2][0]
             reached[k] = _reached(distance[k], angle[k])
         k = _doubtful(starts, theta, reached, k + 1)
-    held = np.flatnonzero(~reached & ((theta <= lower + BOUND_TOLERANCE)
-                                      | (theta >= upper - BOUND_TOLERANCE)).any(axis=1))
+    held = np.flatnonzero(~reached & _at_a_limit(theta, lower, upper))
     if held.size:
         past = levenberg_marquardt(chain, lower - PAST_LIMITS, upper + PAST_LIMITS,
                                    target_xyz[held], target_rot[held], theta[held])
@@ -212,7 +217,8 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
     (Sugihara, "Solvability-unconcerned inverse kinematics by the Levenberg-Marquardt
     method", IEEE T-RO 27(5), 2011: the damping follows the error, so a far or unreachable
     target takes short steps and a near one Gauss-Newton's), then wrapped and clipped into
-    [lower, upper] (``in_range``). A sample stops at NUMERICAL_TOLERANCE, when it STALLED, or
+    [lower, upper] (``in_range``). A sample stops at NUMERICAL_TOLERANCE, when it STALLED,
+    when it rests on a limit (HELD, HELD_ITERATIONS), or
     after NUMERICAL_ITERATIONS. Returns the angles and the sole's remaining distance (m) and
     rotation (rad) from its target.
     """
@@ -224,6 +230,7 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
     error, offset = np.zeros((n, 6)), np.zeros((n, 3))
     jacobian, jlog = np.zeros((n, 6, 6)), np.zeros((n, 6, 6))
     active = np.arange(n)
+    size, slow = np.full(n, np.inf), np.zeros(n, dtype=int)
     for iteration in range(NUMERICAL_ITERATIONS + 1):
         for k in active:
             pin.computeJointJacobians(model, data, theta[k])
@@ -232,7 +239,11 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
             offset[k] = gap.translation
             jlog[k] = pin.Jlog6(gap.inverse())
             jacobian[k] = pin.getFrameJacobian(model, data, frame, pin.LOCAL)
-        active = active[np.linalg.norm(error[active], axis=1) >= NUMERICAL_TOLERANCE]
+        now = np.linalg.norm(error[active], axis=1)
+        stuck = (now > HELD * size[active]) & _at_a_limit(theta[active], lower, upper)
+        slow[active] = np.where(stuck, slow[active] + 1, 0)
+        size[active] = now
+        active = active[(now >= NUMERICAL_TOLERANCE) & (slow[active] < HELD_ITERATIONS)]
         if iteration == NUMERICAL_ITERATIONS or not active.size:
             break
         jac, err = -jlog[active] @ jacobian[active], error[active]
@@ -255,6 +266,11 @@ def in_range(angles: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.nda
     inside = (angles >= lower) & (angles <= upper)
     return np.where(inside, angles, np.where(turned <= upper, turned,
                                              np.clip(angles, lower, upper)))
+
+
+def _at_a_limit(theta: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Whether each sample of ``theta`` (N, 6) has a joint on a limit of its range (N,)."""
+    return ((theta <= lower + BOUND_TOLERANCE) | (theta >= upper - BOUND_TOLERANCE)).any(axis=1)
 
 
 def _doubtful(starts: np.ndarray, theta: np.ndarray, reached: np.ndarray, first: int) -> int:
