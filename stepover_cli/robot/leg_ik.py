@@ -159,14 +159,15 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
     ``q`` (N, nq) holds the root poses and each sample's start (its leg angles, e.g. a
     previous solution of the same sample; brought into the joint ranges). All samples are
     solved together from their starts (``levenberg_marquardt``); then, in time order, a
-    sample left unreached, or whose solution jumps (CONTINUITY) from both its start and the
-    previous sample's solution, is solved again warm-started from the previous sample's
-    solution, and the better of the two kept. A sample still unreached with a joint held at
-    a limit is solved once more from there with the ranges widened by PAST_LIMITS: when that
-    reaches the target, the solution is that one, its joints past their ranges for
-    check_solution to name (as the closed form's would be). Frames: ``q``'s root and the sole poses
-    (N, 3), (N, 3, 3) in the world; the chain works in the root frame. ``robot`` is the
-    leg's robot (its model is the one ``leg`` was measured on).
+    sample after a reached one that is left unreached, or whose solution jumps (CONTINUITY)
+    from both its start and the previous sample's solution, is solved again warm-started
+    from the previous sample's solution, and the better of the two kept. A sample still
+    unreached with a joint held at a limit is solved once more from there with the ranges
+    widened by PAST_LIMITS: when that reaches the target, the solution is that one, its
+    joints past their ranges for check_solution to name (as the closed form's would be).
+    Frames: ``q``'s root and the sole poses (N, 3), (N, 3, 3) in the world; the chain works
+    in the root frame. ``robot`` is the leg's robot (its model is the one ``leg`` was
+    measured on).
     """
     chain = leg.chain
     columns = list(chain.roles)
@@ -274,12 +275,13 @@ def _at_a_limit(theta: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.n
 
 
 def _doubtful(starts: np.ndarray, theta: np.ndarray, reached: np.ndarray, first: int) -> int:
-    """The first sample from ``first`` on that is unreached or jumps by more than CONTINUITY
-    from both its start and the previous sample's solution; len(theta) when none is."""
+    """The first sample from ``first`` on that follows a reached one and is unreached or
+    jumps by more than CONTINUITY from both its start and the previous sample's solution
+    (a sample after an unreached one has no warm start to gain); len(theta) when none is."""
     rows = np.arange(first, len(theta))
     jumps = ((np.abs(theta[rows] - starts[rows]).max(axis=1) > CONTINUITY)
              & (np.abs(theta[rows] - theta[rows - 1]).max(axis=1) > CONTINUITY))
-    found = np.flatnonzero(~reached[rows] | jumps)
+    found = np.flatnonzero((~reached[rows] | jumps) & reached[rows - 1])
     return int(rows[found[0]]) if found.size else len(theta)
 
 
