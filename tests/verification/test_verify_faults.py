@@ -84,9 +84,10 @@ def test_a_joint_beyond_its_velocity_limit_is_named(fast_wrist):
     assert fast_wrist == {"arms velocity"}
 
 
-def test_arms_swung_hard_tip_the_robot(waving_arms):
-    assert "support margin" in waving_arms
-    assert FALL <= waving_arms
+def test_arms_swung_hard_tip_the_robot_off_its_stance_foot(waving_arms):
+    """The ZMP reaches the stance sole's edge and the foot tips off the ground (whether and
+    when the robot then falls is chaotic: it changes with the simulation rate)."""
+    assert {"support margin", "foot contact lost"} <= waving_arms
 
 
 def test_feet_crossing_each_other_are_a_self_collision(feet_crossed):
