@@ -127,3 +127,14 @@ def test_robot_init_of_a_missing_urdf_is_a_one_line_input_error(tmp_path):
                           capture_output=True, text=True, check=False)
     assert done.returncode == 2 and len(done.stderr.strip().splitlines()) == 1
     assert "none.urdf" in done.stderr and not (tmp_path / "out").exists()
+
+
+def test_legs_of_another_joint_order_get_their_roles_from_their_axes(jvrc1_ordered):
+    """HRP-2 rebuilt with JVRC-1's leg chain (hip pitch, roll, yaw from the waist; a knee
+    offset): every joint gets the role its axis and place give it, as its robot.yaml lists
+    them, and the half-sitting found still bends the knee forward with the foot flat."""
+    found = discover(jvrc1_ordered.config.urdf_path).robot_yaml
+    for side in ("right", "left"):
+        assert tuple(found[f"{side}_leg"]["joints"]) == jvrc1_ordered.config.leg(side).joints
+    hip_pitch, knee, ankle_pitch = (found["half_sitting_deg"]["leg"][i] for i in (2, 3, 4))
+    assert knee > 0.0 > hip_pitch and hip_pitch + knee + ankle_pitch == pytest.approx(0.0)
