@@ -35,10 +35,12 @@ left out as well (none on HRP-2): it would report a contact at every instant of 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from xml.etree import ElementTree
 
 import numpy as np
 
+from ..config import packages
 from ..config.robot_config import RobotConfig, Sole
 from ..constants import GRAVITY
 from ..errors import InputError
@@ -113,6 +115,7 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
     world frame, ``height``, ``width`` (along the walking direction) and ``length`` (m): the
     box of its real size, not of its safety margins.
     """
+    check_simulable(urdf_path)
     p = pybullet
     with silenced(1):
         client = p.connect(p.DIRECT)
@@ -178,6 +181,38 @@ class _Joint:
         xyz = origin.get("xyz", "0 0 0") if origin is not None else "0 0 0"
         return cls(element.get("type"), element.find("parent").get("link"),
                    element.find("child").get("link"), tuple(float(v) for v in xyz.split()))
+
+
+def check_simulable(urdf_path) -> None:
+    """InputError naming the link when the URDF would not simulate the robot the planner
+    planned: a link without an <inertial> (Pinocchio takes it as massless, PyBullet gives it
+    1 kg), or a collision mesh that is not found (relative to the URDF's folder, or a
+    package:// URI in a folder above it or an installed package), which PyBullet reports only
+    as "Cannot load URDF file"."""
+    root = ElementTree.parse(urdf_path).getroot()
+    for link in root.findall("link"):
+        name = link.get("name")
+        if link.find("inertial") is None:
+            raise InputError(urdf_path, f"link {name}", "an <inertial> (PyBullet gives a link "
+                             "without one 1 kg, which the planner's model does not have; a "
+                             "frame link takes mass 0)", "none")
+        for mesh in link.findall("collision/geometry/mesh"):
+            filename = mesh.get("filename", "")
+            if _mesh_file(Path(urdf_path), filename) is None:
+                raise InputError(urdf_path, f"link {name}", "collision meshes that exist",
+                                 filename)
+
+
+def _mesh_file(urdf_path: Path, filename: str) -> Path | None:
+    """The file a URDF's mesh ``filename`` names, or None."""
+    if not filename.startswith(packages.SCHEME):
+        found = urdf_path.parent / filename
+        return found if found.is_file() else None
+    package, _, rest = filename[len(packages.SCHEME):].partition("/")
+    for folder in urdf_path.resolve().parents:
+        if folder.name == package and (folder / rest).is_file():
+            return folder / rest
+    return packages.resolve(filename)
 
 
 def joint_bodies(urdf_path) -> set[frozenset[str]]:

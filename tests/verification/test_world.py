@@ -5,9 +5,15 @@ import numpy as np
 import pytest
 
 from stepover_cli.config import resolve_robot
+from stepover_cli.errors import InputError
 from stepover_cli.motion.record import ObstacleRecord, SafetyMargin
 from stepover_cli.verification.bullet import pybullet
-from stepover_cli.verification.world import build_world, joint_bodies, place_robot
+from stepover_cli.verification.world import (
+    build_world,
+    check_simulable,
+    joint_bodies,
+    place_robot,
+)
 
 
 @pytest.fixture(scope="module")
@@ -50,3 +56,44 @@ def test_only_bodies_of_one_joint_are_left_unchecked(world):
     assert frozenset(("RLEG_LINK3", "RLEG_LINK5")) in pairs
     assert frozenset(("WAIST", "LLEG_LINK2")) in pairs
     assert frozenset(("RLEG_LINK2", "RLEG_LINK4")) not in pairs
+
+
+def test_the_simulated_robot_weighs_what_the_planned_one_does(world, hrp2):
+    built, _ = world
+    assert built.mass == pytest.approx(hrp2.mass, abs=1e-9)
+
+
+def test_talos_from_its_package_loads_with_its_meshes_and_mass():
+    """TALOS's URDF (example-robot-data) names its meshes by package:// URIs."""
+    import pinocchio as pin
+
+    from stepover_cli.config import packages
+
+    urdf = packages.resolve("package://example-robot-data/robots/talos_data/robots/"
+                            "talos_reduced.urdf")
+    check_simulable(urdf)
+    client = pybullet.connect(pybullet.DIRECT)
+    try:
+        robot = pybullet.loadURDF(str(urdf), flags=pybullet.URDF_USE_INERTIA_FROM_FILE,
+                                  physicsClientId=client)
+        links = range(-1, pybullet.getNumJoints(robot, physicsClientId=client))
+        mass = sum(pybullet.getDynamicsInfo(robot, k, physicsClientId=client)[0] for k in links)
+    finally:
+        pybullet.disconnect(physicsClientId=client)
+    model = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer())
+    assert mass == pytest.approx(pin.computeTotalMass(model), abs=1e-6)
+
+
+@pytest.mark.parametrize("change, words", [
+    (lambda text: text.replace("<inertial>", "<!-- -->", 1).replace("</inertial>", "", 1),
+     r"link WAIST.*<inertial>.*1 kg"),
+    (lambda text: text.replace("meshes/shank_knee.obj", "meshes/no_such.obj"),
+     r"link RLEG_LINK3.*collision meshes that exist.*meshes/no_such\.obj"),
+])
+def test_a_urdf_that_would_not_simulate_the_planned_robot_is_named(tmp_path, change, words):
+    source = resolve_robot("hrp2").urdf_path
+    urdf = tmp_path / "robot.urdf"
+    urdf.write_text(change(source.read_text()))
+    (tmp_path / "meshes").symlink_to(source.parent / "meshes")
+    with pytest.raises(InputError, match=words):
+        check_simulable(urdf)
