@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..config.profile import FeasibilitySettings, WalkingSettings
-from ..config.robot_config import Sole
+from ..config.robot_config import LEG_ROLES, Sole
 from ..errors import InfeasibleError
 from ..robot import Robot, root_rotation, solve_leg
 from ..robot.geometry import leg_segments, rotate_xy, rotation_about
@@ -197,17 +197,20 @@ def _failures(robot: Robot, problem: FeasibilityProblem, q: np.ndarray, solution
     n = len(q)
     out: list[list[str]] = [[] for _ in range(n)]
     for role, sol in solutions.items():
-        leg = robot.legs[_side_of(problem, role)]
-        in_range = ((sol.angles >= leg.lower - BOUND_TOLERANCE)
-                    & (sol.angles <= leg.upper + BOUND_TOLERANCE)).all(1)
+        side = _side_of(problem, role)
+        leg = robot.legs[side]
+        outside = ((sol.angles < leg.lower - BOUND_TOLERANCE)
+                   | (sol.angles > leg.upper + BOUND_TOLERANCE))
         for k in range(n):
             if not sol.reachable[k]:
                 out[k].append(f"the {role} leg cannot reach its foothold")
             elif sol.knee[k] < problem.knee_min:
                 out[k].append(f"the {role} knee would straighten past q_min "
                               f"({np.degrees(sol.knee[k]):.1f} deg)")
-            elif not in_range[k]:
-                out[k].append(f"a {role} leg joint leaves its range")
+            elif outside[k].any():
+                joint = int(np.argmax(outside[k]))
+                out[k].append(f"the {role} {LEG_ROLES[joint].replace('_', ' ')} "
+                              f"({robot.config.leg(side).joints[joint]}) leaves its range")
     segments = leg_segments(robot, q)
     hits = segments_hit_box(*segments.flat(), problem.crossing.box).reshape(n, -1)
     for k in range(n):

@@ -108,3 +108,13 @@ def test_an_obstacle_turned_to_the_right_is_stepped_over_left_leg_first(hrp2):
     made = plan_motion(hrp2, turned, resolve_profile("paper"))
     assert made.footsteps.step("over1").side == "left"
     assert made.min_leg_clearance >= made.profile.margins.leg_clearance
+
+
+def test_a_waist_turned_past_the_hips_yaw_range_names_the_hip_yaw_joints(hrp2):
+    """Turned by 60 deg to bring the front hip forward, the waist leaves both hips' yaw
+    outside HRP-2's range at every configuration: the refusal names the joints by role."""
+    leg = hrp2.legs["right"]
+    assert math.radians(60.0) > max(abs(leg.lower[0]), abs(leg.upper[0]))
+    with pytest.raises(Infeasible, match=r"the front hip yaw \(RLEG_JOINT0\) leaves its range "
+                                         r"in 121 of 121.*rear hip yaw \(LLEG_JOINT0\)"):
+        search(hrp2, problem(hrp2, waist_yaw=math.radians(60.0)), limit=1)
