@@ -41,3 +41,17 @@ def uri_of(path: Path) -> str | None:
             continue
         return SCHEME + inside.as_posix()
     return None
+
+
+def mesh_file(urdf: Path, filename: str) -> Path | None:
+    """The file a URDF's mesh ``filename`` names, or None: relative to the URDF's folder, or
+    a package:// URI in a folder of that name above the URDF (as PyBullet finds it) or in an
+    installed package."""
+    if not filename.startswith(SCHEME):
+        found = urdf.parent / filename
+        return found.resolve() if found.is_file() else None
+    package, _, rest = filename[len(SCHEME):].partition("/")
+    for folder in urdf.resolve().parents:
+        if folder.name == package and (folder / rest).is_file():
+            return folder / rest
+    return resolve(filename)

@@ -35,6 +35,7 @@ import trimesh
 import yourdfpy
 from scipy.spatial import ConvexHull
 
+from ..config import packages
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
 
@@ -71,6 +72,17 @@ class Discovery:
     mass: float
     com_height: float
     massless_links: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Foot:
+    """One leg's end: its sole frame, its shank link, the ankle axes' height above the sole
+    (m) and the links of the foot besides the sole frame."""
+
+    sole_frame: str
+    shank_link: str
+    ankle_height: float
+    foot_links: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -135,9 +147,12 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     legs = {side: _leg(tree, side) for side in ("right", "left")}
     upper = _upper_body(tree, legs, guesses)
     feet = {side: _foot(tree, side, legs[side]) for side in legs}
-    sole, sole_guesses = _sole(urdf, feet)
+    described = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
+                                   build_collision_scene_graph=False,
+                                   load_collision_meshes=False)
+    sole, sole_guesses = _sole(urdf, described, feet["right"])
     guesses += sole_guesses
-    layout = _leg_layout(urdf, tree.model.names[legs["right"]["knee"]], feet["right"])
+    layout = _leg_layout(urdf, described, feet["right"])
     guesses.append(Guess("leg_layout", "the convex outline of the right shank's collision "
                          "geometry in its sagittal plane"))
     half_sitting = _half_sitting(tree, legs, upper, srdf, guesses)
@@ -146,10 +161,10 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     robot_yaml = {
         "name": urdf.stem, "urdf": str(urdf), "joint_names": list(names),
         **{f"{side}_leg": {"joints": [tree.model.names[legs[side][r]] for r in LEG_ROLES],
-                           "shank_link": feet[side]["shank_link"],
-                           "sole_frame": feet[side]["sole_frame"]} for side in legs},
+                           "shank_link": feet[side].shank_link,
+                           "sole_frame": feet[side].sole_frame} for side in legs},
         **{group: [tree.model.names[j] for j in joints] for group, joints in upper.items()},
-        "sole": sole, "ankle_height": round(feet["right"]["ankle_height"], 9),
+        "sole": sole, "ankle_height": round(feet["right"].ankle_height, 9),
         "leg_layout": layout, "knee_min_deg": KNEE_MIN_DEG,
         "half_sitting_deg": half_sitting,
     }
@@ -157,7 +172,7 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     return Discovery(robot_yaml=_plain(robot_yaml), guesses=tuple(guesses),
                      mass=float(pin.computeTotalMass(tree.model)),
                      com_height=_com_height(tree, legs, half_sitting),
-                     massless_links=_massless_links(urdf))
+                     massless_links=_massless_links(described))
 
 
 def _plain(value):
@@ -203,7 +218,7 @@ def _leg(tree: _Tree, side: str) -> dict[str, int]:
                 ankle_pitch=ankle_pitch, ankle_roll=ankle_roll)
 
 
-def _foot(tree: _Tree, side: str, leg: dict[str, int]) -> dict:
+def _foot(tree: _Tree, side: str, leg: dict[str, int]) -> _Foot:
     """The sole frame below the leg's last joint, the ankle height, the shank link."""
     last = max(leg.values())
     soles = [f for f in tree.model.frames if "sole" in f.name.lower()
@@ -214,10 +229,11 @@ def _foot(tree: _Tree, side: str, leg: dict[str, int]) -> dict:
     sole = soles[0]
     sole_xyz = tree.data.oMf[tree.model.getFrameId(sole.name)].translation
     shank = [f.name for f in tree.frames_on(leg["knee"]) if f.type == pin.FrameType.BODY][0]
-    return {"sole_frame": sole.name, "shank_link": shank,
-            "ankle_height": float(np.linalg.norm(tree.joint_xyz(leg["ankle_roll"]) - sole_xyz)),
-            "foot_links": [f.name for f in tree.frames_on(last) if f.type == pin.FrameType.BODY
-                           and f.name != sole.name]}
+    return _Foot(sole_frame=sole.name, shank_link=shank,
+                 ankle_height=float(np.linalg.norm(tree.joint_xyz(leg["ankle_roll"])
+                                                   - sole_xyz)),
+                 foot_links=tuple(f.name for f in tree.frames_on(last)
+                                  if f.type == pin.FrameType.BODY and f.name != sole.name))
 
 
 def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list[int]]:
@@ -252,20 +268,15 @@ def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list
     return groups
 
 
-def _collision_points(urdf: Path, links: list[str]) -> dict[str, np.ndarray]:
-    """The vertices (M, 3) of each link's collision geometry in the link's own frame."""
-    robot = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
-                               build_collision_scene_graph=False,
-                               load_collision_meshes=False)
-    points = {}
-    for name in links:
-        meshes = [_mesh(urdf, c.geometry).apply_transform(
-            c.origin if c.origin is not None else np.eye(4))
-            for c in robot.link_map[name].collisions]
-        if not meshes:
-            raise InputError(urdf, name, "collision geometry on the link", "none")
-        points[name] = np.concatenate([m.vertices for m in meshes])
-    return points
+def _collision_points(urdf: Path, robot: yourdfpy.URDF, links: tuple[str, ...]) -> np.ndarray:
+    """The vertices (M, 2 or 3) of the links' collision geometry, each in its own link's
+    frame (the links given share one frame: a foot's, a shank's)."""
+    meshes = [_mesh(urdf, c.geometry).apply_transform(
+        c.origin if c.origin is not None else np.eye(4))
+        for name in links for c in robot.link_map[name].collisions]
+    if not meshes:
+        raise InputError(urdf, ", ".join(links), "collision geometry on the link", "none")
+    return np.concatenate([m.vertices for m in meshes])
 
 
 def _mesh(urdf: Path, geometry: yourdfpy.Geometry) -> trimesh.Trimesh:
@@ -276,32 +287,20 @@ def _mesh(urdf: Path, geometry: yourdfpy.Geometry) -> trimesh.Trimesh:
                                          height=geometry.cylinder.length)
     if geometry.sphere is not None:
         return trimesh.creation.icosphere(radius=geometry.sphere.radius)
-    path = _mesh_path(urdf, geometry.mesh.filename)
+    path = packages.mesh_file(urdf, geometry.mesh.filename)
+    if path is None:
+        raise InputError(urdf, geometry.mesh.filename,
+                         "a mesh file found beside the URDF or in its package", "none")
     mesh = trimesh.load(str(path), force="mesh")
     scale = geometry.mesh.scale
     return mesh.apply_scale(scale if scale is not None else 1.0)
 
 
-def _mesh_path(urdf: Path, filename: str) -> Path:
-    """A mesh's file: relative to the URDF, or a package:// URI found in the folders above."""
-    if not filename.startswith("package://"):
-        return (urdf.parent / filename).resolve()
-    package, _, rest = filename[len("package://"):].partition("/")
-    for folder in urdf.resolve().parents:
-        for root in (folder / package, folder):
-            if folder.name == package or (root / rest).is_file():
-                candidate = (folder if folder.name == package else root) / rest
-                if candidate.is_file():
-                    return candidate
-    raise InputError(urdf, filename, "a mesh file found beside the URDF or its package", "none")
-
-
-def _sole(urdf: Path, feet: dict) -> tuple[dict, list[Guess]]:
-    """The sole rectangle of the right foot's collision geometry in its sole frame."""
-    foot = feet["right"]
-    points = np.concatenate(list(_collision_points(urdf, foot["foot_links"]).values()))
-    points = points - np.array([0.0, 0.0, -foot["ankle_height"]])
-    (x_min, y_min, _), (x_max, y_max, _) = points.min(axis=0), points.max(axis=0)
+def _sole(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> tuple[dict, list[Guess]]:
+    """The sole rectangle: the foot's collision geometry bounded in x and y in the foot
+    link's frame (its origin at the ankle, above the sole frame's)."""
+    points = _collision_points(urdf, robot, foot.foot_links)
+    (x_min, y_min), (x_max, y_max) = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
     guesses = [Guess("sole", "the bounding rectangle of the foot's collision geometry")]
     if abs(y_max + y_min) > SOLE_OFF_CENTRE:
         guesses.append(Guess("sole.width", f"the foot's geometry is {abs(y_max + y_min) / 2:.3f}"
@@ -311,12 +310,11 @@ def _sole(urdf: Path, feet: dict) -> tuple[dict, list[Guess]]:
             "heel_to_ankle": heel, "ankle_to_tip": tip}, guesses
 
 
-def _leg_layout(urdf: Path, knee: str, foot: dict) -> dict:
+def _leg_layout(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> dict:
     """Guan et al.'s leg layout: the shank's convex outline in its x-z plane, split at its
     highest and lowest points (the front one of a level edge) into the front (shin, top
     down) and the rear (calf, bottom up)."""
-    shank = foot["shank_link"]
-    xz = _collision_points(urdf, [shank])[shank][:, [0, 2]]
+    xz = _collision_points(urdf, robot, (foot.shank_link,))[:, [0, 2]]
     hull = _convex_outline(xz)
     top = int(np.lexsort((-hull[:, 0], -hull[:, 1]))[0])
     bottom = int(np.lexsort((-hull[:, 0], hull[:, 1]))[0])
@@ -414,8 +412,6 @@ def _com_height(tree: _Tree, legs: dict, half_sitting: dict) -> float:
     return float(com[2] - data.oMf[model.getFrameId(sole.name)].translation[2])
 
 
-def _massless_links(urdf: Path) -> tuple[str, ...]:
-    """The links without an inertial (PyBullet gives each 1 kg), fixed frames aside."""
-    robot = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
-                               build_collision_scene_graph=False, load_collision_meshes=False)
+def _massless_links(robot: yourdfpy.URDF) -> tuple[str, ...]:
+    """The links without an inertial (PyBullet gives each 1 kg)."""
     return tuple(sorted(link.name for link in robot.robot.links if link.inertial is None))

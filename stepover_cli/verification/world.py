@@ -198,21 +198,9 @@ def check_simulable(urdf_path) -> None:
                              "frame link takes mass 0)", "none")
         for mesh in link.findall("collision/geometry/mesh"):
             filename = mesh.get("filename", "")
-            if _mesh_file(Path(urdf_path), filename) is None:
+            if packages.mesh_file(Path(urdf_path), filename) is None:
                 raise InputError(urdf_path, f"link {name}", "collision meshes that exist",
                                  filename)
-
-
-def _mesh_file(urdf_path: Path, filename: str) -> Path | None:
-    """The file a URDF's mesh ``filename`` names, or None."""
-    if not filename.startswith(packages.SCHEME):
-        found = urdf_path.parent / filename
-        return found if found.is_file() else None
-    package, _, rest = filename[len(packages.SCHEME):].partition("/")
-    for folder in urdf_path.resolve().parents:
-        if folder.name == package and (folder / rest).is_file():
-            return folder / rest
-    return packages.resolve(filename)
 
 
 def joint_bodies(urdf_path) -> set[frozenset[str]]:

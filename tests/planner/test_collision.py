@@ -123,11 +123,17 @@ def test_segments_hit_box_on_a_yawed_box(a, b, expected):
         assert bool(hit[0]) is expected
 
 
-def test_segments_hit_box_agrees_with_coal_distance_on_random_segments():
-    rng = np.random.default_rng(20060101)
+def random_segments(seed: int, scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """3000 segments (start, end; 3000 x 3 each, obstacle frame): starts spread over and
+    around the box, ends a normal step of ``scale`` (m) away."""
+    rng = np.random.default_rng(seed)
     low, high = np.array([-0.25, -0.8, -0.05]), np.array([0.25, 0.8, 0.35])
     a = rng.uniform(low, high, size=(3000, 3))
-    b = a + rng.normal(scale=0.15, size=(3000, 3))
+    return a, a + rng.normal(scale=scale, size=(3000, 3))
+
+
+def test_segments_hit_box_agrees_with_coal_distance_on_random_segments():
+    a, b = random_segments(20060101, 0.15)
     hit = segments_hit_box(_world(a), _world(b), BOX)
     distance = segment_box_distance(_world(a), _world(b), BOX)
     assert 0.1 < hit.mean() < 0.9
@@ -169,10 +175,7 @@ def test_segment_box_distance_is_zero_inside_and_through():
 def test_segments_near_box_holds_every_segment_that_touches_the_box():
     """The bounding-box prefilter of the entry test: every segment coal finds touching the
     box is near it, and a segment far from the box in its own axis-aligned extent is not."""
-    rng = np.random.default_rng(11)
-    low, high = np.array([-0.25, -0.8, -0.05]), np.array([0.25, 0.8, 0.35])
-    a = rng.uniform(low, high, size=(3000, 3))
-    b = a + rng.normal(scale=0.1, size=(3000, 3))
+    a, b = random_segments(11, 0.1)
     near = segments_near_box(_world(a), _world(b), BOX)
     distance = segment_box_distance(_world(a), _world(b), BOX)
     assert 0.1 < near.mean() < 0.9

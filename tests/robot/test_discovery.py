@@ -41,11 +41,10 @@ def test_hrp2_as_its_robot_yaml_describes_it(hrp2_found):
     head and arms."""
     written = read_yaml(HRP2 / "robot.yaml")
     found = hrp2_found.robot_yaml
-    for field in ("right_leg", "left_leg", "chest", "head", "right_arm", "left_arm", "sole",
-                  "ankle_height"):
-        assert found[field] == pytest.approx(written[field]) if field in ("sole",
-                                                                          "ankle_height") \
-            else found[field] == written[field], field
+    for field in ("right_leg", "left_leg", "chest", "head", "right_arm", "left_arm"):
+        assert found[field] == written[field], field
+    assert found["sole"] == pytest.approx(written["sole"])
+    assert found["ankle_height"] == pytest.approx(written["ankle_height"])
     assert set(found["joint_names"]) == set(written["joint_names"])
     assert hrp2_found.mass == pytest.approx(58.0)
     assert hrp2_found.massless_links == ()

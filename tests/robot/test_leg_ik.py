@@ -210,6 +210,17 @@ def test_numerical_ik_follows_a_swing_without_jumps(fixture, request):
     assert np.abs(sol.angles - truth).max() < 1e-8
 
 
+def sole_past_the_ankle_range(robot):
+    """The right leg, the robot standing at half-sitting (q, 1 x nq), and the right sole's
+    pose (1 x 3, 1 x 3 x 3) with its ankle pitched 10 deg past the lower end of its range."""
+    leg = robot.legs["right"]
+    q = stand(robot, half_sitting_joints(robot))[None]
+    past = q.copy()
+    past[0, leg.joint_q[4]] = leg.lower[4] - np.radians(10)
+    xyz, rot = frame_placements(robot, past, [leg.sole_frame])
+    return leg, q, xyz[:, 0], rot[:, 0]
+
+
 def test_a_target_only_reachable_past_a_range_is_named_as_the_closed_form_does(
         jvrc1_ordered):
     """A sole pitched 10 deg further than the ankle can turn: the IK, held at the ankle's
@@ -217,14 +228,10 @@ def test_a_target_only_reachable_past_a_range_is_named_as_the_closed_form_does(
     the ankle past its range (an infeasible obstacle, as for a closed-form leg), which the
     planner's adaptation reads to turn the foot less."""
     robot = jvrc1_ordered
-    leg = robot.legs["right"]
-    q = stand(robot, half_sitting_joints(robot))[None]
-    past = q.copy()
-    past[0, leg.joint_q[4]] = leg.lower[4] - np.radians(10)
-    xyz, rot = frame_placements(robot, past, [leg.sole_frame])
-    sol = solve_leg(robot, "right", q, root_rotation(q), xyz[:, 0], rot[:, 0])
+    leg, q, xyz, rot = sole_past_the_ankle_range(robot)
+    sol = solve_leg(robot, "right", q, root_rotation(q), xyz, rot)
     assert sol.reachable[0]
-    assert max(sole_miss(robot, q, leg, sol.angles, xyz[:, 0], rot[:, 0])) < REACHED
+    assert max(sole_miss(robot, q, leg, sol.angles, xyz, rot)) < REACHED
     assert np.degrees(sol.angles[0, 4]) == pytest.approx(np.degrees(leg.lower[4]) - 10, abs=1e-6)
     with pytest.raises(IKError, match=r"right ankle pitch at -85.0 deg is outside its range"):
         check_solution(leg, sol, knee_min=np.radians(15))
@@ -234,12 +241,8 @@ def test_a_joint_held_at_its_limit_is_named_when_the_target_stays_out_of_reach(j
     """The sole too low for the straight leg and pitched past the ankle's range: unreached,
     the solver failure names the joints resting on a limit."""
     robot = jvrc1_ordered
-    leg = robot.legs["right"]
-    q = stand(robot, half_sitting_joints(robot))[None]
-    past = q.copy()
-    past[0, leg.joint_q[4]] = leg.lower[4] - np.radians(10)
-    xyz, rot = frame_placements(robot, past, [leg.sole_frame])
-    sol = solve_leg(robot, "right", q, root_rotation(q), xyz[:, 0] - [0.0, 0.0, 0.3], rot[:, 0])
+    leg, q, xyz, rot = sole_past_the_ankle_range(robot)
+    sol = solve_leg(robot, "right", q, root_rotation(q), xyz - [0.0, 0.0, 0.3], rot)
     assert not sol.reachable[0] and inside_ranges(leg, sol.angles)
     with pytest.raises(IKSolverError, match="at its lower limit"):
         check_solution(leg, sol, knee_min=np.radians(15))
