@@ -62,7 +62,6 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
     """
     from .motion.plan_file import summary
     from .motion.writers import check_replaceable, write_motion
-    from .planner.robot_fit import fitted
     from .planner.search.choose import plan_choosing
     from .robot import load_robot
 
@@ -80,7 +79,6 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
         check_replaceable(Path(output))
         check_writable(output)
     loaded = load_robot(robot_config)
-    profile_values, warnings = fitted(profile_values, loaded)
     chosen = plan_choosing(loaded, spec.obstacle, profile_values, progress)
     files: tuple[Path, ...] = ()
     if output is not None:
@@ -90,7 +88,7 @@ def plan(obstacle_file: str | Path, output: str | Path | None = None,
         files = tuple(write_motion(chosen, loaded, Path(output), basename, inputs))
     return PlanResult(plan=chosen.plan, robot=loaded, summary=summary(chosen.plan),
                       files=files, profile=chosen.profile, search=chosen.search,
-                      warnings=warnings)
+                      warnings=chosen.warnings)
 
 
 def with_search_budget(profile: Profile, budget: int) -> Profile:
@@ -198,10 +196,10 @@ def init_robot(urdf: str | Path, output: str | Path, srdf: str | Path | None = N
     from .robot import load_robot
     from .robot.discovery import discover
 
-    urdf, output = _installed_or_path(str(urdf)), Path(output)
+    urdf, output = packages.named_file(str(urdf)), Path(output)
     if not urdf.is_file():
         raise InputError(urdf, "", "an existing URDF file", str(urdf))
-    found = discover(urdf, None if srdf is None else _installed_or_path(str(srdf)))
+    found = discover(urdf, None if srdf is None else packages.named_file(str(srdf)))
     check_writable(output / "robot.yaml")
     output.mkdir(parents=True, exist_ok=True)
     mapping = dict(found.robot_yaml, name=name or found.robot_yaml["name"],
@@ -220,11 +218,3 @@ def init_robot(urdf: str | Path, output: str | Path, srdf: str | Path | None = N
         raise
     return found
 
-
-def _installed_or_path(given: str) -> Path:
-    """The file ``given`` names: a path, or a package:// URI of an installed package."""
-    from .config import packages
-
-    if given.startswith(packages.SCHEME):
-        return packages.resolve(given) or Path(given)
-    return Path(given)

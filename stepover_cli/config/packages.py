@@ -31,6 +31,14 @@ def resolve(uri: str) -> Path | None:
     return None
 
 
+def named_file(given: str) -> Path:
+    """The file ``given`` names: the installed file of a package:// URI, else (or when no
+    package holds it) ``given`` as a path."""
+    if given.startswith(SCHEME):
+        return resolve(given) or Path(given)
+    return Path(given)
+
+
 def uri_of(path: Path) -> str | None:
     """The package:// URI of a file inside an installed package's share tree, else None."""
     path = path.resolve()

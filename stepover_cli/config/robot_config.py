@@ -106,7 +106,7 @@ class RobotConfig:
         installed packages (config/packages.py) for a package:// URI (the URI itself, as a
         path, when no package holds it)."""
         if self.urdf.startswith(packages.SCHEME):
-            return packages.resolve(self.urdf) or Path(self.urdf)
+            return packages.named_file(self.urdf)
         return (Path(self.path).parent / self.urdf).resolve()
 
     def leg(self, side: str) -> Leg:

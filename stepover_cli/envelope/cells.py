@@ -118,12 +118,10 @@ def motion_dir(setup: Setup, cell: Cell) -> Path:
 
 def _plan(cell: Cell, setup: Setup):
     from ..motion.writers import write_motion
-    from ..planner.robot_fit import fitted
     from ..planner.search.choose import plan_choosing
 
     robot = _robot(setup.robot)
-    profile, _ = fitted(setup.profile, robot)
-    chosen = plan_choosing(robot, cell.obstacle(), profile)
+    chosen = plan_choosing(robot, cell.obstacle(), setup.profile)
     inputs = {"obstacle_file": f"{cell.name}.yaml", "robot": setup.robot.name,
               "profile": setup.profile.name}
     write_motion(chosen, robot, motion_dir(setup, cell), cell.name, inputs)

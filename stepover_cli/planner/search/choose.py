@@ -15,6 +15,7 @@ from ...config import Obstacle, Profile
 from ...errors import InfeasibleError, SolverError
 from ...robot import Robot
 from ..pipeline import Plan, plan_motion
+from ..robot_fit import fitted
 from .space import STEP_OVER_SPACE
 
 if TYPE_CHECKING:
@@ -26,14 +27,17 @@ UNSEARCHABLE = ("walking path", "start pose")
 
 @dataclass(frozen=True, eq=False)
 class Chosen:
-    """The plan; the profile given and the one the plan was asked for (the search's choice,
-    else the one given); the search's record, or None. The plan's own profile is the
-    effective one: the adaptive motion's and the double support's choices made in it."""
+    """The plan; the profile given (its robot figures resolved) and the one the plan was
+    asked for (the search's choice,
+    else the one given); the search's record, or None; the warnings on the profile's figures
+    against the robot's (planner/robot_fit.py). The plan's own profile is the effective one:
+    the robot's figures, the adaptive motion's and the double support's choices made in it."""
 
     plan: Plan
     given: Profile
     searched: Profile
     search: SearchResult | None
+    warnings: tuple[str, ...] = ()
 
     @property
     def profile(self) -> Profile:
@@ -43,11 +47,13 @@ class Chosen:
 
 def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
                   progress: Callable[[float], None] | None = None) -> Chosen:
-    """``plan_motion`` with ``profile``; when it is refused for a bound a parameter can move
-    and ``profile.search.budget`` > 0, the search. InfeasibleError naming the profile's own
-    refusal and the search's closest attempt when no trial keeps every bound."""
+    """``plan_motion`` with ``profile`` fitted to the robot (planner/robot_fit.py); when it is
+    refused for a bound a parameter can move and ``profile.search.budget`` > 0, the search.
+    InfeasibleError naming the profile's own refusal and the search's closest attempt when no
+    trial keeps every bound."""
+    profile, warnings = fitted(profile, robot)
     try:
-        return Chosen(plan_motion(robot, obstacle, profile), profile, profile, None)
+        return Chosen(plan_motion(robot, obstacle, profile), profile, profile, None, warnings)
     except InfeasibleError as exc:
         if profile.search.budget == 0 or exc.bound in UNSEARCHABLE:
             raise
@@ -66,7 +72,7 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
             f"{settings.seed}) found no motion inside every bound, the closest: "
             f"{result.best_payload}", bound=refused.bound, joint=refused.joint,
             margin=refused.margin)
-    return Chosen(result.best_payload, profile, result.best_profile, result)
+    return Chosen(result.best_payload, profile, result.best_profile, result, warnings)
 
 
 def _evaluate(robot: Robot, obstacle: Obstacle, profile: Profile) -> tuple[float, object]:
