@@ -103,10 +103,12 @@ class Plan:
 @dataclass(frozen=True)
 class Standing:
     """The robot standing half-sitting: the root height above the ground (m) of normal
-    walking, and how far the whole-body CoM is ahead of the root (m, along the feet)."""
+    walking, how far the whole-body CoM is ahead of the root (m, along the feet) and the
+    CoM's height above the ground (m)."""
 
     root_height: float
     com_ahead_of_root: float
+    com_height: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -173,8 +175,9 @@ def crossing_frame(obstacle: Obstacle, profile: Profile, sole: Sole) -> Crossing
 def standing(robot: Robot) -> Standing:
     """The half-sitting robot standing at the world origin."""
     start = stand(robot, half_sitting_joints(robot))
-    return Standing(root_height=float(start[2]),
-                    com_ahead_of_root=float(com_positions(robot, start[None])[0, 0] - start[0]))
+    com = com_positions(robot, start[None])[0]
+    return Standing(root_height=float(start[2]), com_ahead_of_root=float(com[0] - start[0]),
+                    com_height=float(com[2]))
 
 
 def gains(settings: PreviewSettings) -> PreviewGains:

@@ -15,7 +15,7 @@ from dataclasses import replace
 
 from ..config import Profile
 from ..robot import Robot
-from ..robot.posture import com_positions, half_sitting_joints, stand
+from .pipeline import standing
 
 COM_HEIGHT_TOLERANCE = 0.02
 """m: a profile's z_c this far from the robot's is reported (HRP-2's model stands with its
@@ -24,8 +24,7 @@ CoM 4 mm under the paper's 0.814 m)."""
 
 def com_height(robot: Robot) -> float:
     """The robot's CoM height (m) above the ground, standing at half-sitting on both soles."""
-    q = stand(robot, half_sitting_joints(robot))
-    return float(com_positions(robot, q[None])[0, 2])
+    return standing(robot).com_height
 
 
 def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
