@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.etree import ElementTree
 
+import coal
 import numpy as np
 import pinocchio as pin
 import trimesh
@@ -49,6 +50,10 @@ KNEE_MIN_DEG = 15.0
 """q_min, the paper's knee-overstretch bound for HRP-2, proposed for any robot (to check)."""
 SOLE_OFF_CENTRE = 0.005
 """m: a foot whose collision geometry is this far off-centre sideways is reported."""
+ARM_CLEARANCE = 0.05
+"""m: an arm's body nearer than this to a leg or the waist at half-sitting is reported
+(HRP-2's half-sitting keeps its arms 87 mm from its waist and thighs; hanging straight down
+they are 8.5 mm from the thighs, and touch them in simulation once the robot walks)."""
 OUTLINE_TOLERANCE = 0.002
 """m: points of the shank's outline within this of the line through their neighbours go."""
 WORLD_AXES = ("x", "y", "z")
@@ -156,6 +161,12 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     guesses.append(Guess("leg_layout", "the convex outline of the right shank's collision "
                          "geometry in its sagittal plane"))
     half_sitting = _half_sitting(tree, legs, upper, srdf, guesses)
+    standing_q = _half_sitting_q(tree, legs, upper, half_sitting)
+    near = _arms_near_the_body(urdf, tree, legs, upper, standing_q)
+    if near:
+        guesses.append(Guess("half_sitting_deg", f"the arms come within {ARM_CLEARANCE:g} m "
+                             f"of the legs or the waist ({', '.join(near[:2])}): turn them "
+                             "away, or they touch when the robot walks"))
     names = tuple(tree.model.names[j] for j in range(2, tree.model.njoints)
                   if tree.model.joints[j].nv == 1)
     robot_yaml = {
@@ -171,7 +182,7 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     guesses.append(Guess("knee_min_deg", f"the paper's {KNEE_MIN_DEG:g} deg for HRP-2"))
     return Discovery(robot_yaml=_plain(robot_yaml), guesses=tuple(guesses),
                      mass=float(pin.computeTotalMass(tree.model)),
-                     com_height=_com_height(tree, legs, half_sitting),
+                     com_height=_com_height(tree, legs, standing_q),
                      massless_links=_massless_links(described))
 
 
@@ -397,19 +408,56 @@ def _bent_legs(tree: _Tree, legs: dict) -> dict[str, float]:
     return angles
 
 
-def _com_height(tree: _Tree, legs: dict, half_sitting: dict) -> float:
-    """The CoM's height above the right sole at half-sitting (m)."""
-    model, data = tree.model, tree.model.createData()
+def _half_sitting_q(tree: _Tree, legs: dict, upper: dict, half_sitting: dict) -> np.ndarray:
+    """q of the model at the half-sitting angles (deg by group, robot.yaml's layout), the
+    root at the origin."""
+    model = tree.model
     q = pin.neutral(model)
-    angles = dict(zip((model.names[legs["right"][r]] for r in LEG_ROLES), half_sitting["leg"]))
-    angles.update(zip((model.names[legs["left"][r]] for r in LEG_ROLES), half_sitting["leg"]))
-    for name, deg in angles.items():
-        q[model.joints[model.getJointId(name)].idx_q] = math.radians(deg)
+    groups = {f"{side}_leg": [legs[side][r] for r in LEG_ROLES] for side in legs}
+    groups.update(upper)
+    for group, joints in groups.items():
+        angles = half_sitting["leg" if group.endswith("_leg") else group]
+        for joint, deg in zip(joints, angles):
+            q[model.joints[joint].idx_q] = math.radians(deg)
+    return q
+
+
+def _com_height(tree: _Tree, legs: dict, q: np.ndarray) -> float:
+    """The CoM's height above the right sole at the configuration q (m)."""
+    model, data = tree.model, tree.model.createData()
     com = pin.centerOfMass(model, data, q)
     pin.framesForwardKinematics(model, data, q)
     sole = [f for f in model.frames if f.parentJoint == legs["right"]["ankle_roll"]
             and "sole" in f.name.lower()][0]
     return float(com[2] - data.oMf[model.getFrameId(sole.name)].translation[2])
+
+
+def _arms_near_the_body(urdf: Path, tree: _Tree, legs: dict, upper: dict, q: np.ndarray
+                        ) -> list[str]:
+    """The pairs of an arm's collision body and a leg's or the root's closer than
+    ARM_CLEARANCE (m) at q (coal distances through Pinocchio's geometry model, meshes as
+    their convex hulls), "ARM_LINK / LEG_LINK (d mm)", nearest first."""
+    model = tree.model
+    geometry = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION,
+                                     package_dirs=[str(urdf.resolve().parent)]
+                                     + [str(f) for f in packages.share_folders()])
+    arms = {j for group in ("right_arm", "left_arm") for j in upper[group]}
+    body = {j for leg in legs.values() for j in leg.values()} | {1}
+    objects = geometry.geometryObjects
+    for shape in objects:
+        if isinstance(shape.geometry, coal.BVHModelBase):
+            shape.geometry.buildConvexRepresentation(False)
+            shape.geometry = shape.geometry.convex
+    for a, arm in enumerate(objects):
+        for b, other in enumerate(objects):
+            if arm.parentJoint in arms and other.parentJoint in body:
+                geometry.addCollisionPair(pin.CollisionPair(a, b))
+    results = geometry.createData()
+    pin.computeDistances(model, model.createData(), geometry, results, q)
+    near = sorted((r.min_distance, objects[p.first].name, objects[p.second].name)
+                  for r, p in zip(results.distanceResults, geometry.collisionPairs)
+                  if r.min_distance < ARM_CLEARANCE)
+    return [f"{arm} / {other} ({1000 * d:.0f} mm)" for d, arm, other in near]
 
 
 def _massless_links(robot: yourdfpy.URDF) -> tuple[str, ...]:

@@ -95,6 +95,7 @@ def test_talos_from_its_urdf_and_srdf():
     assert robot["half_sitting_deg"]["leg"][3] == pytest.approx(math.degrees(0.859395))
     assert found.mass == pytest.approx(90.272192)
     assert {g.field for g in found.guesses} >= {"right_arm", "left_arm", "sole", "leg_layout"}
+    assert not any("arms come within" in g.reason for g in found.guesses)   # SRDF's posture
     assert 0.8 < found.com_height < 0.95
 
 
@@ -137,3 +138,10 @@ def test_legs_of_another_joint_order_get_their_roles_from_their_axes(jvrc1_order
         assert tuple(found[f"{side}_leg"]["joints"]) == jvrc1_ordered.config.leg(side).joints
     hip_pitch, knee, ankle_pitch = (found["half_sitting_deg"]["leg"][i] for i in (2, 3, 4))
     assert knee > 0.0 > hip_pitch and hip_pitch + knee + ankle_pitch == pytest.approx(0.0)
+
+
+def test_arms_hanging_against_the_thighs_are_reported(hrp2_found):
+    """Without an SRDF the arms hang at zero: HRP-2's hands come 8.5 mm from its thighs
+    (its published half-sitting keeps them 87 mm away), which robot init reports."""
+    near = [g.reason for g in hrp2_found.guesses if "arms come within" in g.reason]
+    assert len(near) == 1 and "RARM_LINK5_0 / RLEG_LINK2_0 (8 mm)" in near[0]
