@@ -4,15 +4,21 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test demo docs bench lint smoke clean
+.PHONY: install bytecode test demo docs bench lint smoke clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade pip
 	$(BIN)/pip install -e '.[test]'
+	$(MAKE) bytecode
 	touch $(STAMP)
 
 install: $(STAMP)
+
+# An editable install leaves the package uncompiled (a wheel's install compiles it), and with
+# PYTHONDONTWRITEBYTECODE set every command would compile it again: some 0.1 s of each start.
+bytecode:
+	$(BIN)/python -m compileall -q stepover_cli
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
@@ -30,7 +36,7 @@ docs: demo
 	cp out/paper-15x5/verify/snapshots.png docs/verify_snapshots.png
 	cp out/paper-15x5/verify/zmp.png docs/verify_zmp.png
 
-bench: $(STAMP)
+bench: $(STAMP) bytecode
 	@for b in bench/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
 # The wheel, not the clone: install it into a fresh virtual environment and use it from an
