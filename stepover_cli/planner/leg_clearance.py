@@ -8,8 +8,9 @@ one of the left leg, over every sample of the motion. Two soles that overlap on 
 have crossing edges (two congruent rectangles cannot hold one another strictly), so the edge
 distances also decide the overlap of the soles.
 
-The segments are outlines and centre lines, not the bodies' surfaces: the verification's
-self-collision check measures the URDF's collision shapes.
+The segments are outlines and centre lines, not the bodies' surfaces: ``leg_volume_clearance``
+measures the URDF's collision shapes of the legs (robot/leg_volumes.py), as the verification's
+self-collision check does, where the segments' bounds let two of them come close.
 """
 
 from __future__ import annotations
@@ -17,10 +18,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
 from ..config.robot_config import Sole
 from ..errors import InfeasibleError, InputError
+from ..robot import Robot
 from ..robot.geometry import SegmentId, Segments
+from ..robot.leg_volumes import leg_volumes
 
 CEILING_STRIDE = 10
 """The mid-point distances that bound the legs' clearance from above are taken on every this
@@ -29,6 +33,10 @@ GAP_SLACK = 1e-9
 """m added to the upper bound against which the extents' gaps are tested: a gap and a distance
 computed for the same pair may round apart (two soles side by side are as far apart as their
 gap)."""
+LEG_VOLUME_CLEARANCE = 0.005
+"""m the legs' collision volumes keep between them (chosen: the simulation's convex shapes
+come 2 mm nearer to each other than coal's hulls of the same meshes, its collision margin;
+TALOS's thighs, planned 7.7 mm apart, came within 5.8 mm in simulation)."""
 PARALLEL = 1e-12
 """Relative size of |d1 x d2|^2 against |d1|^2 |d2|^2 below which two segments are taken as
 parallel (any closest pair then lies at an end point of one of them)."""
@@ -131,3 +139,55 @@ def check_stance_width(sole: Sole, step_width: float, minimum: float, source: ob
                          f"at least {sole.width + minimum:.3f} m: the robot's soles are "
                          f"{sole.width:.3f} m wide and, side by side, must keep "
                          f"margins.leg_clearance ({minimum:.3f} m) between them", step_width)
+
+
+@dataclass(frozen=True)
+class VolumeClearance:
+    """The smallest distance (m) between a right-leg and a left-leg collision volume, their
+    URDF links and the time (s)."""
+
+    distance: float
+    right: str
+    left: str
+    time: float
+
+
+def leg_volume_clearance(robot: Robot, q: np.ndarray, segments: Segments, times: np.ndarray,
+                         within: float) -> VolumeClearance | None:
+    """The smallest distance between the legs' collision volumes at configurations q (N, nq)
+    (``segments``: ``leg_and_sole_segments`` of q; ``times`` (N,) s) among the pairs that
+    may come within ``within`` (m) of each other; None when no pair can.
+
+    Each volume lies inside a box placed with the leg (``LegVolumes.boxes``), so two
+    volumes are at least as far apart as their boxes; only the samples and pairs whose boxes
+    come within ``within`` are measured (coal, the shapes' convex hulls)."""
+    volumes = leg_volumes(robot)
+    low_r, high_r = volumes.boxes(segments, q, "right")
+    low_l, high_l = volumes.boxes(segments, q, "left")
+    gap = np.maximum(0.0, np.maximum(low_l[:, None] - high_r[:, :, None],
+                                     low_r[:, :, None] - high_l[:, None]))
+    k, i, j = np.nonzero(np.einsum("...i,...i->...", gap, gap) < within * within)
+    if not len(k):
+        return None
+    geometry, data = volumes.geometry, robot.model.createData()
+    placements = geometry.createData()
+    distance = np.empty(len(k))
+    for sample in np.unique(k):
+        pin.forwardKinematics(robot.model, data, q[sample])
+        pin.updateGeometryPlacements(robot.model, data, geometry, placements)
+        for n in np.flatnonzero(k == sample):
+            distance[n] = pin.computeDistance(geometry, placements,
+                                              volumes.pair(i[n], j[n])).min_distance
+    best = int(np.argmin(distance))
+    return VolumeClearance(float(distance[best]), volumes.links["right"][i[best]],
+                           volumes.links["left"][j[best]], float(times[k[best]]))
+
+
+def check_leg_volumes(clearance: VolumeClearance | None, minimum: float) -> None:
+    """InfeasibleError when two legs' collision volumes come closer than ``minimum`` (m)."""
+    if clearance is not None and clearance.distance < minimum:
+        raise InfeasibleError(
+            f"the {clearance.right} comes within {1000 * clearance.distance:.1f} mm of the "
+            f"{clearance.left} at t = {clearance.time:.3f} s (the legs' collision volumes "
+            f"must keep {1000 * minimum:.1f} mm apart)", bound="leg clearance",
+            joint=f"{clearance.right} / {clearance.left}")

@@ -57,7 +57,14 @@ from .feasibility import (
     search,
 )
 from .footsteps import FootstepPlan, Timing, plan_footsteps, zmp_reference
-from .leg_clearance import check_leg_clearance, check_stance_width, leg_clearance
+from .leg_clearance import (
+    LEG_VOLUME_CLEARANCE,
+    check_leg_clearance,
+    check_leg_volumes,
+    check_stance_width,
+    leg_clearance,
+    leg_volume_clearance,
+)
 from .motion import Motion
 from .multibody_zmp import multibody_zmp, velocities
 from .preview_control import PreviewGains, PreviewResult, correct, preview_gains, track
@@ -288,9 +295,9 @@ def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, time
            steps: FootstepPlan, profile: Profile) -> Clearances:
     """The bounds of the final motion: every joint in range and under its speed limit with
     the reserve verify demands (``profile.verify.joint_utilisation_max``), no shank or sole
-    segment inside the safety box, no sole corner below the ground and the legs
-    ``profile.margins.leg_clearance`` (m) apart at every sample; InfeasibleError naming the
-    first broken."""
+    segment inside the safety box, no sole corner below the ground, the legs
+    ``profile.margins.leg_clearance`` (m) apart at every sample and their collision volumes
+    LEG_VOLUME_CLEARANCE apart; InfeasibleError naming the first broken."""
     check_joint_limits(robot, q, times, profile.verify.joint_utilisation_max)
     obstacle_box = safety_box(obstacle.position, obstacle.yaw, obstacle.height, obstacle.width,
                               obstacle.length, 0.0, 0.0)
@@ -300,6 +307,8 @@ def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, time
     check_soles_above_ground(bodies, times, GROUND_TOLERANCE)
     legs = leg_clearance(bodies, times)
     check_leg_clearance(legs, profile.margins.leg_clearance)
+    check_leg_volumes(leg_volume_clearance(robot, q, bodies, times, LEG_VOLUME_CLEARANCE),
+                      LEG_VOLUME_CLEARANCE)
     return Clearances(to_box, box_where, to_obstacle, obstacle_where, legs.distance, legs.where)
 
 

@@ -151,11 +151,16 @@ class SegmentId:
 @dataclass(frozen=True, eq=False)
 class Segments:
     """Line segments of the robot's bodies at N samples: ``start`` and ``end`` (N, S, 3) in
-    the world frame and the identity of each of the S segments."""
+    the world frame and the identity of each of the S segments. ``leg_and_sole_segments``
+    also keeps the poses of the frames that placed them, ``frame_xyz`` (N, 4, 3) and
+    ``frame_rot`` (N, 4, 3, 3): the shank frames and the sole frames, right then left (None
+    on Segments combined or selected)."""
 
     start: np.ndarray
     end: np.ndarray
     ids: tuple[SegmentId, ...]
+    frame_xyz: np.ndarray | None = None
+    frame_rot: np.ndarray | None = None
 
     def __add__(self, other: Segments) -> Segments:
         return Segments(np.concatenate([self.start, other.start], 1),
@@ -243,5 +248,17 @@ def leg_and_sole_segments(robot: Robot, q: np.ndarray) -> Segments:
     legs = [robot.legs[side] for side in SIDES]
     xyz, rot = frame_placements(robot, q, [leg.shank_frame for leg in legs]
                                 + [leg.sole_frame for leg in legs])
-    return (shank_segments(robot, xyz[:, :2], rot[:, :2]) + thigh_segments(robot, q, xyz[:, :2])
+    both = (shank_segments(robot, xyz[:, :2], rot[:, :2]) + thigh_segments(robot, q, xyz[:, :2])
             + sole_segments(robot.config.sole, xyz[:, 2:], rot[:, 2:]))
+    return Segments(both.start, both.end, both.ids, xyz, rot)
+
+
+def segment_point_distances(start: np.ndarray, end: np.ndarray, points: np.ndarray
+                            ) -> np.ndarray:
+    """Distance (...) from ``points`` to the segments (start, end), all (..., 3) broadcast
+    together, m: to the closest point start + t (end - start), t clamped to [0, 1]."""
+    along = end - start
+    t = np.einsum("...i,...i->...", points - start, along) / np.maximum(
+        np.einsum("...i,...i->...", along, along), 1e-300)
+    closest = start + np.clip(t, 0.0, 1.0)[..., None] * along
+    return np.linalg.norm(points - closest, axis=-1)
