@@ -138,7 +138,9 @@ class Recording:
     ``CLEARANCE_CAP``); ``obstacle_contacts`` (M,) contact points with the obstacle summed over
     the period and ``obstacle_links`` the robot links that touched it; ``self_contacts`` (M,)
     contact points between two links of the robot summed over the period and ``self_links``
-    the pairs that touched ("LLEG_LINK5 / RLEG_LINK5"); ``correction`` (M, 2, 2)
+    the pairs that touched ("LLEG_LINK5 / RLEG_LINK5"), counting only the points that carry a
+    normal force (Bullet keeps points of its contact manifold while the shapes are a few mm
+    apart: TALOS's thighs 6 mm apart gave 1171 points without force); ``correction`` (M, 2, 2)
     the stabilizer's ankle pitch and roll corrections (rad); ``fell_at`` the time the run was
     stopped because the robot fell, or None; ``snapshots`` (time, RGB image) pairs.
     """
@@ -299,6 +301,8 @@ def _recording(world: World, times: np.ndarray, stride: int, log: dict[str, np.n
     periods, names = len(times), world.link_names
     period_of = rows[:, 0].astype(int) // stride
     on = {body: rows[:, 1] == body for body in (world.ground, world.obstacle, world.robot)}
+    for body in (world.obstacle, world.robot):
+        on[body] &= rows[:, 10] > 0.0
     wrench = contact_wrenches(rows[on[world.ground]], world.feet, periods * stride)
     joint = log["joints"][:periods * stride].reshape(periods, stride, -1, 3)
     obstacle_links = {names[int(link) + 1] for link in rows[on[world.obstacle], 2]}

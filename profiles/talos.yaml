@@ -1,0 +1,10 @@
+# TALOS (PAL Robotics; the model of example-robot-data's talos_data): the paper's profile
+# with the values that are TALOS's. Every field not set here is the paper's (profiles/paper.yaml).
+name: talos
+preview:
+  com_height: null            # z_c: TALOS's CoM height at half-sitting (0.877 m)
+step_over:
+  arm_motion: false           # TALOS's first arm joint (arm_*_1) turns about z, not y: the
+                              # paper's shoulder-pitch swing would turn the arms sideways
+  waist_yaw_deg: 15.0         # TALOS's hip yaw turns 20 deg inwards (the URDF's range), the
+                              # paper's 25 deg would take the rear hip out of its range
