@@ -158,15 +158,20 @@ def leg_volume_clearance(robot: Robot, q: np.ndarray, segments: Segments, times:
     (``segments``: ``leg_and_sole_segments`` of q; ``times`` (N,) s) among the pairs that
     may come within ``within`` (m) of each other; None when no pair can.
 
-    Each volume lies inside a box placed with the leg (``LegVolumes.boxes``), so two
-    volumes are at least as far apart as their boxes; only the samples and pairs whose boxes
-    come within ``within`` are measured (coal, the shapes' convex hulls)."""
+    Each volume lies inside a box placed with the leg, so two volumes are at least as far
+    apart as their boxes: first those boxes' world-aligned bounds (``LegVolumes.boxes``),
+    then, for the pairs these let come within ``within``, the boxes themselves
+    (``LegVolumes.separations``); only the samples and pairs whose boxes come within
+    ``within`` are measured (coal, the shapes' convex hulls)."""
     volumes = leg_volumes(robot)
-    low_r, high_r = volumes.boxes(segments, q, "right")
-    low_l, high_l = volumes.boxes(segments, q, "left")
-    gap = np.maximum(0.0, np.maximum(low_l[:, None] - high_r[:, :, None],
-                                     low_r[:, :, None] - high_l[:, None]))
+    frames = volumes.frames(segments, q)
+    centre_r, half_r = volumes.boxes(frames, "right")
+    centre_l, half_l = volumes.boxes(frames, "left")
+    gap = np.maximum(0.0, np.abs(centre_l[:, None] - centre_r[:, :, None]) - half_l[:, None]
+                     - half_r[:, :, None])
     k, i, j = np.nonzero(np.einsum("...i,...i->...", gap, gap) < within * within)
+    near = volumes.separations(frames, k, i, j) < within
+    k, i, j = k[near], i[near], j[near]
     if not len(k):
         return None
     geometry, data = volumes.geometry, robot.model.createData()

@@ -59,16 +59,43 @@ class LegVolumes:
         """The collision pair of the ``right``-th right-leg and ``left``-th left-leg volume."""
         return int(right * len(self.objects["left"]) + left)
 
-    def boxes(self, segments: Segments, q: np.ndarray, side: str
+    def boxes(self, frames: tuple[np.ndarray, np.ndarray], side: str
               ) -> tuple[np.ndarray, np.ndarray]:
-        """The lowest and highest corners (N, O, 3) of boxes that hold the volumes of leg
-        ``side`` at configurations q (N, nq), ``segments`` their ``leg_and_sole_segments``,
-        world frame."""
+        """The centres and half extents (N, O, 3) of world-aligned boxes that hold the volumes
+        of leg ``side`` with their frames at ``frames`` (``LegVolumes.frames``), world
+        frame: each volume's box in its frame, turned (|R| times its half extents)."""
         frame, corners, radius = self.frame[side], self.corners[side], self.radius[side]
-        xyz, rot = self.frames(segments, q)
-        xyz, rot = xyz[:, frame], rot[:, frame]
-        world = np.einsum("noij,okj->noki", rot, corners) + xyz[:, :, None]
-        return (world.min(axis=2) - radius[:, None], world.max(axis=2) + radius[:, None])
+        xyz, rot = frames[0][:, frame], frames[1][:, frame]
+        low, high = corners.min(axis=1), corners.max(axis=1)
+        centre = np.matmul(rot, (0.5 * (low + high))[..., None])[..., 0] + xyz
+        half = np.matmul(np.abs(rot), (0.5 * (high - low))[..., None])[..., 0]
+        return centre, half + radius[:, None]
+
+    def separations(self, frames: tuple[np.ndarray, np.ndarray], k: np.ndarray,
+                    right: np.ndarray, left: np.ndarray) -> np.ndarray:
+        """Lower bounds (P,) m of the distance between the ``right``-th right-leg and the
+        ``left``-th left-leg volume at the samples ``k`` (P,), their frames at ``frames``
+        (``LegVolumes.frames``): the largest gap between the two volumes' boxes
+        (oriented with their frames, grown by their radii) projected on the separating-axis
+        candidates of two boxes (each box's three axes and their nine cross products)."""
+        xyz, rot = frames
+        boxes = []
+        for side, index in (("right", right), ("left", left)):
+            frame, corners = self.frame[side][index], self.corners[side][index]
+            low, high = corners.min(axis=1), corners.max(axis=1)
+            axes = rot[k, frame]
+            centre = np.einsum("pij,pj->pi", axes, 0.5 * (low + high)) + xyz[k, frame]
+            boxes.append((centre, axes, 0.5 * (high - low), self.radius[side][index]))
+        (c_a, r_a, e_a, s_a), (c_b, r_b, e_b, s_b) = boxes
+        crossed = np.cross(r_a[:, :, :, None], r_b[:, :, None, :], axis=1).reshape(-1, 3, 9)
+        length = np.linalg.norm(crossed, axis=1, keepdims=True)
+        axes = np.concatenate([r_a, r_b, crossed / np.where(length > 1e-9, length, np.inf)], 2)
+        apart = np.abs(np.einsum("pi,pia->pa", c_b - c_a, axes))
+        reach_a = np.einsum("pi,pia->pa", e_a, np.abs(np.einsum("pij,pja->pia", r_a.transpose(
+            0, 2, 1), axes)))
+        reach_b = np.einsum("pi,pia->pa", e_b, np.abs(np.einsum("pij,pja->pia", r_b.transpose(
+            0, 2, 1), axes)))
+        return (apart - reach_a - reach_b).max(axis=1) - s_a - s_b
 
     def frames(self, segments: Segments, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The poses (N, 6, 3), (N, 6, 3, 3) of the frames of ``frame``, world frame."""

@@ -58,12 +58,18 @@ def test_each_volume_lies_in_its_box(name):
     q = random_poses(robot, POSES)
     volumes = leg_volumes(robot)
     segments = leg_and_sole_segments(robot, q)
-    low_r, high_r = volumes.boxes(segments, q, "right")
-    low_l, high_l = volumes.boxes(segments, q, "left")
-    gap = np.linalg.norm(np.maximum(0.0, np.maximum(low_l[:, None] - high_r[:, :, None],
-                                                    low_r[:, :, None] - high_l[:, None])), axis=-1)
-    assert (gap <= np.maximum(exact_distances(robot, q), 0.0) + 1e-9).all()  # < 0: inside
+    frames = volumes.frames(segments, q)
+    centre_r, half_r = volumes.boxes(frames, "right")
+    centre_l, half_l = volumes.boxes(frames, "left")
+    gap = np.linalg.norm(np.maximum(0.0, np.abs(centre_l[:, None] - centre_r[:, :, None])
+                                    - half_l[:, None] - half_r[:, :, None]), axis=-1)
+    exact = np.maximum(exact_distances(robot, q), 0.0)  # < 0: one inside the other
+    assert (gap <= exact + 1e-9).all()
     assert (gap > 0.0).any()  # the boxes keep some pairs apart: they prune
+    k, i, j = np.indices(exact.shape).reshape(3, -1)
+    separation = volumes.separations(frames, k, i, j)
+    assert (separation <= exact[k, i, j] + 1e-9).all()
+    assert (separation > gap[k, i, j] + 1e-3).any()  # oriented boxes bound closer
 
 
 @pytest.fixture(scope="module")
