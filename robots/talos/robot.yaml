@@ -3,6 +3,7 @@
 #   right_arm: its first joint, arm_right_1_joint, turns about z, not y: the arm swing of the step-over turns it (set step_over.arm_motion: false)
 #   left_arm: its first joint, arm_left_1_joint, turns about z, not y: the arm swing of the step-over turns it (set step_over.arm_motion: false)
 #   sole: the bounding rectangle of the foot's collision geometry
+#   ankle_height: the foot's collision geometry reaches 3.0 mm below the sole frame: the simulated robot stands that much higher than planned
 #   leg_layout: the convex outline of the right shank's collision geometry in its sagittal plane
 #   knee_min_deg: the paper's 15 deg for HRP-2
 name: talos

@@ -34,7 +34,7 @@ import numpy as np
 import pinocchio as pin
 import trimesh
 import yourdfpy
-from scipy.spatial import ConvexHull
+from scipy.spatial import ConvexHull, QhullError
 
 from ..config import packages
 from ..config.robot_config import LEG_ROLES
@@ -54,6 +54,17 @@ ARM_CLEARANCE = 0.05
 """m: an arm's body nearer than this to a leg or the waist at half-sitting is reported
 (HRP-2's half-sitting keeps its arms 87 mm from its waist and thighs; hanging straight down
 they are 8.5 mm from the thighs, and touch them in simulation once the robot walks)."""
+FLAT_TOLERANCE = 0.0005
+"""m: the points of a foot's collision geometry this close to its lowest stand on the ground."""
+FLAT_SHARE = 0.9
+"""A foot standing on less than this share of its bounding rectangle is reported: in
+simulation it rocks on the patch it stands on (the mesh foot of example-robot-data's
+talos_reduced.urdf stands on 61 % of its rectangle and rocks heel to toe; the feet of its
+talos_reduced_box.urdf are flat boxes)."""
+SOLE_DEPTH = 0.001
+"""m: a foot's collision geometry reaching this far below (or stopping this far above) the
+sole frame is reported: the simulated robot then stands that much higher (or lower) than
+planned."""
 OUTLINE_TOLERANCE = 0.002
 """m: points of the shank's outline within this of the line through their neighbours go."""
 WORLD_AXES = ("x", "y", "z")
@@ -316,9 +327,36 @@ def _sole(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> tuple[dict, list[Gue
     if abs(y_max + y_min) > SOLE_OFF_CENTRE:
         guesses.append(Guess("sole.width", f"the foot's geometry is {abs(y_max + y_min) / 2:.3f}"
                              " m off-centre sideways; the planner's sole is centred"))
+    guesses += _sole_contact(points, foot, (x_max - x_min) * (y_max - y_min))
     heel, tip = round(-x_min, 6), round(x_max, 6)
     return {"length": round(heel + tip, 6), "width": round(y_max - y_min, 6),
             "heel_to_ankle": heel, "ankle_to_tip": tip}, guesses
+
+
+def _sole_contact(points: np.ndarray, foot: _Foot, area: float) -> list[Guess]:
+    """Guesses on how the foot's collision geometry (``points`` (M, 3) in the foot link's
+    frame, origin at the ankle, the sole frame ``foot.ankle_height`` below it) stands on
+    flat ground: on a patch smaller than FLAT_SHARE of its bounding rectangle (``area``, m^2),
+    or lower or higher than the sole frame by more than SOLE_DEPTH."""
+    lowest = float(points[:, 2].min())
+    standing = points[points[:, 2] <= lowest + FLAT_TOLERANCE, :2]
+    try:
+        share = ConvexHull(standing).volume / area
+    except (QhullError, ValueError):
+        share = 0.0
+    guesses = []
+    if share < FLAT_SHARE:
+        guesses.append(Guess("sole", f"the foot's collision geometry stands on {share:.0%} of "
+                             f"its rectangle (within {1000 * FLAT_TOLERANCE:g} mm of its lowest "
+                             "point): in simulation the foot rocks on it; prefer a URDF whose "
+                             "feet collide as flat boxes"))
+    depth = -foot.ankle_height - lowest
+    if abs(depth) > SOLE_DEPTH:
+        guesses.append(Guess("ankle_height", f"the foot's collision geometry reaches "
+                             f"{1000 * abs(depth):.1f} mm {'below' if depth > 0 else 'above'} "
+                             "the sole frame: the simulated robot stands that much "
+                             f"{'higher' if depth > 0 else 'lower'} than planned"))
+    return guesses
 
 
 def _leg_layout(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> dict:

@@ -26,7 +26,7 @@ def talos_files() -> tuple[Path, Path]:
              for p in sys.path]
     folder = next((f for f in share if f.is_dir()), None)
     if folder is None:
-        pytest.fail("example-robot-data is a test dependency: TALOS's URDF is not installed")
+        pytest.fail("example-robot-data is a dependency: TALOS's URDF is not installed")
     return folder / "robots" / "talos_reduced.urdf", folder / "srdf" / "talos.srdf"
 
 
@@ -97,6 +97,22 @@ def test_talos_from_its_urdf_and_srdf():
     assert {g.field for g in found.guesses} >= {"right_arm", "left_arm", "sole", "leg_layout"}
     assert not any("arms come within" in g.reason for g in found.guesses)   # SRDF's posture
     assert 0.8 < found.com_height < 0.95
+
+
+def test_feet_that_would_rock_or_stand_off_the_sole_frame_are_reported():
+    """TALOS's mesh foot (talos_reduced.urdf) stands on 61 % of its rectangle and rocks in
+    simulation; the box foot (talos_reduced_box.urdf) stands flat, 3 mm below the sole frame;
+    HRP-2's box foot flat on its sole frame."""
+    urdf, srdf = talos_files()
+    mesh = discover(urdf, srdf).guesses
+    box = discover(urdf.with_name("talos_reduced_box.urdf"), srdf).guesses
+    hrp2 = discover(HRP2 / "hrp2.urdf").guesses
+    assert any("stands on 61% of its rectangle" in g.reason for g in mesh)
+    assert not any("stands on" in g.reason for g in box + hrp2)
+    assert [g.reason for g in box if g.field == "ankle_height"] == [
+        "the foot's collision geometry reaches 3.0 mm below the sole frame: the simulated "
+        "robot stands that much higher than planned"]
+    assert not any(g.field == "ankle_height" for g in mesh + hrp2)
 
 
 def test_a_leg_of_five_joints_is_refused(tmp_path):
