@@ -3,6 +3,9 @@
 name: talos
 preview:
   com_height: null            # z_c: TALOS's CoM height at half-sitting (0.877 m)
+walking:
+  step_width: null            # TALOS's stance width at half-sitting (0.17 m: its hips, and
+                              # its soles beneath them, are 0.085 m either side)
 step_over:
   arm_motion: false           # TALOS's first arm joint (arm_*_1) turns about z, not y: the
                               # paper's shoulder-pitch swing would turn the arms sideways

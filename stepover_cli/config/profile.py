@@ -70,7 +70,9 @@ class WalkingSettings:
     """Normal steps (section IV: 0.78 s single and 0.02 s double support, 0.23 m steps)."""
 
     step_length: float = length(0.23)
-    step_width: float = length(0.19)
+    step_width: float | None = spec(0.19, check="positive", maximum=MAX_LENGTH,
+                                    doc="a positive length in metres, or null: the robot's "
+                                    "stance width at half-sitting")
     single_support: float = duration(0.78)
     double_support: float = duration(0.02)
     step_height: float = length(0.05)

@@ -8,7 +8,13 @@ import pinocchio as pin
 import pytest
 
 from stepover_cli.config import Profile
-from stepover_cli.planner.robot_fit import COM_HEIGHT_TOLERANCE, com_height, fitted
+from stepover_cli.planner.robot_fit import (
+    COM_HEIGHT_TOLERANCE,
+    STEP_WIDTH_TOLERANCE,
+    com_height,
+    fitted,
+    stance_width,
+)
 from stepover_cli.robot.posture import half_sitting_joints, stand
 
 
@@ -40,3 +46,24 @@ def test_a_null_com_height_is_the_robots_and_a_distant_one_is_reported(hrp2):
     assert far.preview.com_height == 0.90
     assert len(warnings) == 1 and "preview.com_height 0.900 m" in warnings[0]
     assert "null" in warnings[0]
+
+
+def with_step_width(value):
+    profile = Profile()
+    return dataclasses.replace(profile, walking=dataclasses.replace(profile.walking,
+                                                                    step_width=value))
+
+
+def test_a_null_step_width_is_the_distance_between_the_soles_at_half_sitting(hrp2):
+    """HRP-2's soles stand beneath its hips, 0.095 m either side (robots/hrp2/README.md)."""
+    resolved, warnings = fitted(with_step_width(None), hrp2)
+    assert resolved.walking.step_width == pytest.approx(0.19, abs=1e-9) and warnings == ()
+    assert stance_width(hrp2) == pytest.approx(0.19, abs=1e-9)
+
+
+def test_a_step_width_far_from_the_robots_is_reported(hrp2):
+    near, warnings = fitted(with_step_width(0.19 + 0.9 * STEP_WIDTH_TOLERANCE), hrp2)
+    assert warnings == ()
+    far, warnings = fitted(with_step_width(0.30), hrp2)
+    assert far.walking.step_width == 0.30
+    assert len(warnings) == 1 and "walking.step_width 0.300 m is 110 mm" in warnings[0]
