@@ -29,6 +29,10 @@ from ..errors import InputError
 from .geometry import SIDES, Segments
 from .model import Robot
 
+EDGE_TEST_BELOW = 0.05
+"""m: two boxes whose faces' axes keep them further apart than this are not tested on the
+axes across their edges (a separation is a lower bound whatever the axis; the planner asks
+for a few mm)."""
 THIGH = 4
 """The frame index of a thigh volume: after the four of ``Segments.frame_xyz`` (shank frames
 right and left, sole frames right and left), the thigh frames right and left."""
@@ -81,21 +85,23 @@ class LegVolumes:
         xyz, rot = frames
         boxes = []
         for side, index in (("right", right), ("left", left)):
-            frame, corners = self.frame[side][index], self.corners[side][index]
-            low, high = corners.min(axis=1), corners.max(axis=1)
+            corners = self.corners[side]
+            low, high = corners.min(axis=1)[index], corners.max(axis=1)[index]
+            frame = self.frame[side][index]
             axes = rot[k, frame]
-            centre = np.einsum("pij,pj->pi", axes, 0.5 * (low + high)) + xyz[k, frame]
+            centre = np.matmul(axes, (0.5 * (low + high))[:, :, None])[:, :, 0] + xyz[k, frame]
             boxes.append((centre, axes, 0.5 * (high - low), self.radius[side][index]))
         (c_a, r_a, e_a, s_a), (c_b, r_b, e_b, s_b) = boxes
+        apart = c_b - c_a
+        gap = _projected_gap(apart, np.concatenate([r_a, r_b], 2), r_a, e_a, r_b, e_b) - s_a - s_b
+        open_ = np.flatnonzero(gap < EDGE_TEST_BELOW)
+        r_a, r_b = r_a[open_], r_b[open_]
         crossed = np.cross(r_a[:, :, :, None], r_b[:, :, None, :], axis=1).reshape(-1, 3, 9)
         length = np.linalg.norm(crossed, axis=1, keepdims=True)
-        axes = np.concatenate([r_a, r_b, crossed / np.where(length > 1e-9, length, np.inf)], 2)
-        apart = np.abs(np.einsum("pi,pia->pa", c_b - c_a, axes))
-        reach_a = np.einsum("pi,pia->pa", e_a, np.abs(np.einsum("pij,pja->pia", r_a.transpose(
-            0, 2, 1), axes)))
-        reach_b = np.einsum("pi,pia->pa", e_b, np.abs(np.einsum("pij,pja->pia", r_b.transpose(
-            0, 2, 1), axes)))
-        return (apart - reach_a - reach_b).max(axis=1) - s_a - s_b
+        edges = crossed / np.where(length > 1e-9, length, np.inf)
+        gap[open_] = np.maximum(gap[open_], _projected_gap(
+            apart[open_], edges, r_a, e_a[open_], r_b, e_b[open_]) - s_a[open_] - s_b[open_])
+        return gap
 
     def frames(self, segments: Segments, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The poses (N, 6, 3), (N, 6, 3, 3) of the frames of ``frame``, world frame."""
@@ -115,6 +121,18 @@ class LegVolumes:
             xyz.append(segments.frame_xyz[:, s] - knee_rot @ placement.translation)
             rot.append(knee_rot @ _turn(self.knee_axis[side], -q[:, self.knee_q[side]]))
         return np.stack(xyz, 1), np.stack(rot, 1)
+
+
+def _projected_gap(apart: np.ndarray, axes: np.ndarray, rot_a: np.ndarray, half_a: np.ndarray,
+                   rot_b: np.ndarray, half_b: np.ndarray) -> np.ndarray:
+    """The largest gap (P,) m between two sets of boxes (centres ``apart`` (P, 3) from the
+    first to the second; axes ``rot`` (P, 3, 3) as columns, half extents ``half`` (P, 3)),
+    projected on each of the unit ``axes`` (P, 3, A): |apart . u| less each box's half
+    width along u, sum_i half_i |axis_i . u|."""
+    along = np.abs(np.matmul(apart[:, None], axes))[:, 0]
+    width_a = np.matmul(half_a[:, None], np.abs(np.matmul(rot_a.transpose(0, 2, 1), axes)))
+    width_b = np.matmul(half_b[:, None], np.abs(np.matmul(rot_b.transpose(0, 2, 1), axes)))
+    return (along - width_a[:, 0] - width_b[:, 0]).max(axis=1)
 
 
 def _turn(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
