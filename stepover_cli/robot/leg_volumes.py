@@ -18,7 +18,6 @@ frame or segment, measured once at zero joint angles:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import coal
 import numpy as np
@@ -33,6 +32,9 @@ EDGE_TEST_BELOW = 0.05
 """m: two boxes whose faces' axes keep them further apart than this are not tested on the
 axes across their edges (a separation is a lower bound whatever the axis; the planner asks
 for a few mm)."""
+CACHED = 8
+"""Robot descriptions whose leg volumes ``leg_volumes`` keeps."""
+_BUILT: dict[tuple, LegVolumes] = {}
 THIGH = 4
 """The frame index of a thigh volume: after the four of ``Segments.frame_xyz`` (shank frames
 right and left, sole frames right and left), the thigh frames right and left."""
@@ -143,9 +145,21 @@ def _turn(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     return c * np.eye(3) + s * cross + (1.0 - c) * np.outer(axis, axis)
 
 
-@lru_cache(maxsize=8)
 def leg_volumes(robot: Robot) -> LegVolumes:
-    """The leg volumes of ``robot`` (read from its URDF once per robot)."""
+    """The leg volumes of ``robot``, read from its URDF once per robot description: the
+    same robot.yaml and URDF file (size, time) loaded again give the same volumes (the last
+    CACHED descriptions are kept)."""
+    stat = robot.config.urdf_path.stat()
+    key = (robot.config, stat.st_size, stat.st_mtime_ns)
+    if key not in _BUILT:
+        if len(_BUILT) >= CACHED:
+            del _BUILT[next(iter(_BUILT))]
+        _BUILT[key] = _build(robot)
+    return _BUILT[key]
+
+
+def _build(robot: Robot) -> LegVolumes:
+    """The leg volumes of ``robot``, from its URDF."""
     model, urdf = robot.model, robot.config.urdf_path
     dirs = [str(urdf.parent)] + [str(f) for f in packages.share_folders()]
     try:
