@@ -34,14 +34,7 @@ from stepover_cli.verification.bullet import pybullet
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-from tests.verification.conftest import (  # noqa: E402
-    copy_motion,
-    move_obstacle,
-    speed_up,
-    stand_still,
-    swing_joints,
-    turn_joints,
-)
+from tests.verification.conftest import BROKEN, broken  # noqa: E402
 
 REFERENCE_RATE = 2000.0
 REFERENCE_ITERATIONS = 200
@@ -62,20 +55,9 @@ USE_TOLERANCE = {"position": 2.0, "velocity": 5.0, "torque": 5.0}
 
 
 def motions(sample: Path) -> dict[str, Path]:
-    """The sample and its broken copies, as tests/verification/test_verify_faults.py makes them."""
-    built = {"sample": sample}
-    built["twice-as-fast"] = copy_motion(sample, "twice-as-fast")
-    speed_up(built["twice-as-fast"], 2.0)
-    built["obstacle-closer"] = copy_motion(sample, "obstacle-closer")
-    move_obstacle(built["obstacle-closer"], -0.10)
-    built["fast-wrist"] = copy_motion(sample, "fast-wrist")
-    swing_joints(built["fast-wrist"], ["RARM_JOINT4"], 0.2, 5.0, 3.0, 4.0)
-    built["waving-arms"] = copy_motion(sample, "waving-arms")
-    swing_joints(built["waving-arms"], ["RARM_JOINT0", "LARM_JOINT0"], 0.5, 1.2, 4.8, 6.0)
-    built["feet-crossed"] = copy_motion(sample, "feet-crossed")
-    stand_still(built["feet-crossed"], 3.0)
-    turn_joints(built["feet-crossed"], {"RLEG_JOINT0": 0.6, "LLEG_JOINT0": -0.6}, 1.0, 2.5)
-    return built
+    """The sample and its broken copies, by the builders of tests/verification/conftest.py
+    that test_verify_faults.py verifies."""
+    return {"sample": sample} | {name: broken(sample, name) for name in BROKEN}
 
 
 def at_rate(rate: float):

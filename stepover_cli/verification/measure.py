@@ -14,10 +14,25 @@ ZMP_WINDOW = 5
 computed from: a force-sensor ZMP's bandwidth (-3 dB near 18 Hz). The rigid feet of the
 simulation load a single corner for up to 10 ms at an impact, which no body tips on; the
 average spreads such transients as a sole's compliance does."""
+TORQUE_WINDOW = 5
+"""Samples (25 ms at 200 Hz) of the centred moving average of the joint torques whose peak is
+a joint group's torque use. The rigid contacts of the simulation resolve a touch-down's
+impact within a few solver steps: the torque it sends through the joints is an impulse spread
+over those steps, whose peak grows as the step shrinks while its impulse converges. At the
+paper-15x5 sample's landing over the obstacle, the chest pitch torque peaks at 65 N m over a
+1.7 ms step at 600 Hz and at 210 N m over 0.25 ms at 4 kHz, its 5 ms mean at 15 % and 22 % of
+the 250 N m limit, while it integrates to 1.51 and 1.56 N m s over the 0.1 s around it. A
+robot's compliant soles and gears spread an impact in time, which rigid bodies do not: the
+torques are averaged over the window in which the ZMP spreads the contact forces for the
+same reason (``ZMP_WINDOW``). Over it, an impact counts by its impulse, the same at every
+time step (the chest's 25 ms peak: 13.9 % at 600 Hz, 14.4 % at 4 kHz), whereas the torques
+the motion itself asks (the stance hip holding the body in single support, for hundreds of
+ms) pass whole. The motors are capped at their effort limit at every step, so a mean never
+exceeds it."""
 TOUCHDOWN_WINDOW = (-0.1, 0.2)
+"""s around a planned touch-down where its impact is looked for (early or late landing)."""
 HULL_TOLERANCE = 1e-12
 """m: a point this close to an edge line counts as on it (collinear corners of two soles)."""
-"""s around a planned touch-down where its impact is looked for (early or late landing)."""
 
 
 def contact_rows(steps, first_step: int) -> np.ndarray:

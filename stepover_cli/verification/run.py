@@ -20,6 +20,7 @@ from ..progress import progress_bar
 from .bullet import pybullet
 from .checks import evaluate, groups
 from .figures import figures
+from .measure import TORQUE_WINDOW
 from .playback import Playback, Recording, Stabilizer, interpolate, schedule, simulate
 from .report import VerifyReport, timeseries_csv, write_report
 from .signals import Signals, signals
@@ -125,6 +126,10 @@ def _settings(profile: str, settings: VerifySettings, playback: Playback, world:
         "settle_time": settings.settle_time, "hold_time": settings.hold_time,
         "fall_height": settings.fall_height, "stabilizer": stabilizer,
         "zmp_reference": "zmp_ref (the planned, desired ZMP)",
+        "torque_use": f"peak of the motor torques' centred "
+                      f"{TORQUE_WINDOW * playback.stride * world.time_step * 1000:.0f} ms mean",
+        "convergence": "every check against a 2 kHz, 200-iteration reference, the servo's time "
+                       "constant kept: bench/verify_convergence.py, README (stepover verify)",
         "versions": {"pybullet_api": pybullet.getAPIVersion(), "pybullet": _version("pybullet"),
                      "stepover": _version("stepover")},
     }

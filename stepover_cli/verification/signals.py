@@ -11,6 +11,7 @@ from ..robot.geometry import sole_corners_in_world
 from ..robot.posture import matrix_from_quaternion
 from .measure import (
     CONTACT_FORCE_MIN,
+    TORQUE_WINDOW,
     ZMP_WINDOW,
     moving_average,
     roll_pitch_yaw,
@@ -39,7 +40,8 @@ class Signals:
     soles in contact during the averaging window) and ``bounds`` (M, 2, 2) the polygon's
     [[x_min, x_max], [y_min, y_max]]; ``q``, ``qd``, ``tau``
     (M, J) joint angles, velocities and motor torques; ``use_position``, ``use_velocity``,
-    ``use_torque`` (M, J) their fractions of the URDF's limits; ``root_z_plan`` (M,) the
+    ``use_torque`` (M, J) their fractions of the URDF's limits (the torques averaged over
+    ``TORQUE_WINDOW`` samples first: an impact counts by its impulse); ``root_z_plan`` (M,) the
     planned WAIST height; ``sole_depth`` (M,) how far the lowest sole corner is below the
     ground (m, negative above it); ``clearance`` (M,), ``obstacle_contacts`` (M,) and
     ``self_contacts`` (M,) as recorded.
@@ -101,6 +103,6 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
         q=recording.q, qd=recording.qd, tau=recording.tau,
         use_position=utilisation(recording.q, world.lower, world.upper),
         use_velocity=np.abs(recording.qd) / world.velocity_limit,
-        use_torque=np.abs(recording.tau) / world.effort_limit, root_z_plan=plan_z[:, 0],
-        sole_depth=depth, clearance=recording.clearance,
+        use_torque=np.abs(moving_average(recording.tau, TORQUE_WINDOW)) / world.effort_limit,
+        root_z_plan=plan_z[:, 0], sole_depth=depth, clearance=recording.clearance,
         obstacle_contacts=recording.obstacle_contacts, self_contacts=recording.self_contacts)

@@ -75,7 +75,7 @@ def swing_joints(directory: Path, joints: list[str], amplitude: float, frequency
     for name in joints:
         q[:, names.index(name)] += wave
     write_sequence(path, times, q)
-    return 2 * np.pi * frequency * amplitude
+    return 2 * np.pi * frequency * abs(amplitude)
 
 
 def stand_still(directory: Path, duration: float) -> None:
@@ -105,3 +105,47 @@ def turn_joints(directory: Path, offsets: dict[str, float], start: float, end: f
     for name, offset in offsets.items():
         q[:, names.index(name)] += offset * ramp
     write_sequence(path, times, q)
+
+
+def play_twice_as_fast(directory: Path) -> None:
+    """The motion played twice as fast."""
+    speed_up(directory, 2.0)
+
+
+def move_obstacle_closer(directory: Path) -> None:
+    """The obstacle 10 cm closer to the robot than planned."""
+    move_obstacle(directory, -0.10)
+
+
+def turn_wrist_fast(directory: Path) -> float:
+    """The right wrist turned by 0.2 rad at 5 Hz while walking; its peak velocity (rad/s)."""
+    return swing_joints(directory, ["RARM_JOINT4"], 0.2, 5.0, 3.0, 4.0)
+
+
+def wave_arms(directory: Path) -> float:
+    """Both arms swung +-0.4 rad at 1.5 Hz at the shoulder and elbow pitch joints, one period
+    from 2.32 s, in the first single support (the right foot swinging, 0.8 m before the
+    obstacle); their peak velocity (rad/s). The swing starts and stops at full speed: the
+    saturated shoulders jerk the body, which tips on its stance foot; the robot walks on
+    turned and short of its footholds, its first foot over the obstacle lands on it, and it
+    falls (near 8.3 s at every simulation rate, README: stepover verify)."""
+    return swing_joints(directory, ["RARM_JOINT0", "LARM_JOINT0", "RARM_JOINT3", "LARM_JOINT3"],
+                        0.4, 1.5, 2.32, 3.02)
+
+
+def cross_feet(directory: Path) -> None:
+    """Standing for 3 s, the hips turn both feet in by 0.6 rad until the toes cross."""
+    stand_still(directory, 3.0)
+    turn_joints(directory, {"RLEG_JOINT0": 0.6, "LLEG_JOINT0": -0.6}, 1.0, 2.5)
+
+
+BROKEN = {"twice-as-fast": play_twice_as_fast, "obstacle-closer": move_obstacle_closer,
+          "fast-wrist": turn_wrist_fast, "waving-arms": wave_arms, "feet-crossed": cross_feet}
+"""The motions of test_verify_faults.py: each a copy of the sample broken by its function."""
+
+
+def broken(sample: Path, name: str) -> Path:
+    """A copy of ``sample`` named ``name``, broken by ``BROKEN[name]``."""
+    directory = copy_motion(sample, name)
+    BROKEN[name](directory)
+    return directory
