@@ -1,7 +1,8 @@
 """Convergence of the verification's simulation settings: every check's figure at candidate
 rates against a 2 kHz, 200-iteration reference, on the paper-15x5 sample and on the broken
-motions of tests/verification/test_verify_faults.py (built the same way), with the tolerance
-of each check and whether the verdicts agree.
+motions of tests/verification/test_verify_faults.py (built by the same functions of
+tests/verification/conftest.py), with the tolerance of each check and whether the verdicts
+agree.
 
 The servo's position gain is scaled with the time step so that its time constant dt / kp
 (3.3 ms: kp = 0.5 at 600 Hz, 0.3 at 1 kHz) stays that of the profile: a POSITION_CONTROL

@@ -113,8 +113,9 @@ def play_twice_as_fast(directory: Path) -> None:
 
 
 def move_obstacle_closer(directory: Path) -> None:
-    """The obstacle 10 cm closer to the robot than planned."""
-    move_obstacle(directory, -0.10)
+    """The obstacle 8 cm closer to the robot than planned: the legs crossing it strike it and
+    the robot falls (near 9.7 s at 600 Hz, 1 kHz, 1.2 kHz and 2 kHz)."""
+    move_obstacle(directory, -0.08)
 
 
 def turn_wrist_fast(directory: Path) -> float:
@@ -128,7 +129,7 @@ def wave_arms(directory: Path) -> float:
     obstacle); their peak velocity (rad/s). The swing starts and stops at full speed: the
     saturated shoulders jerk the body, which tips on its stance foot; the robot walks on
     turned and short of its footholds, its first foot over the obstacle lands on it, and it
-    falls (near 8.3 s at every simulation rate, README: stepover verify)."""
+    falls (near 8.3 s at every rate tried from 600 Hz to 2 kHz, README: stepover verify)."""
     return swing_joints(directory, ["RARM_JOINT0", "LARM_JOINT0", "RARM_JOINT3", "LARM_JOINT3"],
                         0.4, 1.5, 2.32, 3.02)
 

@@ -7,6 +7,7 @@ import pytest
 
 from stepover_cli.robot.geometry import rpy_to_matrix
 from stepover_cli.verification.measure import (
+    TORQUE_WINDOW,
     contact_rows,
     contact_wrenches,
     moving_average,
@@ -110,6 +111,18 @@ def test_moving_average_keeps_constants_and_spreads_an_impulse():
     assert moving_average(impulse, 5)[[0, 1, 7, 8]].sum() == 0.0
     flags = window_any(impulse > 0, 5)
     assert flags.tolist() == [False, False, True, True, True, True, True, False, False]
+
+
+def test_an_impact_counts_by_its_impulse_in_the_torque_window():
+    """The same 2 N m s delivered within one 5 ms sample or spread over three: the torque
+    use's mean over its window is the impulse over the window's length either way."""
+    period, impulse = 0.005, 2.0
+    sharp, spread = np.zeros((20, 1)), np.zeros((20, 1))
+    sharp[10] = impulse / period
+    spread[9:12] = impulse / (3 * period)
+    for torque in (sharp, spread):
+        peak = moving_average(torque, TORQUE_WINDOW).max()
+        assert peak == pytest.approx(impulse / (TORQUE_WINDOW * period))
 
 
 def test_roll_pitch_yaw_undoes_the_waist_rotation():
