@@ -163,9 +163,9 @@ def joint_checks(s: Signals, joint_names: list[str], settings: VerifySettings,
                  config: RobotConfig) -> tuple[Check, ...]:
     """Peak use of the URDF's limits per joint group: the position range (100 % at a stop) and
     the velocity and effort limits (bounded by ``joint_utilisation_max``: a motor at 100 % is
-    saturated, with no reserve left), the torques as 25 ms means (``TORQUE_WINDOW``: an
-    impact counts by its impulse); knee angle above the overstretch bound q_min (section
-    III-A)."""
+    saturated, with no reserve left), the torques as means over ``TORQUE_WINDOW`` samples
+    (25 ms at 200 Hz: an impact counts by its impulse); knee angle above the overstretch
+    bound q_min (section III-A)."""
     checks = []
     bounds = {"position": 100.0, "velocity": 100.0 * settings.joint_utilisation_max,
               "torque": 100.0 * settings.joint_utilisation_max}

@@ -59,14 +59,15 @@ def force_figure(s: Signals, weight: float, path: Path) -> Path:
 
 
 def torque_figure(s: Signals, columns: dict[str, list[int]], bound: float, path: Path) -> Path:
-    """Torque use per joint group: the largest |tau| / effort limit of the group's joints."""
+    """Torque use per joint group: the largest |tau| / effort limit of the group's joints, the
+    torques as means over ``TORQUE_WINDOW`` samples (25 ms at 200 Hz)."""
     figure = Figure(figsize=(9, 3.5))
     ax = figure.subplots()
     for group, cols in columns.items():
         ax.plot(s.times, 100.0 * s.use_torque[:, cols].max(axis=1), lw=0.8, label=group)
     ax.axhline(100.0 * bound, color="k", ls=":", lw=1.0, label="bound")
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("torque / effort limit (%)")
+    ax.set_ylabel("mean torque / effort limit (%)")
     ax.legend(loc="upper right", fontsize=8)
     figure.subplots_adjust(**STRIP_LAYOUT)
     return _save(figure, path)
