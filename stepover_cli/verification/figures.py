@@ -60,7 +60,7 @@ def force_figure(s: Signals, weight: float, path: Path) -> Path:
 
 def torque_figure(s: Signals, columns: dict[str, list[int]], bound: float, path: Path) -> Path:
     """Torque use per joint group: the largest |tau| / effort limit of the group's joints, the
-    torques as means over ``TORQUE_WINDOW`` samples (25 ms at 200 Hz)."""
+    torques as means over ``TORQUE_WINDOW`` (25 ms)."""
     figure = Figure(figsize=(9, 3.5))
     ax = figure.subplots()
     for group, cols in columns.items():

@@ -9,13 +9,13 @@ import numpy as np
 CONTACT_FORCE_MIN = 5.0
 """N: a foot carrying less vertical force than this is not in contact (chosen: 1 % of the
 robot's weight, above the solver's noise on a foot brushing the ground)."""
-ZMP_WINDOW = 5
-"""Samples (25 ms at 200 Hz) of the centred moving average of the contact wrench the ZMP is
+ZMP_WINDOW = 0.025
+"""s (5 samples at 200 Hz) of the centred moving average of the contact wrench the ZMP is
 computed from: a force-sensor ZMP's bandwidth (-3 dB near 18 Hz). The rigid feet of the
 simulation load a single corner for up to 10 ms at an impact, which no body tips on; the
 average spreads such transients as a sole's compliance does."""
-TORQUE_WINDOW = 5
-"""Samples (25 ms at 200 Hz) of the centred moving average of the joint torques whose peak is
+TORQUE_WINDOW = 0.025
+"""s (5 samples at 200 Hz) of the centred moving average of the joint torques whose peak is
 a joint group's torque use. The rigid contacts of the simulation resolve a touch-down's
 impact within a few solver steps: the torque it sends through the joints is an impulse spread
 over those steps, whose peak grows as the step shrinks while its impulse converges. At the
@@ -85,6 +85,12 @@ def _edges_repeated(values: np.ndarray, window: int) -> np.ndarray:
     before = window // 2
     return np.concatenate([np.repeat(values[:1], before, axis=0), values,
                            np.repeat(values[-1:], window - before - 1, axis=0)])
+
+
+def window_samples(window: float, times: np.ndarray) -> int:
+    """Samples of ``times`` (N,) a ``window`` (s) spans: at least one."""
+    period = float(np.median(np.diff(times))) if len(times) > 1 else window
+    return max(1, round(window / period))
 
 
 def moving_average(values: np.ndarray, window: int) -> np.ndarray:

@@ -127,7 +127,7 @@ def _settings(profile: str, settings: VerifySettings, playback: Playback, world:
         "fall_height": settings.fall_height, "stabilizer": stabilizer,
         "zmp_reference": "zmp_ref (the planned, desired ZMP)",
         "torque_use": f"peak of the motor torques' centred "
-                      f"{TORQUE_WINDOW * playback.stride * world.time_step * 1000:.0f} ms mean",
+                      f"{TORQUE_WINDOW * 1000:.0f} ms mean",
         "convergence": "every check against a 2 kHz, 200-iteration reference, the servo's time "
                        "constant kept: bench/verify_convergence.py, README (stepover verify)",
         "versions": {"pybullet_api": pybullet.getAPIVersion(), "pybullet": _version("pybullet"),

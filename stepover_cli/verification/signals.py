@@ -20,6 +20,7 @@ from .measure import (
     tilt,
     utilisation,
     window_any,
+    window_samples,
     zmp_from_wrench,
 )
 from .playback import Recording, interpolate
@@ -32,7 +33,7 @@ class Signals:
 
     ``root_xyz``/``root_rpy`` (M, 3) the WAIST frame (roll, pitch, yaw as in .waist);
     ``tilt`` (M,) its z axis from the vertical (rad); ``com`` (M, 3); ``zmp`` (M, 2) measured
-    from the contact forces averaged over ``ZMP_WINDOW`` samples, ``zmp_ref`` (M, 2) the
+    from the contact forces averaged over ``ZMP_WINDOW`` (s), ``zmp_ref`` (M, 2) the
     planned (desired) ZMP of the motion;
     ``foot_force`` (M, 2, 3) contact force on each foot, right first, and ``other_force``
     (M, 3) on the other links; ``contact`` (M, 2) feet in contact; ``sole_xyz`` (M, 2, 3),
@@ -41,7 +42,7 @@ class Signals:
     [[x_min, x_max], [y_min, y_max]]; ``q``, ``qd``, ``tau``
     (M, J) joint angles, velocities and motor torques; ``use_position``, ``use_velocity``,
     ``use_torque`` (M, J) their fractions of the URDF's limits (the torques averaged over
-    ``TORQUE_WINDOW`` samples first: an impact counts by its impulse); ``root_z_plan`` (M,) the
+    ``TORQUE_WINDOW`` (s) first: an impact counts by its impulse); ``root_z_plan`` (M,) the
     planned WAIST height; ``sole_depth`` (M,) how far the lowest sole corner is below the
     ground (m, negative above it); ``clearance`` (M,), ``obstacle_contacts`` (M,) and
     ``self_contacts`` (M,) as recorded.
@@ -89,8 +90,9 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
     depth = -corners[:, :, 2].reshape(len(t), -1).min(axis=1)
     corners = corners[:, :, :2].reshape(len(t), 2, 4, 2)
     contact = recording.wrench[:, :2, 2] > CONTACT_FORCE_MIN
-    zmp = zmp_from_wrench(moving_average(recording.wrench.sum(axis=1), ZMP_WINDOW))
-    support = window_any(contact, ZMP_WINDOW)
+    zmp_window = window_samples(ZMP_WINDOW, t)
+    zmp = zmp_from_wrench(moving_average(recording.wrench.sum(axis=1), zmp_window))
+    support = window_any(contact, zmp_window)
     plan_zmp, _ = interpolate(motion.times, motion.motion.zmp_ref, t)
     plan_z, _ = interpolate(motion.times, motion.waist[:, 2:3], t)
     return Signals(
@@ -103,6 +105,7 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
         q=recording.q, qd=recording.qd, tau=recording.tau,
         use_position=utilisation(recording.q, world.lower, world.upper),
         use_velocity=np.abs(recording.qd) / world.velocity_limit,
-        use_torque=np.abs(moving_average(recording.tau, TORQUE_WINDOW)) / world.effort_limit,
+        use_torque=(np.abs(moving_average(recording.tau, window_samples(TORQUE_WINDOW, t)))
+                    / world.effort_limit),
         root_z_plan=plan_z[:, 0], sole_depth=depth, clearance=recording.clearance,
         obstacle_contacts=recording.obstacle_contacts, self_contacts=recording.self_contacts)

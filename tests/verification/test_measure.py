@@ -17,6 +17,7 @@ from stepover_cli.verification.measure import (
     support_margin,
     utilisation,
     window_any,
+    window_samples,
     zmp_from_wrench,
 )
 from stepover_cli.verification.playback import Stabilizer, interpolate
@@ -113,16 +114,20 @@ def test_moving_average_keeps_constants_and_spreads_an_impulse():
     assert flags.tolist() == [False, False, True, True, True, True, True, False, False]
 
 
-def test_an_impact_counts_by_its_impulse_in_the_torque_window():
-    """The same 2 N m s delivered within one 5 ms sample or spread over three: the torque
-    use's mean over its window is the impulse over the window's length either way."""
-    period, impulse = 0.005, 2.0
-    sharp, spread = np.zeros((20, 1)), np.zeros((20, 1))
-    sharp[10] = impulse / period
-    spread[9:12] = impulse / (3 * period)
+@pytest.mark.parametrize("period", [0.005, 0.0025])
+def test_an_impact_counts_by_its_impulse_in_the_torque_window(period):
+    """The same 2 N m s delivered within one sample or spread over three, at 200 and 400
+    samples a second: the torque use's mean over its window is the impulse over the
+    window's length (25 ms) either way."""
+    impulse = 2.0
+    times = np.arange(40) * period
+    window = window_samples(TORQUE_WINDOW, times)
+    sharp, spread = np.zeros((40, 1)), np.zeros((40, 1))
+    sharp[20] = impulse / period
+    spread[19:22] = impulse / (3 * period)
     for torque in (sharp, spread):
-        peak = moving_average(torque, TORQUE_WINDOW).max()
-        assert peak == pytest.approx(impulse / (TORQUE_WINDOW * period))
+        peak = moving_average(torque, window).max()
+        assert peak == pytest.approx(impulse / TORQUE_WINDOW)
 
 
 def test_roll_pitch_yaw_undoes_the_waist_rotation():
