@@ -132,9 +132,11 @@ class StepOverSettings:
 class FeasibilitySettings:
     """The double-support search of section III-A and the delta_DS look-up table (eq. 5)."""
 
-    step_length_max: float = length(0.60)
+    step_length_max: float | None = spec(0.60, check="positive", maximum=MAX_LENGTH,
+                                         doc="a positive length in metres, or null: the robot's")
     step_length_increments: int = spec(10, minimum=1, maximum=100)
-    root_height_span: float = length(0.095)
+    root_height_span: float | None = spec(0.095, check="positive", maximum=MAX_LENGTH,
+                                          doc="a positive length in metres, or null: the robot's")
     root_height_increments: int = spec(10, minimum=1, maximum=100)
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
@@ -244,7 +246,8 @@ def check_consistent(profile: Profile, source: str) -> None:
             raise InputError(source, where, f"at least two sampling periods of preview.dt "
                              f"({2 * pre.dt:g} s)", value)
     feas = profile.feasibility
-    if feas.step_length is not None and feas.step_length > feas.step_length_max:
+    if None not in (feas.step_length, feas.step_length_max) and \
+            feas.step_length > feas.step_length_max:
         raise InputError(source, "feasibility.step_length", "a pinned step no longer than "
                          f"feasibility.step_length_max ({feas.step_length_max:g} m)",
                          feas.step_length)

@@ -15,20 +15,32 @@ from .yaml_input import read_yaml
 
 LEG_ROLES = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
 """The roles of a leg's six joints, in the order of ``Leg.joints`` and of the IK's angles."""
-CHEST_ROLES = ("yaw", "pitch")
-"""The roles of the chest joints, in the order of ``RobotConfig.chest``."""
 SOLE_LENGTH_TOLERANCE = 1e-9
 """m: sole.length and heel_to_ankle + ankle_to_tip agree to this."""
+SIDES = ("right", "left")
+
+
+@dataclass(frozen=True)
+class SoleMount:
+    """A sole frame the URDF does not have, made in the model (robot/model.py): on ``link``,
+    its origin at ``offset`` (m, in that link's frame), its axes the link's."""
+
+    link: str = spec(doc="a link of the URDF, the foot's")
+    offset: tuple[float, float, float] = spec(doc="[x, y, z] in metres, in the link's frame")
 
 
 @dataclass(frozen=True)
 class Leg:
-    """One leg: its six joints in the order of ``LEG_ROLES``, its shank link, its sole frame."""
+    """One leg: its six joints in the order of ``LEG_ROLES``, its shank link, its sole frame
+    (a frame of the URDF, or made from ``sole`` when given)."""
 
     joints: tuple[str, str, str, str, str, str] = spec(
         doc="six joint names: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll")
     shank_link: str = spec(doc="the URDF link whose frame has its origin on the knee axis")
-    sole_frame: str = spec(doc="the URDF frame on the sole right beneath the ankle")
+    sole_frame: str = spec("", doc="the URDF frame on the sole right beneath the ankle (with "
+                           "sole: the name of the frame made, by default <side>_leg_sole)")
+    sole: SoleMount | None = spec(None, doc="null, or {link: NAME, offset: [x, y, z]}: the "
+                                  "sole frame made on a link of the URDF")
 
     def joint(self, role: str) -> str:
         """The name of the leg's joint of ``role`` (one of ``LEG_ROLES``)."""
@@ -56,6 +68,12 @@ class Sole:
         """x of the middle of the sole in the sole frame (m): where the step-over ZMP goes."""
         return 0.5 * (self.ankle_to_tip - self.heel_to_ankle)
 
+    def holds(self, other: Sole) -> bool:
+        """Whether the rectangle ``other`` lies inside this one (both in the sole frame)."""
+        return (other.heel_to_ankle <= self.heel_to_ankle + SOLE_LENGTH_TOLERANCE
+                and other.ankle_to_tip <= self.ankle_to_tip + SOLE_LENGTH_TOLERANCE
+                and other.width <= self.width + SOLE_LENGTH_TOLERANCE)
+
 
 @dataclass(frozen=True)
 class LegLayout:
@@ -70,13 +88,21 @@ class LegLayout:
 
 @dataclass(frozen=True)
 class HalfSitting:
-    """The half-sitting posture, per group of joints, in the order of the group's joints."""
+    """The half-sitting posture, per group of joints, in the order of the group's joints:
+    ``leg`` for both legs, or ``right_leg`` and ``left_leg`` each its own."""
 
-    leg: tuple[float, ...] = spec(doc="six angles in degrees")
     chest: tuple[float, ...] = spec(doc="angles in degrees")
     head: tuple[float, ...] = spec(doc="angles in degrees")
     right_arm: tuple[float, ...] = spec(doc="angles in degrees")
     left_arm: tuple[float, ...] = spec(doc="angles in degrees")
+    leg: tuple[float, ...] | None = spec(None, doc="six angles in degrees, both legs'")
+    right_leg: tuple[float, ...] | None = spec(None, doc="six angles in degrees")
+    left_leg: tuple[float, ...] | None = spec(None, doc="six angles in degrees")
+
+    def of_leg(self, side: str) -> tuple[float, ...]:
+        """The ``side`` ("right" or "left") leg's six angles (deg), ``LEG_ROLES`` order."""
+        own = self.right_leg if side == "right" else self.left_leg
+        return own if own is not None else self.leg
 
 
 @dataclass(frozen=True)
@@ -89,15 +115,18 @@ class RobotConfig:
     joint_names: tuple[str, ...] = spec(doc="the joint names in .pos column order")
     right_leg: Leg = spec()
     left_leg: Leg = spec()
-    chest: tuple[str, ...] = spec(doc="the chest joints: yaw, pitch")
+    chest: tuple[str, ...] = spec(doc="the chest joints (a yaw and a pitch, any order)")
     head: tuple[str, ...] = spec(doc="the head joints")
-    right_arm: tuple[str, ...] = spec(doc="the right arm joints, shoulder pitch first")
-    left_arm: tuple[str, ...] = spec(doc="the left arm joints, shoulder pitch first")
+    right_arm: tuple[str, ...] = spec(doc="the right arm joints, from the shoulder")
+    left_arm: tuple[str, ...] = spec(doc="the left arm joints, from the shoulder")
     sole: Sole = spec()
     ankle_height: float = spec(check="positive", doc="a positive length in metres")
     leg_layout: LegLayout = spec()
     knee_min: float = spec(deg=True, check="non_negative", doc="an angle >= 0 in degrees")
     half_sitting_deg: HalfSitting = spec()
+    support: Sole | None = spec(None, doc="null (the sole rectangle), or the support polygon's "
+                                "rectangle in the sole frame: length, width, heel_to_ankle, "
+                                "ankle_to_tip, inside the sole's")
     path: str = spec("", doc="(set by the loader)")
 
     @property
@@ -113,19 +142,18 @@ class RobotConfig:
         """The ``side`` ("right" or "left") leg."""
         return self.right_leg if side == "right" else self.left_leg
 
-    def chest_joint(self, role: str) -> str:
-        """The name of the chest joint of ``role`` (one of ``CHEST_ROLES``)."""
-        return self.chest[CHEST_ROLES.index(role)]
-
     @property
-    def shoulder_pitch_joints(self) -> tuple[str, str]:
-        """The shoulder-pitch joints, right then left (each arm lists it first)."""
-        return self.right_arm[0], self.left_arm[0]
+    def support_polygon(self) -> Sole:
+        """The rectangle (sole frame) of a standing foot's support polygon, where the ZMP
+        must stay: ``support`` when given, else the sole rectangle. ``sole`` stays the
+        foot's footprint for collisions and the ground."""
+        return self.support if self.support is not None else self.sole
 
     def half_sitting(self) -> dict[str, float]:
         """Half-sitting joint angles (rad) by joint name."""
         hs = self.half_sitting_deg
-        groups = [(self.right_leg.joints, hs.leg), (self.left_leg.joints, hs.leg),
+        groups = [(self.right_leg.joints, hs.of_leg("right")),
+                  (self.left_leg.joints, hs.of_leg("left")),
                   (self.chest, hs.chest), (self.head, hs.head),
                   (self.right_arm, hs.right_arm), (self.left_arm, hs.left_arm)]
         return {j: math.radians(a) for names, angles in groups for j, a in zip(names, angles)}
@@ -137,6 +165,8 @@ def load_robot_config(path: str | Path) -> RobotConfig:
     data = read_yaml(path)
     data.pop("path", None)
     robot = from_mapping(RobotConfig, data, str(path), "")
+    robot = replace(robot, **{f"{side}_leg": _sole_named(robot.leg(side), side, path)
+                              for side in SIDES})
     known = set(robot.joint_names)
     groups = {"right_leg.joints": robot.right_leg.joints, "left_leg.joints": robot.left_leg.joints,
               "chest": robot.chest, "head": robot.head, "right_arm": robot.right_arm,
@@ -145,19 +175,56 @@ def load_robot_config(path: str | Path) -> RobotConfig:
         missing = [n for n in names if n not in known]
         if missing:
             raise InputError(path, field, "joint names listed in joint_names", missing[0])
-    hs = robot.half_sitting_deg
-    for field, names, angles in [("leg", robot.right_leg.joints, hs.leg), ("chest", robot.chest,
-                                 hs.chest), ("head", robot.head, hs.head),
-                                 ("right_arm", robot.right_arm, hs.right_arm),
-                                 ("left_arm", robot.left_arm, hs.left_arm)]:
-        if len(names) != len(angles):
-            raise InputError(path, f"half_sitting_deg.{field}", f"{len(names)} angles", len(angles))
-    sole = robot.sole
-    if abs(sole.heel_to_ankle + sole.ankle_to_tip - sole.length) > SOLE_LENGTH_TOLERANCE:
-        raise InputError(path, "sole.length", "heel_to_ankle + ankle_to_tip",
-                         sole.length)
+    _check_half_sitting(robot, path)
+    for field, sole in (("sole", robot.sole), ("support", robot.support)):
+        if sole is not None and abs(sole.heel_to_ankle + sole.ankle_to_tip
+                                    - sole.length) > SOLE_LENGTH_TOLERANCE:
+            raise InputError(path, f"{field}.length", "heel_to_ankle + ankle_to_tip",
+                             sole.length)
+    if not robot.sole.holds(robot.support_polygon):
+        raise InputError(path, "support", "a rectangle inside the sole's (a foot stands on "
+                         "no more than its footprint)", _rectangle(robot.support_polygon))
     robot = replace(robot, path=str(path.resolve()))
     if not robot.urdf_path.is_file():
         raise InputError(path, "urdf", "an existing URDF file (a package:// URI: a file of an "
                          "installed package)", str(robot.urdf))
     return robot
+
+
+def _sole_named(leg: Leg, side: str, path: Path) -> Leg:
+    """``leg`` with its sole frame named: a URDF frame, or the one ``leg.sole`` makes."""
+    if leg.sole is not None:
+        return replace(leg, sole_frame=leg.sole_frame or f"{side}_leg_sole")
+    if not leg.sole_frame:
+        raise InputError(path, f"{side}_leg.sole_frame", "a frame of the URDF on the sole "
+                         "beneath the ankle, or a sole: {link: NAME, offset: [x, y, z]} to "
+                         "make one", "none")
+    return leg
+
+
+def _check_half_sitting(robot: RobotConfig, path: Path) -> None:
+    """Each group of half_sitting_deg holds one angle per joint; the legs either ``leg`` for
+    both or ``right_leg`` and ``left_leg``, each six angles."""
+    hs = robot.half_sitting_deg
+    sided = (hs.right_leg is not None, hs.left_leg is not None)
+    if hs.leg is not None and any(sided):
+        raise InputError(path, "half_sitting_deg.leg", "either leg (both legs) or right_leg "
+                         "and left_leg, not both", "all three")
+    if hs.leg is None and not all(sided):
+        missing = "right_leg" if not sided[0] else "left_leg"
+        raise InputError(path, f"half_sitting_deg.{missing if any(sided) else 'leg'}",
+                         "six angles in degrees (leg for both legs, or right_leg and left_leg)",
+                         "none")
+    legs = [("leg" if hs.leg is not None else f"{side}_leg", robot.leg(side).joints,
+             hs.of_leg(side)) for side in SIDES]
+    for field, names, angles in legs + [("chest", robot.chest, hs.chest),
+                                        ("head", robot.head, hs.head),
+                                        ("right_arm", robot.right_arm, hs.right_arm),
+                                        ("left_arm", robot.left_arm, hs.left_arm)]:
+        if len(names) != len(angles):
+            raise InputError(path, f"half_sitting_deg.{field}", f"{len(names)} angles", len(angles))
+
+
+def _rectangle(sole: Sole) -> str:
+    return (f"heel_to_ankle {sole.heel_to_ankle:g}, ankle_to_tip {sole.ankle_to_tip:g}, "
+            f"width {sole.width:g}")

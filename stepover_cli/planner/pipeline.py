@@ -561,10 +561,9 @@ def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
     the legs are left to the inverse kinematics."""
     joints = np.tile(half_sitting_joints(robot), (n, 1))
     names = list(robot.joint_names)
-    config = robot.config
-    joints[:, names.index(config.chest_joint("yaw"))] += body.chest_yaw
-    joints[:, names.index(config.chest_joint("pitch"))] += body.chest_pitch
-    for shoulder in config.shoulder_pitch_joints:
+    joints[:, names.index(robot.chest_joint("yaw"))] += body.chest_yaw
+    joints[:, names.index(robot.chest_joint("pitch"))] += body.chest_pitch
+    for shoulder in robot.shoulder_pitch_joints:
         joints[:, names.index(shoulder)] += body.arm_pitch
     return joints
 

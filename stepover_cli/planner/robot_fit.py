@@ -11,6 +11,20 @@ track a ZMP with another robot's dynamics (JVRC-1 planned with HRP-2's 0.814 m i
 Likewise ``walking.step_width`` null is the robot's stance width, the distance between its
 sole frames standing at half-sitting (HRP-2's 0.19 m, TALOS's 0.17 m); a profile's further
 than STEP_WIDTH_TOLERANCE from it is reported: the legs then walk rolled at the hips.
+
+The walking root (hip) height is always the robot's: the root height standing at half-sitting
+(planner/pipeline.py, ``standing``), from which the motion starts; no profile field sets it.
+
+The ranges of the double-support search (section III-A) are HRP-2's pattern generator's
+figures (shared reference: step lengths up to 0.60 m, the CoM from 0.75 m down to about
+0.655 m) for HRP-2's legs, 0.60 m from the hip-pitch axis to the ankle (Kaneko et al.
+2004: thigh and shank 0.30 m each). A profile may leave them null: they are then scaled
+to the robot's leg length l (thigh + shank, measured on its model) by geometric
+similarity, ``feasibility.step_length_max`` = STEP_LENGTH_MAX_RATIO l (HRP-2: 0.60 m,
+TALOS: 0.705 m) and ``feasibility.root_height_span`` = ROOT_HEIGHT_SPAN_RATIO l (HRP-2:
+0.095 m, TALOS: 0.112 m). A profile's value more than RANGE_TOLERANCE of the robot's from
+it is reported. ``step_over.arm_motion`` needs a shoulder pitch on either arm
+(robot/roles.py): a profile asking for the arm swing on a robot without is refused.
 """
 
 from __future__ import annotations
@@ -20,6 +34,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..config import Profile
+from ..errors import InputError
 from ..robot import Robot
 from ..robot.geometry import SIDES
 from ..robot.posture import frame_placements, half_sitting_joints, stand
@@ -48,10 +63,44 @@ def stance_width(robot: Robot) -> float:
     return float(np.linalg.norm(xyz[0, 1, :2] - xyz[0, 0, :2]))
 
 
+STEP_LENGTH_MAX_RATIO = 0.60 / 0.60
+"""The longest double-support step over the leg length: HRP-2's generator's 0.60 m over its
+0.60 m leg."""
+ROOT_HEIGHT_SPAN_RATIO = 0.095 / 0.60
+"""How far the double support may lower the root, over the leg length: HRP-2's generator's
+CoM from 0.75 m to about 0.655 m over its 0.60 m leg."""
+RANGE_TOLERANCE = 0.10
+"""A profile's search range this share of the robot's away from it is reported (TALOS's
+0.705 m longest step is 17.5 % over the paper's 0.60 m)."""
+
+
+def leg_length(robot: Robot) -> float:
+    """The robot's leg length (m): thigh plus shank (hip-pitch axis to knee, knee to ankle
+    axes), the longer of its two legs."""
+    return max(leg.thigh + leg.shank for leg in robot.legs.values())
+
+
+def search_ranges(robot: Robot) -> dict[str, float]:
+    """The robot's ``feasibility.step_length_max`` and ``root_height_span`` (m): its leg
+    length times STEP_LENGTH_MAX_RATIO and ROOT_HEIGHT_SPAN_RATIO."""
+    length = leg_length(robot)
+    return {"step_length_max": round(STEP_LENGTH_MAX_RATIO * length, 9),
+            "root_height_span": round(ROOT_HEIGHT_SPAN_RATIO * length, 9)}
+
+
 def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
     """``profile`` with its robot figures resolved, and a warning per figure of the profile
-    that disagrees with the robot."""
+    that disagrees with the robot. InputError when the profile asks the robot for what it
+    cannot do: the arm swing without shoulder pitches, a pinned step longer than the
+    robot's longest."""
     warnings = []
+    profile, range_warnings = _fitted_ranges(profile, robot)
+    warnings += range_warnings
+    over = profile.step_over
+    if over.arm_motion and over.arm_pitch_back != 0.0 and not robot.shoulder_pitch_joints:
+        raise InputError(profile.source, "step_over.arm_motion", f"false: {robot.config.name}'s "
+                         "shoulders have no pitch joint (a joint about y at the shoulder) "
+                         "for the arm swing", True)
     own = com_height(robot)
     given = profile.preview.com_height
     if given is None:
@@ -71,3 +120,24 @@ def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
                         f"width at half-sitting ({own:.3f} m); set it nearer, or to null to "
                         "take the robot's")
     return profile, tuple(warnings)
+
+
+def _fitted_ranges(profile: Profile, robot: Robot) -> tuple[Profile, list[str]]:
+    """``profile`` with its null search ranges the robot's (``search_ranges``), a warning
+    per range set more than RANGE_TOLERANCE from the robot's."""
+    feas, warnings, own = profile.feasibility, [], search_ranges(robot)
+    for field, value in own.items():
+        given = getattr(feas, field)
+        if given is None:
+            feas = replace(feas, **{field: value})
+        elif abs(given - value) > RANGE_TOLERANCE * value:
+            warnings.append(f"{profile.source}: feasibility.{field} {given:.3f} m is "
+                            f"{100 * abs(given - value) / value:.0f} % from "
+                            f"{robot.config.name}'s ({value:.3f} m, its {leg_length(robot):.3f} "
+                            "m leg scaled as HRP-2's); set it nearer, or to null to take the "
+                            "robot's")
+    if feas.step_length is not None and feas.step_length > feas.step_length_max:
+        raise InputError(profile.source, "feasibility.step_length", "a pinned step no longer "
+                         f"than feasibility.step_length_max ({feas.step_length_max:g} m)",
+                         feas.step_length)
+    return replace(profile, feasibility=feas), warnings

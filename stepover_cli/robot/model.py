@@ -12,8 +12,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pinocchio as pin
 
-from ..config.robot_config import LEG_ROLES, RobotConfig
+from ..config.robot_config import LEG_ROLES, SIDES, RobotConfig
 from ..errors import InputError
+from .roles import chest_roles, shoulder_pitch
 
 ANKLE_HEIGHT_TOLERANCE = 1e-6
 """m: robot.yaml's ankle_height and the URDF's ankle-to-sole distance agree to this."""
@@ -83,7 +84,9 @@ class LegGeometry:
 
 @dataclass(frozen=True, eq=False)
 class Robot:
-    """A loaded robot: its configuration, Pinocchio model, and the indices the planner uses.
+    """A loaded robot: its configuration, Pinocchio model (with the sole frames robot.yaml
+    makes, ``Leg.sole``), and the indices the planner uses; the chest joints by role and the
+    shoulder pitches (robot/roles.py: by their axes, not their place in robot.yaml).
 
     Immutable and shareable: every kinematics call makes its own ``pin.Data``."""
 
@@ -92,6 +95,14 @@ class Robot:
     pos_index: np.ndarray
     legs: dict[str, LegGeometry]
     mass: float
+    chest: dict[str, str]
+    shoulder_pitch_joints: tuple[str, ...]
+    """The shoulder-pitch joints, right then left; () when an arm's shoulder has none (the
+    step-over's arm swing then needs ``step_over.arm_motion: false``, planner/robot_fit.py)."""
+
+    def chest_joint(self, role: str) -> str:
+        """The name of the chest joint of ``role`` ("yaw" or "pitch")."""
+        return self.chest[role]
 
     @property
     def v_index(self) -> np.ndarray:
@@ -115,16 +126,61 @@ def load_robot(config: RobotConfig) -> Robot:
     for name in config.joint_names:
         if not model.existJointName(name):
             raise InputError(config.path, "joint_names", "joints of the URDF", name)
+    for side in SIDES:
+        _add_sole_frame(model, config, side)
     pos_index = np.array([model.joints[model.getJointId(n)].idx_q for n in config.joint_names])
-    legs = {side: _leg_geometry(model, config, side) for side in ("right", "left")}
+    legs = {side: _leg_geometry(model, config, side) for side in SIDES}
     for side, leg in legs.items():
         if abs(leg.ankle_height - config.ankle_height) > ANKLE_HEIGHT_TOLERANCE:
             raise InputError(config.path, "ankle_height",
                              f"the URDF's ankle-to-sole height ({leg.ankle_height:.4f} m, "
                              f"{side} leg)", config.ankle_height)
     legs = {side: _with_solver(leg) for side, leg in legs.items()}
+    chest, shoulders = _upper_body_roles(model, config)
     return Robot(config=config, model=model, pos_index=pos_index, legs=legs,
-                 mass=float(pin.computeTotalMass(model)))
+                 mass=float(pin.computeTotalMass(model)), chest=chest,
+                 shoulder_pitch_joints=shoulders)
+
+
+def _add_sole_frame(model: pin.Model, config: RobotConfig, side: str) -> None:
+    """Make the ``side`` leg's sole frame in ``model`` where robot.yaml gives it as a link
+    and an offset (``Leg.sole``): an operational frame on the link's joint, at the offset in
+    the link's frame, the link's axes."""
+    leg = config.leg(side)
+    if leg.sole is None:
+        return
+    field = f"{side}_leg.sole"
+    if not model.existBodyName(leg.sole.link):
+        raise InputError(config.path, f"{field}.link", "a link of the URDF", leg.sole.link)
+    if model.existFrame(leg.sole_frame):
+        raise InputError(config.path, f"{side}_leg.sole_frame", "the name of the frame "
+                         "sole makes, not one of the URDF's", leg.sole_frame)
+    link = model.getFrameId(leg.sole.link, pin.FrameType.BODY)
+    parent = model.frames[link]
+    placement = parent.placement * pin.SE3(np.eye(3), np.asarray(leg.sole.offset, dtype=float))
+    model.addFrame(pin.Frame(leg.sole_frame, parent.parentJoint, link, placement,
+                             pin.FrameType.OP_FRAME))
+
+
+def _upper_body_roles(model: pin.Model, config: RobotConfig) -> tuple[dict[str, str],
+                                                                      tuple[str, ...]]:
+    """The chest joints by role and the two shoulder pitches (or ()), from their axes at
+    zero angles (robot/roles.py); InputError when the chest has no yaw or no pitch."""
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+
+    def ids(names):
+        return [model.getJointId(n) for n in names]
+
+    chest = chest_roles(model, data, ids(config.chest))
+    if chest is None:
+        raise InputError(config.path, "chest", "one joint turning about z (yaw) and one "
+                         "about y (pitch) at zero angles", list(config.chest))
+    shoulders = [shoulder_pitch(model, data, ids(config.right_arm)),
+                 shoulder_pitch(model, data, ids(config.left_arm))]
+    names = tuple(model.names[j] for j in shoulders if j is not None)
+    return ({role: model.names[j] for role, j in chest.items()},
+            names if len(names) == 2 else ())
 
 
 def _frame(model: pin.Model, name: str, source: str, field_name: str) -> int:

@@ -28,7 +28,7 @@ import numpy as np
 
 from .bullet import pybullet
 from .measure import CONTACT_FORCE_MIN, contact_rows, contact_wrenches, zmp_from_wrench
-from .world import World
+from .world import World, sole_frames
 
 STANCE_DELAY = 0.025
 """s a foot must have stood alone on the ground before the stabilizer corrects its ankle."""
@@ -277,8 +277,8 @@ def _read_period(world: World, log: dict[str, np.ndarray], period: int, links: l
     frames = pybullet.getLinkStates(robot, links, physicsClientId=client)
     coms = np.array([base_xyz, *map(_POSITION, frames)])
     log["base_xyz"][period], log["base_quat"][period] = base_xyz, base_quat
-    log["sole_xyz"][period] = [frames[s][4] for s in world.soles]
-    log["sole_quat"][period] = [frames[s][5] for s in world.soles]
+    log["sole_xyz"][period], log["sole_quat"][period] = sole_frames(
+        world, [frames[s] for s in world.soles])
     log["com"][period] = world.masses @ coms / world.mass
     log["clearance"][period] = min(map(_DISTANCE, pybullet.getClosestPoints(
         robot, world.obstacle, CLEARANCE_CAP, physicsClientId=client)), default=CLEARANCE_CAP)

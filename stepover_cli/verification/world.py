@@ -41,7 +41,7 @@ from xml.etree import ElementTree
 import numpy as np
 
 from ..config import packages
-from ..config.robot_config import RobotConfig, Sole
+from ..config.robot_config import SIDES, RobotConfig, Sole
 from ..constants import GRAVITY
 from ..errors import InputError
 from ..motion.record import ObstacleRecord
@@ -66,8 +66,10 @@ class World:
     physicsClientId), ``robot``, ``ground`` and ``obstacle`` its bodies.
 
     Joint arrays follow the .pos column order. ``soles`` and ``feet`` are PyBullet link
-    indices, right then left: the sole frames (beneath the ankles) and the foot links that
-    carry the sole boxes. ``masses`` are the link masses (kg), root first, in PyBullet's
+    indices, right then left: the links of the sole frames (beneath the ankles) and the foot
+    links that carry the sole boxes; ``sole_offsets`` (2, 3) the sole frames' origins in those
+    links' frames (zero for a sole frame of the URDF, robot.yaml's ``sole.offset`` for one the
+    planner makes on a foot link). ``masses`` are the link masses (kg), root first, in PyBullet's
     link order (-1, 0, 1, ...). ``root_inertial`` is the root's CoM frame in the WAIST frame
     (position, quaternion x y z w). ``unchecked`` names the link pairs (besides a link and
     its parent) left out of the self-collision: the bodies of a multi-axis joint and the pairs
@@ -85,6 +87,7 @@ class World:
     effort_limit: np.ndarray
     soles: tuple[int, int]
     feet: tuple[int, int]
+    sole_offsets: np.ndarray
     masses: np.ndarray
     root_inertial: tuple[np.ndarray, np.ndarray]
     link_names: tuple[str, ...]
@@ -140,8 +143,7 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
         raise InputError(urdf_path, "", f"the joints of {config.path}", f"no joint {missing[0]}")
     joints = np.array([names[n] for n in config.joint_names])
     played = [info[j] for j in joints]
-    soles = tuple(link_names.index(leg.sole_frame) for leg in (config.right_leg, config.left_leg))
-    feet = tuple(info[s][16] for s in soles)
+    soles, feet, offsets = _sole_links(config, link_names, info, urdf_path)
     for link in range(-1, count):
         p.changeDynamics(robot, link, lateralFriction=ROBOT_LINK_FRICTION, restitution=0.0,
                          rollingFriction=0.0, spinningFriction=0.0, linearDamping=0.0,
@@ -160,10 +162,38 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
                  lower=np.array([i[8] for i in played]), upper=np.array([i[9] for i in played]),
                  velocity_limit=np.array([i[11] for i in played]),
                  effort_limit=np.array([i[10] for i in played]), soles=soles, feet=feet,
+                 sole_offsets=offsets,
                  masses=np.array([d[0] for d in dynamics]),
                  root_inertial=(np.array(dynamics[0][3]), np.array(dynamics[0][4])),
                  link_names=all_links, unchecked=tuple(unchecked), sole=config.sole,
                  time_step=time_step)
+
+
+def _sole_links(config: RobotConfig, link_names: tuple[str, ...], info: list, urdf_path
+                ) -> tuple[tuple[int, int], tuple[int, int], np.ndarray]:
+    """The PyBullet links of the sole frames and of the feet, right then left, and the sole
+    frames' origins (2, 3) in the former's frames: a sole frame of the URDF is a link of its
+    own on the foot link; one robot.yaml makes (``Leg.sole``) is an offset on the foot link."""
+    soles, feet, offsets = [], [], []
+    for side in SIDES:
+        leg = config.leg(side)
+        name = leg.sole.link if leg.sole is not None else leg.sole_frame
+        if name not in link_names:
+            raise InputError(urdf_path, "", f"the sole link of {config.path}", name)
+        link = link_names.index(name)
+        soles.append(link)
+        feet.append(link if leg.sole is not None else info[link][16])
+        offsets.append(leg.sole.offset if leg.sole is not None else (0.0, 0.0, 0.0))
+    return tuple(soles), tuple(feet), np.array(offsets, dtype=float)
+
+
+def sole_frames(world: World, states) -> tuple[np.ndarray, np.ndarray]:
+    """The sole frames' positions (2, 3) and orientations (2, 4, quaternions x y z w) in the
+    world frame from PyBullet's link states of ``world.soles`` (link frame position and
+    orientation, entries 4 and 5)."""
+    xyz = np.array([s[4] for s in states], dtype=float)
+    quat = np.array([s[5] for s in states], dtype=float)
+    return xyz + np.einsum("nij,nj->ni", matrix_from_quaternion(quat), world.sole_offsets), quat
 
 
 @dataclass(frozen=True)
@@ -301,9 +331,9 @@ def place_robot(world: World, q: np.ndarray, root_xyz: np.ndarray, root_rpy: np.
                                       physicsClientId=client)
     states = p.getLinkStates(robot, list(world.soles), computeForwardKinematics=1,
                              physicsClientId=client)
-    lowest = min(sole_corners_in_world(world.sole, np.array(s[4]),
-                                       matrix_from_quaternion(np.array([s[5]]))[0])[:, 2].min()
-                 for s in states)
+    xyz, quat = sole_frames(world, states)
+    lowest = min(sole_corners_in_world(world.sole, xyz[i], matrix_from_quaternion(quat[i:i + 1])[0]
+                                       )[:, 2].min() for i in range(len(states)))
     shifted = np.asarray(root_xyz, dtype=float) - (0.0, 0.0, lowest)
     p.resetBasePositionAndOrientation(robot, *inertial_from_root(world, shifted, rotation),
                                       physicsClientId=client)

@@ -115,9 +115,6 @@ def test_joints_by_role():
     robot = resolve_robot("hrp2")
     assert robot.right_leg.joint("knee") == "RLEG_JOINT3"
     assert robot.left_leg.joint("ankle_roll") == "LLEG_JOINT5"
-    assert robot.chest_joint("yaw") == robot.chest[0]
-    assert robot.chest_joint("pitch") == robot.chest[1]
-    assert robot.shoulder_pitch_joints == ("RARM_JOINT0", "LARM_JOINT0")
 
 
 def test_robot_config_unknown_joint(tmp_path):

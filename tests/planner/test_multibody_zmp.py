@@ -38,7 +38,7 @@ def test_swinging_arm_moves_zmp_against_its_acceleration(hrp2):
     t = np.arange(120) * DT
     q = np.tile(stand(hrp2, half_sitting_joints(hrp2)), (len(t), 1))
     names = list(hrp2.joint_names)
-    shoulder = hrp2.pos_index[[names.index(j) for j in hrp2.config.shoulder_pitch_joints]]
+    shoulder = hrp2.pos_index[[names.index(j) for j in hrp2.shoulder_pitch_joints]]
     q[:, shoulder] -= (0.6 * (1 - np.cos(np.pi * t / t[-1])))[:, None]
     zmp, com = multibody_zmp(hrp2, q, DT)
     early = slice(3, 20)

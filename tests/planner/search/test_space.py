@@ -58,12 +58,12 @@ def test_amplitudes_stay_inside_the_robots_joint_ranges(hrp2):
         index = model.joints[model.getJointId(name)].idx_q
         return model.lowerPositionLimit[index], model.upperPositionLimit[index]
 
-    chest_low, chest_high = joint_range(config.chest_joint("yaw"))
+    chest_low, chest_high = joint_range(hrp2.chest_joint("yaw"))
     waist = BY_NAME["step_over.waist_yaw"]
     assert chest_low <= -waist.to_profile(waist.high) and waist.to_profile(waist.high) <= chest_high
     arm = BY_NAME["step_over.arm_pitch_back"]
     half_sitting = dict(zip(hrp2.joint_names, half_sitting_joints(hrp2)))
-    for shoulder in config.shoulder_pitch_joints:
+    for shoulder in hrp2.shoulder_pitch_joints:
         assert half_sitting[shoulder] + arm.to_profile(arm.high) <= joint_range(shoulder)[1] + 1e-12
 
 

@@ -1,0 +1,59 @@
+"""The upper-body joints the planner moves, found by their role from the model, not by their
+place in robot.yaml's lists: the chest's yaw and pitch (the waist rotation and the chest pitch
+of the step-over) and each arm's shoulder pitch (the arm swing of Fig. 5).
+
+A role follows from the joint's axis in the world frame at zero joint angles (x forward, z
+up): the chest joint about z is its yaw, the one about y its pitch; an arm's shoulder pitch is
+its joint about y among the joints at its shoulder, those within SHOULDER_SPAN of the arm's
+highest joint centre (HRP-2's three shoulder joints share one point, its elbow is 0.25 m
+below; TALOS's shoulder joints turn about x and z, the first about y is its elbow, 0.27 m
+below: TALOS has no shoulder pitch).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+AXIS_COSINE = float(np.cos(np.radians(10.0)))
+"""A joint axis within 10 deg of a world axis turns about that axis."""
+SHOULDER_SPAN = 0.05
+"""m: the arm joints this close to the arm's highest joint centre are its shoulder's."""
+WORLD_AXES = ("x", "y", "z")
+CHEST_AXES = {"yaw": "z", "pitch": "y"}
+"""The world axis of each chest role."""
+
+
+def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
+    """The world axis ("x", "y" or "z") the one-angle revolute ``joint`` turns about at the
+    placements of ``data`` (zero angles), None when it turns about none of them or is no
+    revolute joint."""
+    kind = model.joints[joint].shortname()
+    if kind in ("JointModelRX", "JointModelRY", "JointModelRZ"):
+        local = np.eye(3)["XYZ".index(kind[-1])]
+    elif kind == "JointModelRevoluteUnaligned":
+        local = np.asarray(model.joints[joint].extract().axis, dtype=float)
+    else:
+        return None
+    world = data.oMi[joint].rotation @ local
+    k = int(np.argmax(np.abs(world)))
+    return WORLD_AXES[k] if abs(world[k]) >= AXIS_COSINE else None
+
+
+def chest_roles(model: pin.Model, data: pin.Data, chest: list[int]) -> dict[str, int] | None:
+    """The chest joints by role ("yaw", "pitch"); None unless exactly one turns about z and
+    one about y."""
+    axes = [world_axis(model, data, j) for j in chest]
+    if any(axes.count(axis) != 1 for axis in CHEST_AXES.values()):
+        return None
+    return {role: chest[axes.index(axis)] for role, axis in CHEST_AXES.items()}
+
+
+def shoulder_pitch(model: pin.Model, data: pin.Data, arm: list[int]) -> int | None:
+    """The arm's shoulder-pitch joint: about y, within SHOULDER_SPAN of the arm's highest
+    joint centre; None when the shoulder has none."""
+    if not arm:
+        return None
+    top = max((data.oMi[j].translation for j in arm), key=lambda xyz: xyz[2])
+    shoulder = [j for j in arm if np.linalg.norm(data.oMi[j].translation - top) <= SHOULDER_SPAN]
+    return next((j for j in shoulder if world_axis(model, data, j) == "y"), None)
