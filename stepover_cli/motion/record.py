@@ -353,8 +353,8 @@ class PlanRecord:
         return max(steps, key=lambda f: f.t_end)
 
     def support_polygon(self, t: float, sole: Sole) -> np.ndarray:
-        """The support polygon at ``t`` (s): the convex hull (M, 2) of the sole rectangles of
-        the feet standing then, on their footholds, counter-clockwise, world frame (scipy's
+        """The support polygon at ``t`` (s): the convex hull (M, 2) of the rectangles ``sole``
+        (robot.yaml's support polygon, RobotConfig.support_polygon) of the feet standing then, on their footholds, counter-clockwise, world frame (scipy's
         qhull, imported here: only the figures and the verification ask for the polygon)."""
         from scipy.spatial import ConvexHull
 

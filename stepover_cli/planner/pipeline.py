@@ -201,7 +201,8 @@ def delta_ds_table(robot: Robot, profile: Profile, preview: PreviewGains, box: S
     minimal = minimal_step_length(box, robot.config.sole)
     if not feas.delta_ds_table:
         return DeltaTable((minimal,), (feas.delta_ds_fallback,))
-    offset = robot.config.sole.centre_x if profile.step_over.zmp_at_sole_centre else 0.0
+    support = robot.config.support_polygon
+    offset = support.centre_x if profile.step_over.zmp_at_sole_centre else 0.0
     lengths = np.linspace(min(minimal, feas.step_length_max), feas.step_length_max,
                           feas.step_length_increments + 1)
     return delta_table(preview, lengths, profile.step_over.single_support,
@@ -246,7 +247,8 @@ def reference(robot: Robot, profile: Profile, box: SafetyBox, ds: DoubleSupport,
     t = 0 to the end of ``steps`` (sections III-B and IV)."""
     pre, walk, over, sole = profile.preview, profile.walking, profile.step_over, robot.config.sole
     times = sample_times(steps, pre, pad)
-    zmp = zmp_reference(steps, times, sole.centre_x, over.zmp_at_sole_centre, walk.zmp_shift)
+    zmp = zmp_reference(steps, times, robot.config.support_polygon.centre_x,
+                        over.zmp_at_sole_centre, walk.zmp_shift)
     feet = feet_motion(steps, times, box, sole, walk.step_height, over)
     body = body_motion(steps, times, feet, walking_root_height, ds.root_height - over.root_drop,
                        ds.waist_yaw - box.yaw, over.chest_pitch,

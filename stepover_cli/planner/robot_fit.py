@@ -69,9 +69,12 @@ STEP_LENGTH_MAX_RATIO = 0.60 / 0.60
 ROOT_HEIGHT_SPAN_RATIO = 0.095 / 0.60
 """How far the double support may lower the root, over the leg length: HRP-2's generator's
 CoM from 0.75 m to about 0.655 m over its 0.60 m leg."""
-RANGE_TOLERANCE = 0.10
-"""A profile's search range this share of the robot's away from it is reported (TALOS's
-0.705 m longest step is 17.5 % over the paper's 0.60 m)."""
+RANGE_TOLERANCE = 0.25
+"""A profile's search range more than this share of the robot's away from it is reported:
+the ranges bound the grid of a search, not the robot (the feasibility study refuses what the
+legs cannot reach), so a grid a quarter off still holds the robot's double supports; one
+made for a robot of half or twice the leg does not. profiles/talos.yaml keeps HRP-2's 0.60 m
+and 0.095 m, 15 % under TALOS's own, on which its 0.20 m obstacle plans."""
 
 
 def leg_length(robot: Robot) -> float:

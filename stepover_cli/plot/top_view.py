@@ -45,7 +45,7 @@ def footprint(box: SafetyBox, half_x: float, half_y: float) -> np.ndarray:
 def double_support_polygons(scene: Scene) -> list[np.ndarray]:
     """The support polygon (convex hull of both soles) of every double-support phase, from
     the initial stance to the final one (world frame)."""
-    return [scene.record.support_polygon(0.5 * (t0 + t1), scene.robot.sole)
+    return [scene.record.support_polygon(0.5 * (t0 + t1), scene.robot.support_polygon)
             for t0, t1 in scene.record.double_support()]
 
 

@@ -7,16 +7,18 @@ collision geometry (yourdfpy, trimesh), everything robot.yaml holds is found or 
   six revolute joints each, whose roles follow from their axes in the world frame and their
   order from the root (one about z: hip yaw; about x, first and last: hip and ankle roll;
   about y, in order: hip pitch, knee, ankle pitch), any chain order;
-- the sole frame (a frame named like "sole" below the ankle), the ankle height above it, the
-  sole rectangle (the foot's collision geometry bounded in the sole frame), the shank link
+- the sole frame (a link named like "sole" fixed below the ankle; without one, a frame made
+  on the foot link beneath the ankle at the lowest point of the foot's collision geometry,
+  robot.yaml's ``sole: {link, offset}``), the ankle height above it, the sole rectangle (the foot's collision geometry bounded in the sole frame), the shank link
   (the knee's child) and the leg layout of eqs. (2)-(4) (the convex outline of the shank's
   collision geometry in its sagittal plane, split at its top and bottom into the front shin
   and the rear calf polylines);
 - the chest (the joints between the root and where the head and arms branch), the head and
   the arms (the chains to the highest link and to the other two leaves either side);
-- the half-sitting posture (an SRDF group state when given; else the legs bent so that the
-  ankle is beneath the hip at HALF_SITTING_REACH of the straight leg, foot flat, the upper
-  body at zero), its CoM height, and the masses (links without an inertial named).
+- the half-sitting posture (an SRDF group state when given, each leg its own angles where the
+  two legs' differ; else the legs bent so that the ankle is beneath the hip at
+  HALF_SITTING_REACH of the straight leg, foot flat, the upper body at zero), its CoM height,
+  and the masses (links without an inertial named).
 
 Every value found by a rule that may not hold for the robot is reported as a guess to check.
 All positions are in the world frame of the robot at zero joint angles (x forward, z up), m.
@@ -39,7 +41,10 @@ from scipy.spatial import ConvexHull, QhullError
 from ..config import packages
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
+from .roles import shoulder_pitch
 
+SAME_ANGLE_DEG = 1e-3
+"""deg: the two legs' half-sitting angles this close are one ``leg`` list in robot.yaml."""
 AXIS_COSINE = math.cos(math.radians(10.0))
 """A joint axis within 10 deg of a world axis turns about that axis."""
 HALF_SITTING_REACH = 0.9
@@ -93,12 +98,14 @@ class Discovery:
 @dataclass(frozen=True)
 class _Foot:
     """One leg's end: its sole frame, its shank link, the ankle axes' height above the sole
-    (m) and the links of the foot besides the sole frame."""
+    (m) and the links of the foot besides the sole frame; ``mount`` the link and offset (m, in
+    the link's frame) of a sole frame the URDF lacks, made in the model (None: the URDF's)."""
 
     sole_frame: str
     shank_link: str
     ankle_height: float
     foot_links: tuple[str, ...]
+    mount: tuple[str, tuple[float, float, float]] | None = None
 
 
 @dataclass(frozen=True)
@@ -162,10 +169,14 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     guesses: list[Guess] = []
     legs = {side: _leg(tree, side) for side in ("right", "left")}
     upper = _upper_body(tree, legs, guesses)
-    feet = {side: _foot(tree, side, legs[side]) for side in legs}
     described = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
                                    build_collision_scene_graph=False,
                                    load_collision_meshes=False)
+    feet = {side: _foot(urdf, described, tree, side, legs[side]) for side in legs}
+    tree = _with_sole_frames(tree, feet)
+    guesses += [Guess(f"{side}_leg.sole", f"no link named like 'sole' beneath the ankle: a "
+                      f"frame made on {f.mount[0]} at the lowest point of its collision "
+                      "geometry beneath the ankle") for side, f in feet.items() if f.mount]
     sole, sole_guesses = _sole(urdf, described, feet["right"])
     guesses += sole_guesses
     layout = _leg_layout(urdf, described, feet["right"])
@@ -183,17 +194,17 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     robot_yaml = {
         "name": urdf.stem, "urdf": str(urdf), "joint_names": list(names),
         **{f"{side}_leg": {"joints": [tree.model.names[legs[side][r]] for r in LEG_ROLES],
-                           "shank_link": feet[side].shank_link,
-                           "sole_frame": feet[side].sole_frame} for side in legs},
+                           "shank_link": feet[side].shank_link, **_sole_fields(feet[side])}
+           for side in legs},
         **{group: [tree.model.names[j] for j in joints] for group, joints in upper.items()},
         "sole": sole, "ankle_height": round(feet["right"].ankle_height, 9),
         "leg_layout": layout, "knee_min_deg": KNEE_MIN_DEG,
-        "half_sitting_deg": half_sitting,
+        "half_sitting_deg": _half_sitting_fields(half_sitting),
     }
     guesses.append(Guess("knee_min_deg", f"the paper's {KNEE_MIN_DEG:g} deg for HRP-2"))
     return Discovery(robot_yaml=_plain(robot_yaml), guesses=tuple(guesses),
                      mass=float(pin.computeTotalMass(tree.model)),
-                     com_height=_com_height(tree, legs, standing_q),
+                     com_height=_com_height(tree, feet["right"].sole_frame, standing_q),
                      massless_links=_massless_links(described))
 
 
@@ -240,22 +251,72 @@ def _leg(tree: _Tree, side: str) -> dict[str, int]:
                 ankle_pitch=ankle_pitch, ankle_roll=ankle_roll)
 
 
-def _foot(tree: _Tree, side: str, leg: dict[str, int]) -> _Foot:
-    """The sole frame below the leg's last joint, the ankle height, the shank link."""
+def _foot(urdf: Path, described: yourdfpy.URDF, tree: _Tree, side: str,
+          leg: dict[str, int]) -> _Foot:
+    """The sole frame below the leg's last joint (a link named like "sole"; else one to
+    make on the foot link, ``_sole_mount``), the ankle height, the shank link."""
     last = max(leg.values())
     soles = [f for f in tree.model.frames if "sole" in f.name.lower()
              and f.parentJoint == last and f.type == pin.FrameType.BODY]
-    if not soles:
-        raise InputError(tree.source, f"{side} leg", f"a link named like 'sole' fixed to "
-                         f"{tree.model.names[last]} beneath the ankle (add one)", "none")
-    sole = soles[0]
-    sole_xyz = tree.data.oMf[tree.model.getFrameId(sole.name)].translation
     shank = [f.name for f in tree.frames_on(leg["knee"]) if f.type == pin.FrameType.BODY][0]
-    return _Foot(sole_frame=sole.name, shank_link=shank,
-                 ankle_height=float(np.linalg.norm(tree.joint_xyz(leg["ankle_roll"])
-                                                   - sole_xyz)),
-                 foot_links=tuple(f.name for f in tree.frames_on(last)
-                                  if f.type == pin.FrameType.BODY and f.name != sole.name))
+    ankle = tree.joint_xyz(leg["ankle_roll"])
+    if soles:
+        sole = soles[0]
+        sole_xyz = tree.data.oMf[tree.model.getFrameId(sole.name)].translation
+        return _Foot(sole_frame=sole.name, shank_link=shank,
+                     ankle_height=float(np.linalg.norm(ankle - sole_xyz)),
+                     foot_links=tuple(f.name for f in tree.frames_on(last)
+                                      if f.type == pin.FrameType.BODY and f.name != sole.name))
+    link, offset, depth = _sole_mount(urdf, described, tree, last, side)
+    return _Foot(sole_frame=f"{side}_leg_sole", shank_link=shank, ankle_height=depth,
+                 foot_links=(link,), mount=(link, offset))
+
+
+def _sole_mount(urdf: Path, described: yourdfpy.URDF, tree: _Tree, last: int, side: str
+                ) -> tuple[str, tuple[float, float, float], float]:
+    """Where to make the sole frame of a foot without a sole link: on the link of the leg's
+    last joint, beneath the ankle (the joint's centre) at the lowest point of the link's
+    collision geometry, world z. Returns the link, the offset (m, in the link's frame) and
+    the ankle's height above that point (m)."""
+    bodies = [f for f in tree.frames_on(last) if f.type == pin.FrameType.BODY]
+    if not bodies:
+        raise InputError(tree.source, f"{side} leg", f"a link on {tree.model.names[last]} "
+                         "(the foot)", "none")
+    link = bodies[0]
+    placement = tree.data.oMf[tree.model.getFrameId(link.name, pin.FrameType.BODY)]
+    points = _collision_points(urdf, described, (link.name,))
+    world = points @ placement.rotation.T + placement.translation
+    ankle = tree.joint_xyz(last)
+    sole_in_world = np.array([ankle[0], ankle[1], world[:, 2].min()])
+    offset = placement.actInv(sole_in_world)
+    return (link.name, tuple(round(float(v), 9) for v in offset),
+            float(ankle[2] - sole_in_world[2]))
+
+
+def _with_sole_frames(tree: _Tree, feet: dict[str, _Foot]) -> _Tree:
+    """``tree`` with the sole frames the feet's ``mount`` make (Pinocchio operational frames,
+    as robot/model.py makes them from robot.yaml), its placements recomputed."""
+    if not any(f.mount for f in feet.values()):
+        return tree
+    model = tree.model
+    for foot in feet.values():
+        if foot.mount is not None:
+            link = model.getFrameId(foot.mount[0], pin.FrameType.BODY)
+            parent = model.frames[link]
+            model.addFrame(pin.Frame(foot.sole_frame, parent.parentJoint, link,
+                                     parent.placement * pin.SE3(np.eye(3), np.array(
+                                         foot.mount[1])), pin.FrameType.OP_FRAME))
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, pin.neutral(model))
+    return _Tree(model=model, data=data, source=tree.source)
+
+
+def _sole_fields(foot: _Foot) -> dict:
+    """robot.yaml's sole fields of a leg: the URDF's sole frame, or the frame to make."""
+    if foot.mount is None:
+        return {"sole_frame": foot.sole_frame}
+    return {"sole_frame": foot.sole_frame,
+            "sole": {"link": foot.mount[0], "offset": list(foot.mount[1])}}
 
 
 def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list[int]]:
@@ -283,10 +344,10 @@ def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list
     groups["chest"] = sorted(common, key=lambda j: tree.axis(j) == "y")
     for side in ("right", "left"):
         arm = groups[f"{side}_arm"]
-        if tree.axis(arm[0]) != "y":
-            guesses.append(Guess(f"{side}_arm", f"its first joint, {tree.model.names[arm[0]]}, "
-                                 "turns about " + tree.axis(arm[0]) + ", not y: the arm swing "
-                                 "of the step-over turns it (set step_over.arm_motion: false)"))
+        if shoulder_pitch(tree.model, tree.data, arm) is None:
+            guesses.append(Guess(f"{side}_arm", "its shoulder has no pitch joint (none of its "
+                                 "joints at the shoulder turns about y): the step-over's arm "
+                                 "swing needs one (set step_over.arm_motion: false)"))
     return groups
 
 
@@ -406,14 +467,20 @@ def _half_sitting(tree: _Tree, legs: dict, upper: dict, srdf: Path | None,
         angles = _bent_legs(tree, legs)
         guesses.append(Guess("half_sitting_deg", f"the legs bent to {HALF_SITTING_REACH:g} of "
                              "their straight length, the upper body at zero"))
-    right = [angles.get(names[legs["right"][r]], 0.0) for r in LEG_ROLES]
-    left = [angles.get(names[legs["left"][r]], 0.0) for r in LEG_ROLES]
-    if not np.allclose(right, left, atol=1e-3):
-        guesses.append(Guess("half_sitting_deg.leg", "the legs' half-sitting angles differ; "
-                             "robot.yaml holds the right leg's for both"))
-    groups = {"leg": right, **{g: [angles.get(names[j], 0.0) for j in joints]
-                               for g, joints in upper.items()}}
+    groups = {f"{side}_leg": [angles.get(names[legs[side][r]], 0.0) for r in LEG_ROLES]
+              for side in ("right", "left")}
+    groups.update({g: [angles.get(names[j], 0.0) for j in joints] for g, joints in upper.items()})
     return {g: [round(math.degrees(a), 6) for a in v] for g, v in groups.items()}
+
+
+def _half_sitting_fields(half_sitting: dict) -> dict:
+    """robot.yaml's half_sitting_deg: one ``leg`` list when the two legs' angles agree to
+    SAME_ANGLE_DEG, else ``right_leg`` and ``left_leg``; the upper-body groups as they are."""
+    right, left = half_sitting["right_leg"], half_sitting["left_leg"]
+    upper = {g: v for g, v in half_sitting.items() if not g.endswith("_leg")}
+    if np.allclose(right, left, atol=SAME_ANGLE_DEG, rtol=0.0):
+        return {"leg": right, **upper}
+    return {"right_leg": right, "left_leg": left, **upper}
 
 
 def _srdf_state(srdf: Path) -> dict[str, float]:
@@ -454,20 +521,18 @@ def _half_sitting_q(tree: _Tree, legs: dict, upper: dict, half_sitting: dict) ->
     groups = {f"{side}_leg": [legs[side][r] for r in LEG_ROLES] for side in legs}
     groups.update(upper)
     for group, joints in groups.items():
-        angles = half_sitting["leg" if group.endswith("_leg") else group]
+        angles = half_sitting[group]
         for joint, deg in zip(joints, angles):
             q[model.joints[joint].idx_q] = math.radians(deg)
     return q
 
 
-def _com_height(tree: _Tree, legs: dict, q: np.ndarray) -> float:
-    """The CoM's height above the right sole at the configuration q (m)."""
+def _com_height(tree: _Tree, sole_frame: str, q: np.ndarray) -> float:
+    """The CoM's height above the sole frame ``sole_frame`` at the configuration q (m)."""
     model, data = tree.model, tree.model.createData()
     com = pin.centerOfMass(model, data, q)
     pin.framesForwardKinematics(model, data, q)
-    sole = [f for f in model.frames if f.parentJoint == legs["right"]["ankle_roll"]
-            and "sole" in f.name.lower()][0]
-    return float(com[2] - data.oMf[model.getFrameId(sole.name)].translation[2])
+    return float(com[2] - data.oMf[model.getFrameId(sole_frame)].translation[2])
 
 
 def _arms_near_the_body(urdf: Path, tree: _Tree, legs: dict, upper: dict, q: np.ndarray

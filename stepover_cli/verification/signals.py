@@ -85,7 +85,8 @@ def signals(recording: Recording, world: World, motion: MotionDirectory) -> Sign
     corners = sole_corners_in_world(world.sole, recording.sole_xyz.reshape(-1, 3),
                                     sole_rotation)
     depth = -corners[:, :, 2].reshape(len(t), -1).min(axis=1)
-    corners = corners[:, :, :2].reshape(len(t), 2, 4, 2)
+    corners = sole_corners_in_world(world.support, recording.sole_xyz.reshape(-1, 3),
+                                    sole_rotation)[:, :, :2].reshape(len(t), 2, 4, 2)
     contact = recording.wrench[:, :2, 2] > CONTACT_FORCE_MIN
     zmp = zmp_from_wrench(moving_average(recording.wrench.sum(axis=1), ZMP_WINDOW))
     support = window_any(contact, ZMP_WINDOW)

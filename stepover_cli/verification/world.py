@@ -73,7 +73,8 @@ class World:
     link order (-1, 0, 1, ...). ``root_inertial`` is the root's CoM frame in the WAIST frame
     (position, quaternion x y z w). ``unchecked`` names the link pairs (besides a link and
     its parent) left out of the self-collision: the bodies of a multi-axis joint and the pairs
-    in contact at half-sitting.
+    in contact at half-sitting. ``sole`` is the foot's footprint rectangle (the ground),
+    ``support`` its support polygon's (the ZMP), both in the sole frame (robot.yaml).
     """
 
     client: int
@@ -93,6 +94,7 @@ class World:
     link_names: tuple[str, ...]
     unchecked: tuple[tuple[str, str], ...]
     sole: Sole
+    support: Sole
     time_step: float
 
     @property
@@ -166,6 +168,7 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
                  masses=np.array([d[0] for d in dynamics]),
                  root_inertial=(np.array(dynamics[0][3]), np.array(dynamics[0][4])),
                  link_names=all_links, unchecked=tuple(unchecked), sole=config.sole,
+                 support=config.support_polygon,
                  time_step=time_step)
 
 

@@ -66,3 +66,36 @@ def straight_pitch_first(tmp_path_factory):
     """HRP-2 with JVRC-1's leg order but straight legs (no knee offset): each joint turns
     about its role's axis and the leg is straight, yet the closed form does not hold."""
     return reordered_robot(tmp_path_factory.mktemp("straight-pitch-first"), JVRC1_ORDER, 0.0)
+
+
+SOLE_OFFSET = (0.0, 0.0, -0.105)
+"""m: HRP-2's sole frame in its ankle link's frame (robots/hrp2/model.yaml's end_frame)."""
+
+
+def soleless_robot_dir(directory: Path) -> Path:
+    """HRP-2 built without its sole links (RLEG_SOLE, LLEG_SOLE): its model.yaml and URDF
+    written into ``directory`` with a robot.yaml that makes each sole frame on the ankle
+    link, SOLE_OFFSET below it, as robot.yaml's ``sole: {link, offset}``."""
+    params = load_params(HRP2_DIR / "model.yaml")
+    leg = next(chain for chain in params["chains"] if chain["prefix"] == "LEG")
+    del leg["end_frame"]
+    params["name"] = "soleless"
+    params["urdf_file"] = "soleless.urdf"
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "model.yaml").write_text(yaml.safe_dump(params), encoding="utf-8")
+    write_robot(directory)
+    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
+    config.update(name="soleless", urdf="soleless.urdf")
+    for side in "RL":
+        leg_config = config[f"{'right' if side == 'R' else 'left'}_leg"]
+        del leg_config["sole_frame"]
+        leg_config["sole"] = {"link": f"{side}LEG_LINK5", "offset": list(SOLE_OFFSET)}
+    (directory / "robot.yaml").write_text(yaml.safe_dump(config), encoding="utf-8")
+    return directory
+
+
+@pytest.fixture(scope="session")
+def soleless_hrp2(tmp_path_factory):
+    """HRP-2 without sole links in its URDF, its sole frames made from robot.yaml."""
+    directory = soleless_robot_dir(tmp_path_factory.mktemp("soleless"))
+    return load_robot(load_robot_config(directory / "robot.yaml"))

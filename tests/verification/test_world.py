@@ -97,3 +97,30 @@ def test_a_urdf_that_would_not_simulate_the_planned_robot_is_named(tmp_path, cha
     (tmp_path / "meshes").symlink_to(source.parent / "meshes")
     with pytest.raises(InputError, match=words):
         check_simulable(urdf)
+
+
+def test_sole_frames_made_on_the_ankle_links_are_where_the_urdfs_were(tmp_path):
+    """HRP-2 rebuilt without sole links, its sole frames made on the ankle links
+    (robot.yaml's sole: {link, offset}): placed at the same posture, the simulated sole
+    frames are where HRP-2's sole links are, and the robot stands at the same height (to a
+    micrometre: the two simulations round apart by nanometres)."""
+    from stepover_cli.config import load_robot_config
+    from stepover_cli.verification.world import sole_frames
+    from tests.robot.conftest import soleless_robot_dir
+
+    obstacle = ObstacleRecord(position=(0.8, 0.0), yaw=0.0, height=0.15, width=0.05,
+                              length=1.0, safety_margin=SafetyMargin(0.03, 0.03))
+    placed = []
+    for config in (resolve_robot("hrp2"),
+                   load_robot_config(soleless_robot_dir(tmp_path) / "robot.yaml")):
+        built = build_world(config.urdf_path, config, obstacle, 0.8, 0.001)
+        posture = config.half_sitting()
+        q = np.array([posture[n] + 0.1 for n in config.joint_names])
+        shift = place_robot(built, q, np.array([0.0, 0.0, 0.65]), np.array([0.0, 0.1, 0.2]))
+        states = pybullet.getLinkStates(built.robot, list(built.soles),
+                                        physicsClientId=built.client)
+        placed.append((shift, *sole_frames(built, states)))
+        built.close()
+    (shift, xyz, quat), (made_shift, made_xyz, made_quat) = placed
+    assert made_shift == pytest.approx(shift, abs=1e-6)
+    assert made_xyz == pytest.approx(xyz, abs=1e-6) and made_quat == pytest.approx(quat, abs=1e-6)
