@@ -161,3 +161,33 @@ def test_arms_hanging_against_the_thighs_are_reported(hrp2_found):
     (its published half-sitting keeps them 87 mm away), which robot init reports."""
     near = [g.reason for g in hrp2_found.guesses if "arms come within" in g.reason]
     assert len(near) == 1 and "RARM_LINK5_0 / RLEG_LINK2_0 (8 mm)" in near[0]
+
+
+def half_sitting_srdf(path: Path, angles_deg: dict[str, float]) -> Path:
+    """An SRDF whose "half_sitting" group state holds ``angles_deg`` (converted to rad)."""
+    joints = "\n".join(f'    <joint name="{name}" value="{math.radians(deg)!r}"/>'
+                       for name, deg in angles_deg.items())
+    path.write_text(f'<robot name="hrp2">\n  <group_state name="half_sitting" group="all">\n'
+                    f'{joints}\n  </group_state>\n</robot>\n')
+    return path
+
+
+@pytest.mark.parametrize("left, fields", [
+    ([-1.0, 2.0, -27.0, 52.0, -25.0, -2.0], {"right_leg", "left_leg"}),
+    ([1.0, -2.0, -26.0, 50.0, -24.0, 2.0], {"leg"}),
+])
+def test_the_legs_half_sitting_goes_through_robot_init_side_by_side(tmp_path, left, fields):
+    """An SRDF posture that is not the same on both legs comes back from robot init and
+    robot.yaml leg by leg (to robot.yaml's 1e-6 deg); the same on both is one leg list."""
+    from stepover_cli.api import init_robot
+
+    right = [1.0, -2.0, -26.0, 50.0, -24.0, 2.0]
+    angles = {**{f"RLEG_JOINT{i}": a for i, a in enumerate(right)},
+              **{f"LLEG_JOINT{i}": a for i, a in enumerate(left)}}
+    srdf = half_sitting_srdf(tmp_path / "hrp2.srdf", angles)
+    init_robot(HRP2 / "hrp2.urdf", tmp_path / "robot", srdf)
+    written = read_yaml(tmp_path / "robot" / "robot.yaml")["half_sitting_deg"]
+    assert fields <= set(written) and not ({"leg", "right_leg", "left_leg"} - fields) & set(written)
+    posture = load_robot_config(tmp_path / "robot" / "robot.yaml").half_sitting()
+    for name, deg in angles.items():
+        assert math.degrees(posture[name]) == pytest.approx(deg, abs=1e-6), name

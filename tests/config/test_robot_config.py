@@ -1,0 +1,111 @@
+"""robot.yaml's fields for robots other than HRP-2: each leg's own half-sitting, a sole
+frame made on a link, a support polygon smaller than the footprint; their errors name the
+file and the field."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from stepover_cli.config import load_robot_config
+from stepover_cli.errors import InputError
+from stepover_cli.planner.bounds import support_margin
+from stepover_cli.planner.trajectories import FeetMotion
+
+HRP2_DIR = Path(__file__).resolve().parents[2] / "robots" / "hrp2"
+RIGHT = [1.0, -2.0, -26.0, 50.0, -24.0, 2.0]
+LEFT = [-1.0, 2.0, -27.0, 52.0, -25.0, -2.0]
+
+
+def robot_yaml(tmp_path: Path, change) -> Path:
+    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
+    config["urdf"] = str(HRP2_DIR / "hrp2.urdf")
+    change(config)
+    path = tmp_path / "robot.yaml"
+    path.write_text(yaml.safe_dump(config), encoding="utf-8")
+    return path
+
+
+def per_side(config):
+    hs = config["half_sitting_deg"]
+    del hs["leg"]
+    hs["right_leg"], hs["left_leg"] = RIGHT, LEFT
+
+
+def test_each_leg_its_own_half_sitting(tmp_path):
+    robot = load_robot_config(robot_yaml(tmp_path, per_side))
+    angles = robot.half_sitting()
+    for side, want in (("right", RIGHT), ("left", LEFT)):
+        got = [angles[j] for j in robot.leg(side).joints]
+        assert got == pytest.approx([math.radians(a) for a in want])
+
+
+def test_one_leg_list_is_both_legs():
+    robot = load_robot_config(HRP2_DIR / "robot.yaml")
+    angles = robot.half_sitting()
+    assert [angles[j] for j in robot.right_leg.joints] == [angles[j] for j in
+                                                          robot.left_leg.joints]
+
+
+@pytest.mark.parametrize("change, field, words", [
+    (lambda c: c["half_sitting_deg"].update(right_leg=RIGHT), "half_sitting_deg.leg",
+     "not both"),
+    (lambda c: (per_side(c), c["half_sitting_deg"].pop("left_leg")),
+     "half_sitting_deg.left_leg", "six angles"),
+    (lambda c: (per_side(c), c["half_sitting_deg"].update(left_leg=LEFT[:5])),
+     "half_sitting_deg.left_leg", "6 angles"),
+    (lambda c: c["right_leg"].pop("sole_frame"), "right_leg.sole_frame",
+     "or a sole: {link: NAME, offset: [x, y, z]}"),
+    (lambda c: c["right_leg"].update(sole={"link": "RLEG_LINK5", "offset": [0.0, -0.105]}),
+     "right_leg.sole.offset", "3 values"),
+    (lambda c: c.update(support={"length": 0.26, "width": 0.14, "heel_to_ankle": 0.12,
+                                 "ankle_to_tip": 0.14}), "support", "inside the sole's"),
+    (lambda c: c.update(support={"length": 0.2, "width": 0.1, "heel_to_ankle": 0.05,
+                                 "ankle_to_tip": 0.1}), "support.length",
+     "heel_to_ankle + ankle_to_tip"),
+])
+def test_errors_name_the_file_and_the_field(tmp_path, change, field, words):
+    path = robot_yaml(tmp_path, change)
+    with pytest.raises(InputError) as err:
+        load_robot_config(path)
+    message = str(err.value)
+    assert message.startswith(f"{path}: {field}: expected") and words in message, message
+
+
+def test_a_sole_frame_made_on_a_link_is_named_after_its_leg(tmp_path):
+    def mounted(config):
+        for side in ("right", "left"):
+            del config[f"{side}_leg"]["sole_frame"]
+            config[f"{side}_leg"]["sole"] = {"link": "LINK", "offset": [0.0, 0.0, -0.1]}
+
+    robot = load_robot_config(robot_yaml(tmp_path, mounted))
+    assert robot.right_leg.sole_frame == "right_leg_sole"
+    assert robot.left_leg.sole.offset == (0.0, 0.0, -0.1)
+
+
+def test_a_zmp_on_the_footprint_but_off_the_support_polygon_is_refused(tmp_path):
+    """A support polygon 4 cm short of HRP-2's toe and 2 cm narrower each side: a ZMP 3 cm
+    behind the toe is inside the footprint and outside the support polygon; the planner's
+    support bound (planner/bounds.py) refuses it there, 1 cm outside, and keeps it inside
+    the footprint without one."""
+    def smaller(config):
+        config["support"] = {"length": 0.20, "width": 0.10, "heel_to_ankle": 0.10,
+                             "ankle_to_tip": 0.10}
+
+    robot = load_robot_config(robot_yaml(tmp_path, smaller))
+    assert robot.support_polygon.ankle_to_tip == 0.10 and robot.sole.ankle_to_tip == 0.14
+    own = load_robot_config(HRP2_DIR / "robot.yaml")
+    assert own.support_polygon == own.sole
+    times = np.zeros(1)
+    feet = FeetMotion(position={"right": np.array([[0.0, -0.095, 0.0]]),
+                                "left": np.array([[0.0, 0.095, 0.0]])},
+                      pitch={"right": np.zeros(1), "left": np.zeros(1)},
+                      yaw={"right": np.zeros(1), "left": np.zeros(1)}, knots=())
+    standing = np.array([[True, False]])
+    zmp = np.array([[0.11, -0.095]])            # 3 cm behind the toe, on the sole's axis
+    on_support = support_margin(robot.support_polygon, zmp, feet, standing, times)
+    on_footprint = support_margin(robot.sole, zmp, feet, standing, times)
+    assert on_support.value == pytest.approx(-0.01) and on_support.margin < 0.0
+    assert on_footprint.value == pytest.approx(0.03) and on_footprint.margin > 0.0
