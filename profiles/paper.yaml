@@ -73,9 +73,11 @@ step_over:                    # sections III-B and IV
                               # foot rotation that brings it back; then it is planned again,
                               # up to this many times (0: the profile's own swings; chosen)
 feasibility:                  # section III-A
-  step_length_max: 0.60       # m
+  step_length_max: 0.60       # m (HRP-2's generator; null: the robot's leg length, thigh +
+                              # shank, times 1.0, HRP-2's 0.60 m over its 0.60 m leg)
   step_length_increments: 10
-  root_height_span: 0.095     # m of root (waist) height below the walking one
+  root_height_span: 0.095     # m of root (waist) height below the walking one (HRP-2's
+                              # generator, CoM 0.75 to 0.655 m; null: leg length x 0.095/0.60)
   root_height_increments: 10
   delta_ds_fallback: 0.5      # delta_DS of eq. (5) when the look-up table is off
   delta_ds_table: true        # build the delta_DS look-up table with the preview controller
