@@ -354,8 +354,9 @@ class PlanRecord:
 
     def support_polygon(self, t: float, sole: Sole) -> np.ndarray:
         """The support polygon at ``t`` (s): the convex hull (M, 2) of the rectangles ``sole``
-        (robot.yaml's support polygon, RobotConfig.support_polygon) of the feet standing then, on their footholds, counter-clockwise, world frame (scipy's
-        qhull, imported here: only the figures and the verification ask for the polygon)."""
+        (robot.yaml's support polygon, RobotConfig.support_polygon) of the feet standing
+        then, on their footholds, counter-clockwise, world frame (scipy's qhull, imported
+        here: only the figures and the verification ask for the polygon)."""
         from scipy.spatial import ConvexHull
 
         standing = self.stance(np.array([t]))[0]

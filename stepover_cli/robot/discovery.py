@@ -9,10 +9,11 @@ collision geometry (yourdfpy, trimesh), everything robot.yaml holds is found or 
   about y, in order: hip pitch, knee, ankle pitch), any chain order;
 - the sole frame (a link named like "sole" fixed below the ankle; without one, a frame made
   on the foot link beneath the ankle at the lowest point of the foot's collision geometry,
-  robot.yaml's ``sole: {link, offset}``), the ankle height above it, the sole rectangle (the foot's collision geometry bounded in the sole frame), the shank link
-  (the knee's child) and the leg layout of eqs. (2)-(4) (the convex outline of the shank's
-  collision geometry in its sagittal plane, split at its top and bottom into the front shin
-  and the rear calf polylines);
+  robot.yaml's ``sole: {link, offset}``), the ankle height above it, the sole rectangle (the
+  foot's collision geometry bounded in the sole frame), the shank link (the knee's child)
+  and the leg layout of eqs. (2)-(4) (the convex outline of the shank's collision geometry
+  in its sagittal plane, split at its top and bottom into the front shin and the rear calf
+  polylines);
 - the chest (the joints between the root and where the head and arms branch), the head and
   the arms (the chains to the highest link and to the other two leaves either side);
 - the half-sitting posture (an SRDF group state when given, each leg its own angles where the

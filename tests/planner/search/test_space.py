@@ -52,7 +52,7 @@ def test_every_range_is_a_range_and_holds_the_paper_value():
 
 
 def test_amplitudes_stay_inside_the_robots_joint_ranges(hrp2):
-    model, config = hrp2.model, hrp2.config
+    model = hrp2.model
 
     def joint_range(name):
         index = model.joints[model.getJointId(name)].idx_q
