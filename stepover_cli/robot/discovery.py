@@ -42,7 +42,7 @@ from scipy.spatial import ConvexHull, QhullError
 from ..config import packages
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
-from .roles import shoulder_pitch
+from .roles import leg_roles, shoulder_pitch
 
 SAME_ANGLE_DEG = 1e-3
 """deg: the two legs' half-sitting angles this close are one ``leg`` list in robot.yaml."""
@@ -247,9 +247,7 @@ def _leg(tree: _Tree, side: str) -> dict[str, int]:
         raise InputError(tree.source, f"{side} leg", "one joint about z (hip yaw), two about x "
                          "(hip and ankle roll) and three about y (hip pitch, knee, ankle pitch)",
                          ", ".join(f"{n} about {tree.axis(j)}" for n, j in zip(names, chain)))
-    (hip_roll, ankle_roll), (hip_pitch, knee, ankle_pitch) = by_axis["x"], by_axis["y"]
-    return dict(hip_yaw=by_axis["z"][0], hip_roll=hip_roll, hip_pitch=hip_pitch, knee=knee,
-                ankle_pitch=ankle_pitch, ankle_roll=ankle_roll)
+    return leg_roles(tree.model, tree.data, chain)
 
 
 def _foot(urdf: Path, described: yourdfpy.URDF, tree: _Tree, side: str,

@@ -14,7 +14,7 @@ import pinocchio as pin
 
 from ..config.robot_config import LEG_ROLES, SIDES, RobotConfig
 from ..errors import InputError
-from .roles import chest_roles, shoulder_pitch
+from .roles import chest_roles, leg_roles, shoulder_pitch
 
 ANKLE_HEIGHT_TOLERANCE = 1e-6
 """m: robot.yaml's ankle_height and the URDF's ankle-to-sole distance agree to this."""
@@ -228,10 +228,25 @@ def _leg_chain(model: pin.Model, ids: list[int], sole: int, source: str, side: s
         raise InputError(source, f"{side}_leg.joints", "the six one-angle joints of the chain "
                          "from the root to the sole frame, in any order",
                          [model.names[j] for j in path])
+    _check_roles(model, ids, path, source, side)
     locked = [j for j in range(1, model.njoints) if j not in ids]
     alone = pin.buildReducedModel(model, locked, pin.neutral(model))
     return LegChain(model=alone, sole_frame=alone.getFrameId(model.frames[sole].name),
                     roles=tuple(ids.index(j) for j in path))
+
+
+def _check_roles(model: pin.Model, ids: list[int], path: list[int], source: str,
+                 side: str) -> None:
+    """InputError unless robot.yaml lists the leg's joints (``ids``) in LEG_ROLES order, as
+    their axes and their order from the root (``path``) give their roles (robot/roles.py)."""
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    found = leg_roles(model, data, path)
+    if found is None or [found[r] for r in LEG_ROLES] != ids:
+        raise InputError(source, f"{side}_leg.joints", "the joints in the order hip yaw, hip "
+                         "roll, hip pitch, knee, ankle pitch, ankle roll, as their axes at zero "
+                         "angles give them (one about z, two about x, three about y, from the "
+                         "root)", [model.names[j] for j in ids])
 
 
 def _layout_refusal(model: pin.Model, ids: list[int], chain: LegChain, centre: dict,

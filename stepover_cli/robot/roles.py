@@ -1,9 +1,12 @@
-"""The upper-body joints the planner moves, found by their role from the model, not by their
-place in robot.yaml's lists: the chest's yaw and pitch (the waist rotation and the chest pitch
-of the step-over) and each arm's shoulder pitch (the arm swing of Fig. 5).
+"""Joints by their role, found from the model, not from their place in robot.yaml's lists:
+the chest's yaw and pitch (the waist rotation and the chest pitch of the step-over), each
+arm's shoulder pitch (the arm swing of Fig. 5), and the leg joints' roles robot.yaml's order
+states (checked against the model: the knee bound and the IK read them by role).
 
 A role follows from the joint's axis in the world frame at zero joint angles (x forward, z
-up): the chest joint about z is its yaw, the one about y its pitch; an arm's shoulder pitch is
+up): a leg's joint about z is its hip yaw, those about x from the root its hip and ankle
+roll, those about y its hip pitch, knee and ankle pitch; the chest joint about z is its yaw,
+the one about y its pitch; an arm's shoulder pitch is
 its joint about y among the joints at its shoulder, those within SHOULDER_SPAN of the arm's
 highest joint centre (HRP-2's three shoulder joints share one point, its elbow is 0.25 m
 below; TALOS's shoulder joints turn about x and z, the first about y is its elbow, 0.27 m
@@ -22,6 +25,9 @@ SHOULDER_SPAN = 0.05
 WORLD_AXES = ("x", "y", "z")
 CHEST_AXES = {"yaw": "z", "pitch": "y"}
 """The world axis of each chest role."""
+LEG_AXES = {"z": ("hip_yaw",), "x": ("hip_roll", "ankle_roll"),
+            "y": ("hip_pitch", "knee", "ankle_pitch")}
+"""The leg roles turning about each world axis, from the root to the sole."""
 
 
 def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
@@ -57,3 +63,17 @@ def shoulder_pitch(model: pin.Model, data: pin.Data, arm: list[int]) -> int | No
     top = max((data.oMi[j].translation for j in arm), key=lambda xyz: xyz[2])
     shoulder = [j for j in arm if np.linalg.norm(data.oMi[j].translation - top) <= SHOULDER_SPAN]
     return next((j for j in shoulder if world_axis(model, data, j) == "y"), None)
+
+
+def leg_roles(model: pin.Model, data: pin.Data, chain: list[int]) -> dict[str, int] | None:
+    """The leg joints by role (robot/../config/robot_config.py's LEG_ROLES) for ``chain``, the
+    leg's six joints from the root to the sole: by their axes, in chain order (LEG_AXES);
+    None unless one turns about z, two about x and three about y."""
+    axes = [world_axis(model, data, j) for j in chain]
+    roles = {}
+    for axis, names in LEG_AXES.items():
+        joints = [j for j, a in zip(chain, axes) if a == axis]
+        if len(joints) != len(names):
+            return None
+        roles.update(zip(names, joints))
+    return roles

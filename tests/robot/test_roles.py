@@ -86,3 +86,15 @@ def test_talos_has_no_shoulder_pitch_and_the_arm_swing_is_refused():
         fitted(Profile(), talos)
     profile, _ = fitted(resolve_profile("talos"), talos)
     assert not profile.step_over.arm_motion
+
+
+def test_leg_joints_listed_out_of_their_roles_order_are_refused(tmp_path):
+    """robot.yaml lists a leg hip yaw, roll, pitch, knee, ankle pitch, roll; HRP-2's right
+    leg with its hip pitch and knee swapped would bound the hip by the knee's q_min."""
+    def swapped(config):
+        joints = config["right_leg"]["joints"]
+        joints[2], joints[3] = joints[3], joints[2]
+
+    with pytest.raises(InputError, match=r"right_leg\.joints: expected the joints in the order "
+                                         r"hip yaw, hip roll, hip pitch, knee"):
+        load_robot(load_robot_config(hrp2_listed(tmp_path, swapped)))
