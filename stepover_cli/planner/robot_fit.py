@@ -51,6 +51,21 @@ legs, 0.73 m from hip to sole at half-sitting, stand rolled 0.8 deg each at the 
 0.19 m against their 0.17 m; 0.04 m off, 1.6 deg)."""
 
 
+STEP_LENGTH_MAX_RATIO = 0.60 / 0.60
+"""The longest double-support step over the leg length: HRP-2's generator's 0.60 m over its
+0.60 m leg."""
+ROOT_HEIGHT_SPAN_RATIO = 0.095 / 0.60
+"""How far the double support may lower the root, over the leg length: HRP-2's generator's
+CoM from 0.75 m to about 0.655 m over its 0.60 m leg."""
+RANGE_TOLERANCE = 0.25
+"""A profile's search range more than this share of the robot's away from it is reported
+(chosen): the ranges bound the grid of the search, whose double supports the feasibility
+study checks against the legs themselves, so a range somewhat off moves the grid, not a
+bound; one made for a robot of half or twice the leg is reported. profiles/talos.yaml keeps
+HRP-2's 0.60 m and 0.095 m, 15 % under TALOS's own: the grid on which its 0.20 m obstacle
+plans."""
+
+
 def com_height(robot: Robot) -> float:
     """The robot's CoM height (m) above the ground, standing at half-sitting on both soles."""
     return standing(robot).com_height
@@ -61,20 +76,6 @@ def stance_width(robot: Robot) -> float:
     q = stand(robot, half_sitting_joints(robot))
     xyz, _ = frame_placements(robot, q[None], [robot.legs[s].sole_frame for s in SIDES])
     return float(np.linalg.norm(xyz[0, 1, :2] - xyz[0, 0, :2]))
-
-
-STEP_LENGTH_MAX_RATIO = 0.60 / 0.60
-"""The longest double-support step over the leg length: HRP-2's generator's 0.60 m over its
-0.60 m leg."""
-ROOT_HEIGHT_SPAN_RATIO = 0.095 / 0.60
-"""How far the double support may lower the root, over the leg length: HRP-2's generator's
-CoM from 0.75 m to about 0.655 m over its 0.60 m leg."""
-RANGE_TOLERANCE = 0.25
-"""A profile's search range more than this share of the robot's away from it is reported:
-the ranges bound the grid of a search, not the robot (the feasibility study refuses what the
-legs cannot reach), so a grid a quarter off still holds the robot's double supports; one
-made for a robot of half or twice the leg does not. profiles/talos.yaml keeps HRP-2's 0.60 m
-and 0.095 m, 15 % under TALOS's own, on which its 0.20 m obstacle plans."""
 
 
 def leg_length(robot: Robot) -> float:
