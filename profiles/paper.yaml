@@ -45,11 +45,20 @@ step_over:                    # sections III-B and IV
     time_factors: [2.0, 3.7, 1.0, 3.0]  # lift-off-P1, P1-cap, cap-P2, P2-touch-down
     omega1_deg: 20.0          # foot rotation at P1, toe up positive (chosen)
     omega2_deg: 10.0          # foot rotation at P2 (chosen)
+    lift_time: 0.3            # the lift point, an extra point of eqs. (7a)-(7b) on [t0, t1]:
+                              # at this fraction of it,
+    lift_back: 0.0            # m behind the lift-off point,
+    lift_height: 0.0          # times Z_P1 high (0: none, the paper's data sets)
   trailing:                   # the second leg
-    time_factors: [3.0, 2.7, 1.0, 3.0]  # (chosen: with the first leg's factors its knee
-                              # folds at 5.5 rad/s, past the 4.5 rad/s limit)
+    time_factors: [3.5, 2.0, 1.2, 3.0]  # (chosen: with the first leg's factors its knee
+                              # folds at 5.5 rad/s, past the 4.5 rad/s limit; over 0.20 m
+                              # eq. (R) brings these from the paper's 3.0 : 2.7 : 1.0 : 3.0)
     omega1_deg: -20.0         # at P1: toe down, heel up behind the obstacle (chosen)
     omega2_deg: 0.0           # at P2 (chosen)
+    lift_time: 0.3            # the foot rises behind itself before going on to P1 (chosen:
+    lift_back: 0.06           # over 0.20 m the hip passes over the obstacle while the foot
+    lift_height: 0.54         # is still behind it, and the folding knee lowers the shank
+                              # into the safety box, 13 mm with eqs. (7) alone)
   swing_cap_above_box: 0.04   # m, cap of the swing above the box top and P1, P2 (chosen)
   touchdown_points: 5         # extra points of eq. (8) on [t2, t3], >= 4 (chosen)
   cap_points: 4               # extra points of eq. (8) on each side of the cap (chosen)

@@ -288,14 +288,12 @@ def reach_margins(robot: Robot, legs: dict[str, LegSolution],
     return tuple(out)
 
 
-def signed_box_clearance(to_box: np.ndarray, to_obstacle: np.ndarray,
-                         safety_margin: float) -> np.ndarray:
+def signed_box_clearance(to_box: np.ndarray, depth: np.ndarray) -> np.ndarray:
     """The signed clearance (m) of bodies to the safety box from their distances to the box
-    (0 when touching or inside, as ``collision.segment_box_distance`` gives them) and to the
-    obstacle itself: the distance outside the box; inside it, minus the depth
-    ``safety_margin - to_obstacle`` (``safety_margin`` the larger of S_w and S_h; 0 in the
-    slivers at the box's edges farther than that from the obstacle)."""
-    return np.where(to_box > 0.0, to_box, np.minimum(to_obstacle - safety_margin, 0.0))
+    (0 when touching or inside, as ``collision.segment_box_distance`` gives them) and the
+    depths they reach into it (``collision.segment_box_depth``): the distance outside the
+    box, minus the depth inside it."""
+    return np.where(to_box > 0.0, to_box, -depth)
 
 
 def clearance_margin(kind: str, distance: np.ndarray, bodies, times: np.ndarray,

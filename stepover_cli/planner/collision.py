@@ -265,6 +265,41 @@ def segments_hit_box(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox) -
     return np.any(crosses_face, axis=-1) | _inside(a, box) | _inside(b, box)
 
 
+def segment_box_depth(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox) -> np.ndarray:
+    """How deep (m) each segment reaches into the safety box: the largest distance from a
+    point of the segment inside the box to the box's surface above the ground, 0 for a
+    segment outside it.
+
+    In the obstacle frame the depth of a point p is min(hx - x, hx + x, hy - y, hy + y,
+    hz - z), the least of five functions linear along the segment p(s) = a + s (b - a); its
+    largest value on [0, 1] is at an end point or where two of them are equal, so it is the
+    largest of those few candidates (exact). A segment that enters the box shrunk by t on
+    every face but the ground (``segments_hit_box``) is the one deeper than t.
+
+    Args:
+        a_world, b_world: end points (..., 3) of the segments in the world frame (m).
+        box: the safety box.
+
+    Returns:
+        Array (...) of the depths (m), >= 0.
+    """
+    a = to_obstacle_frame(a_world, box)
+    d = to_obstacle_frame(b_world, box) - a
+    half = np.array([box.half_width_x, box.half_width_x, box.half_length_y, box.half_length_y,
+                     box.height_z])
+    sign = np.array([-1.0, 1.0, -1.0, 1.0, -1.0])
+    axis = np.array([0, 0, 1, 1, 2])
+    offset = half + sign * a[..., axis]  # the five functions at s = 0 ...
+    slope = sign * d[..., axis]  # ... and their slopes along the segment
+    i, j = np.triu_indices(len(axis), 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        meet = (offset[..., i] - offset[..., j]) / (slope[..., j] - slope[..., i])
+    s = np.concatenate([np.zeros(a.shape[:-1] + (1,)), np.ones(a.shape[:-1] + (1,)),
+                        np.where(np.isfinite(meet), np.clip(meet, 0.0, 1.0), 0.0)], axis=-1)
+    depth = (offset[..., None, :] + s[..., None] * slope[..., None, :]).min(-1)
+    return np.maximum(depth.max(-1), 0.0)
+
+
 def segment_box_distance_bounds(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox
                                 ) -> tuple[np.ndarray, np.ndarray]:
     """Lower and upper bounds (M,) on each segment's distance to the box, closed forms.

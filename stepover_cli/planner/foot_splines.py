@@ -230,9 +230,31 @@ def _spaced_knots(
     return times[distinct], values[distinct]
 
 
+def lift_point(t0: float, t1: float, x_start: float, z_p1: float,
+               leg: LegSwingSettings) -> tuple[float, float, float] | None:
+    """The leg's lift point (t, x, z) on (t0, t1), step frame, or None when it has none.
+
+    An extra point of data sets (7a)-(7b) (section III-B: the data sets "mold the trajectory
+    at will"): at t0 + lift_time (t1 - t0) the tracked sole point is lift_back behind its
+    lift-off point and lift_height Z_P1 high. It makes the foot rise behind itself before it
+    goes forward to P1: the second leg's foot leaves the ground behind the obstacle while the
+    hip, above the obstacle, moves on, and the knee, folding as the foot rises, lowers the
+    shank onto the near top corner of the safety box unless the foot is high or far back
+    (over 0.20 m, with (7) alone, 13 mm inside it).
+    """
+    if leg.lift_height == 0.0:
+        return None
+    if not 0.0 < leg.lift_time < 1.0:
+        raise InputError(SETTINGS, "step_over.lift_time", "a fraction strictly between 0 and 1 "
+                         "when lift_height is not 0", leg.lift_time)
+    return (t0 + leg.lift_time * (t1 - t0), x_start - leg.lift_back, leg.lift_height * z_p1)
+
+
 def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: CubicSpline,
              geometry: StepOverGeometry, heel_on_far_face: bool) -> np.ndarray:
     """x at the knot times: data set (7a), the descent on [t2, t3] kept off the box.
+
+    ``t`` and ``x`` are the knots of (7a), t0, [the lift point,] t1, tc, t2, t3.
 
     When the foot lands with its heel on the far face (``heel_on_far_face``: x_end = x_far +
     d_ah, as the front foot on o_4, and the second foot beside it), X_P2 is only
@@ -241,7 +263,7 @@ def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: C
     rotation, x = x_end - d_ah (1 - cos pitch), so the heel slides down the far face; the
     spline on [t0, t2] meets that descent with the same speed.
     """
-    t0, t1, tc, t2, t3 = t
+    t2 = t[-2]
     x_end = x[-1]
     if not heel_on_far_face:
         return _clamped(t, x)(times)
@@ -251,7 +273,7 @@ def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: C
                               f"not {x_end} m")
     d = geometry.heel_to_ankle
     speed = -d * np.sin(pitch(t2)) * pitch(t2, 1)
-    approach = CubicSpline(np.asarray(t[:4], float), np.asarray(x[:4], float),
+    approach = CubicSpline(np.asarray(t[:-1], float), np.asarray(x[:-1], float),
                            bc_type=((1, 0.0), (1, float(speed))))
     descent = x_end - d * (1.0 - np.cos(pitch(times)))
     return np.where(times <= t2, approach(times), descent)
@@ -279,7 +301,8 @@ def step_over_knots(
     P1 -> cap point at tc, cap point -> P2 at t2, P2 -> touch-down at t3.
 
     - x, eq. (7a): (t0, x_start), (t1, X_P1), (tc, x_c), (t2, X_P2), (t3, x_end), x_c on
-      the line from P1 to P2 in proportion to time.
+      the line from P1 to P2 in proportion to time; with the leg's lift point (``lift_point``)
+      also its x and z on (t0, t1).
     - z, eq. (7b): (t0, 0), (t1, Z_P1), (tc, swing_height_cap), (t2, Z_P2), (t3, 0), plus
       eq. (8) points at equal time steps: on [t2, t3] n_touchdown steps with eq. (9)'s speeds;
       on [t1, tc] n_cap steps rising with decreasing speed (v_s = mean rise speed, v_e = 0)
@@ -329,15 +352,18 @@ def step_over_knots(
     rise = _spaced_knots(t1, tc, z_p1, cap, (cap - z_p1) / (tc - t1), 0.0, n_cap)
     fall = _spaced_knots(tc, t2, cap, z_p2, 0.0, (z_p2 - cap) / (t2 - tc), n_cap)
     land = _spaced_knots(t2, t3, z_p2, 0.0, *touchdown_speeds(z_p2, t2, t3), n_touchdown)
-    times = np.concatenate(([t0, t1], rise[0], fall[0], land[0]))
+    lift = lift_point(t0, t1, start_xy[0], z_p1, leg)
+    t_lift, x_lift, z_lift = ([], [], []) if lift is None else ([v] for v in lift)
+    times = np.concatenate(([t0], t_lift, [t1], rise[0], fall[0], land[0]))
     x_c = x_p1 + (x_p2 - x_p1) * (tc - t1) / (t2 - t1)
     pitch_knots = _clamped([t0, t1, t2, t3], [0.0, -omega1, -omega2, 0.0])
     return SwingKnots(
         times=times,
-        x=_x_knots(times, (t0, t1, tc, t2, t3), (start_xy[0], x_p1, x_c, x_p2, end_xy[0]),
+        x=_x_knots(times, (t0, *t_lift, t1, tc, t2, t3),
+                   (start_xy[0], *x_lift, x_p1, x_c, x_p2, end_xy[0]),
                    pitch_knots, geometry, heel_on_far_face),
         y=cubic_transition(times, t0, t3, start_xy[1], end_xy[1]),
-        z=np.concatenate(([0.0, z_p1], rise[1], fall[1], land[1])),
+        z=np.concatenate(([0.0], z_lift, [z_p1], rise[1], fall[1], land[1])),
         pitch=pitch_knots(times),
         yaw=cubic_transition(times, t0, t3, yaw_start, yaw_end),
     )

@@ -42,6 +42,7 @@ from .bounds import (
 from .collision import (
     SafetyBox,
     safety_box,
+    segment_box_depth,
     segment_box_distance,
     segment_box_distance_bounds,
     segments_hit_box,
@@ -485,27 +486,21 @@ def assessment(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, s
 def box_margin(segments: Segments, times: np.ndarray, box: SafetyBox, profile: Profile
                ) -> Margin:
     """The safety box's margin (planner/bounds.py) of ``segments`` at ``times``: their signed
-    clearance to ``box`` (the depth inside it measured against the obstacle, the box less the
-    profile's margins), CONTACT_TOLERANCE of touching allowed as ``guards`` allows it, over
-    the larger safety margin. Only the segments whose distance bounds allow it to be the
-    smallest are measured exactly (``motion_clearance``)."""
-    margins = profile.margins
-    depth = max(margins.width, margins.height)
-    obstacle_box = dataclasses.replace(box, half_width_x=box.half_width_x - margins.width,
-                                       half_length_y=box.half_length_y - margins.width,
-                                       height_z=box.height_z - margins.height)
+    clearance to ``box`` (minus the depth they reach into it), CONTACT_TOLERANCE of touching
+    allowed as ``guards`` allows it, over the larger safety margin. Only the segments whose
+    distance bounds allow it to be the smallest are measured exactly (``motion_clearance``)."""
     lower, upper = segment_box_distance_bounds(segments.start, segments.end, box)
     near = lower <= upper.min()
     to_box = np.full(lower.shape, np.inf)
     to_box[near] = segment_box_distance(segments.start[near], segments.end[near], box)
+    depth = np.zeros(lower.shape)
     inside = to_box == 0.0
-    to_obstacle = np.full(lower.shape, np.inf)
-    to_obstacle[inside] = segment_box_distance(segments.start[inside], segments.end[inside],
-                                               obstacle_box)
-    signed = signed_box_clearance(to_box, to_obstacle, depth)
+    depth[inside] = segment_box_depth(segments.start[inside], segments.end[inside], box)
+    signed = signed_box_clearance(to_box, depth)
     k, j = np.unravel_index(np.argmin(signed), signed.shape)
     return clearance_margin("safety box", [signed[k, j]], [segments.ids[j].label], [times[k]],
-                            -CONTACT_TOLERANCE, depth)
+                            -CONTACT_TOLERANCE, max(profile.margins.width,
+                                                    profile.margins.height))
 
 
 def assessed(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, stages: Stages,

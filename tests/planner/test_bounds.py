@@ -9,7 +9,12 @@ import pytest
 
 from stepover_cli.errors import InfeasibleError
 from stepover_cli.planner import bounds
-from stepover_cli.planner.collision import safety_box, segment_box_distance, segments_hit_box
+from stepover_cli.planner.collision import (
+    safety_box,
+    segment_box_depth,
+    segment_box_distance,
+    segments_hit_box,
+)
 from stepover_cli.planner.multibody_zmp import multibody_zmp, velocities
 from stepover_cli.planner.trajectories import FeetMotion
 from stepover_cli.robot import solve_leg
@@ -251,13 +256,12 @@ def test_the_safety_box_margin_is_negative_exactly_where_a_body_enters_the_box(p
     over1 = plan.footsteps.step("over1")
     box = safety_box((plan.double_support.front.x - 0.2, over1.end.y), 0.0, 0.15, 0.05, 0.2,
                      0.03, 0.03)
-    obstacle = safety_box(box.position_xy, 0.0, 0.15, 0.05, 0.2, 0.0, 0.0)
     window = (times >= over1.t_start) & (times <= over1.t_end)
     segments = leg_and_sole_segments(result.robot, q).of_parts(
         ("shin", "calf", "sole"))[window]
     start, end = segments.flat()
     clearance = bounds.signed_box_clearance(segment_box_distance(start, end, box),
-                                            segment_box_distance(start, end, obstacle), 0.03)
+                                            segment_box_depth(start, end, box))
     hit = segments_hit_box(start, end, box)
     assert hit.any() and np.all(clearance[hit] <= 0.0) and np.all(clearance[~hit] > 0.0)
     labels = np.tile([i.label for i in segments.ids], window.sum())

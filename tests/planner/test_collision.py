@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -9,6 +11,7 @@ from stepover_cli.errors import InputError
 from stepover_cli.planner.collision import (
     oriented_area,
     safety_box,
+    segment_box_depth,
     segment_box_distance,
     segments_hit_box,
     segments_intersect_2d,
@@ -183,3 +186,32 @@ def test_segments_near_box_holds_every_segment_that_touches_the_box():
     assert np.all(segments_hit_box(_world(a[~near]), _world(b[~near]), BOX) == False)  # noqa: E712
     above = np.array([[0.0, 0.0, BOX.height_z + 0.01]])
     assert not segments_near_box(_world(above), _world(above + [0.1, 0.0, 0.0]), BOX)[0]
+
+
+def test_segment_box_depth_is_how_far_the_entry_test_sees_a_segment_inside():
+    """A segment reaches deeper than t into the safety box exactly when it enters the box
+    shrunk by t on every face but the ground (the guard's touching tolerance), on random
+    segments above the ground."""
+    a, b = random_segments(20261217, 0.15)
+    a[:, 2], b[:, 2] = np.abs(a[:, 2]), np.abs(b[:, 2])
+    depth = segment_box_depth(_world(a), _world(b), BOX)
+    assert 0.1 < (depth > 0.0).mean() < 0.9
+    for t in (1e-4, 1e-3, 0.01, 0.03):
+        shrunk = dataclasses.replace(BOX, half_width_x=BOX.half_width_x - t,
+                                     half_length_y=BOX.half_length_y - t,
+                                     height_z=BOX.height_z - t)
+        np.testing.assert_array_equal(depth > t, segments_hit_box(_world(a), _world(b), shrunk))
+
+
+def test_segment_box_depth_of_known_segments():
+    """A vertical segment 1 cm into the top, 2 cm from the near face: 1 cm deep. A segment
+    at 45 deg across the near top edge, z - top = (x + hx) - 2 mm in the obstacle frame: its
+    deepest point is 1 mm from both the top and the near face, where it is farther than the
+    3 cm margins from the obstacle itself (a corner sliver). A segment outside: 0."""
+    hx, top = BOX.half_width_x, BOX.height_z
+    a = np.array([[-hx + 0.02, 0.0, top - 0.01], [-hx - 0.05, 0.0, top - 0.002 - 0.05],
+                  [-hx - 0.01, 0.0, 0.0]])
+    b = np.array([[-hx + 0.02, 0.0, top + 0.1], [-hx + 0.05, 0.0, top - 0.002 + 0.05],
+                  [-hx - 0.01, 0.0, top]])
+    np.testing.assert_allclose(segment_box_depth(_world(a), _world(b), BOX), [0.01, 0.001, 0.0],
+                               atol=1e-12)

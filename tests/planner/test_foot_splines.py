@@ -1,5 +1,7 @@
 """Swing-foot clamped cubic splines: eqs. (6)-(9) of the paper and the geometry they promise."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -360,3 +362,44 @@ def test_the_swing_splines_each_column_as_if_alone():
         for nu in (0, 1, 2):
             np.testing.assert_allclose(got(SAMPLES, nu), alone(SAMPLES, nu), rtol=0,
                                        atol=1e-12)
+
+
+TRAILING_LIFT = LegSwingSettings((3.5, 2.0, 1.2, 3.0), np.radians(-20.0), 0.0, lift_time=0.3,
+                                 lift_back=0.06, lift_height=0.54)
+"""The paper profile's second leg: a lift point 6 cm behind its lift-off, 0.54 Z_P1 high."""
+
+
+def second_leg_knots(leg):
+    geometry, start, end = LEGS["second leg"]
+    return step_over_knots(0.0, SWING, start, end, geometry, leg, swing_height_cap=CAP,
+                           n_touchdown=N_TOUCHDOWN, n_cap=N_CAP, heel_on_far_face=True)
+
+
+def test_the_lift_point_is_a_knot_the_foot_rises_behind_its_lift_off_through():
+    """The foot passes through the lift point at its time, behind where it left the ground,
+    then on through P1, the cap and P2 as without it; it only ever goes back on [t0, t1]."""
+    geometry, start, _ = LEGS["second leg"]
+    with_lift, without = second_leg_knots(TRAILING_LIFT), second_leg_knots(
+        dataclasses.replace(TRAILING_LIFT, lift_height=0.0))
+    t1 = SWING * 3.5 / 9.7
+    (x_p1, z_p1), (x_p2, z_p2) = control_points(geometry, TRAILING_LIFT.omega1,
+                                                TRAILING_LIFT.omega2)
+    swing = swing_trajectory(with_lift)
+    lift = swing.position(0.3 * t1)
+    assert lift[[0, 2]] == pytest.approx((start[0] - 0.06, 0.54 * z_p1), abs=1e-12)
+    assert swing.position(t1)[[0, 2]] == pytest.approx((x_p1, z_p1), abs=1e-12)
+    assert set(without.times) < set(with_lift.times)
+    assert len(with_lift.times) == len(without.times) + 1
+    for name in ("z", "pitch"):
+        np.testing.assert_allclose(getattr(with_lift, name)[with_lift.times >= t1],
+                                   getattr(without, name)[without.times >= t1], atol=1e-12)
+    positions = swing.position(SAMPLES)
+    assert np.diff(positions[SAMPLES >= t1, 0]).min() >= -1e-4
+    assert start[0] - 0.07 < positions[:, 0].min() < start[0] - 0.06 + 1e-12
+    assert positions[:, 2].min() >= -1e-9
+
+
+def test_a_lift_point_at_the_ends_of_its_interval_is_refused():
+    for lift_time in (0.0, 1.0):
+        with pytest.raises(StepoverError, match="lift_time"):
+            second_leg_knots(dataclasses.replace(TRAILING_LIFT, lift_time=lift_time))

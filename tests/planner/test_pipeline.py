@@ -363,3 +363,13 @@ def test_the_safety_box_margin_is_the_depth_inside_it_over_the_safety_margin():
     outside = box_margin(shin([top + 0.005, top + 0.02]), times, box, paper)
     assert outside.value == pytest.approx(0.005, abs=1e-6)
     assert outside.margin == pytest.approx(0.006 / 0.03, abs=1e-4)
+    # Across the near top edge at 45 deg, 2 mm deep at its deepest: inside the box's corner
+    # sliver, farther than the margins from the obstacle, it is still 2 mm inside the box,
+    # as the guard's entry test sees it.
+    near_x = box.position_xy[0] - box.half_width_x
+    across = Segments(np.array([[[near_x - 0.05, 0.0, top - 0.004 - 0.05]]]),
+                      np.array([[[near_x + 0.05, 0.0, top - 0.004 + 0.05]]]),
+                      (SegmentId("left", "shin", 3),))
+    sliver = box_margin(across, times[:1], box, paper)
+    assert sliver.value == pytest.approx(-0.002, abs=1e-9)
+    assert sliver.margin == pytest.approx((-0.002 + 0.001) / 0.03, abs=1e-6)
