@@ -45,20 +45,15 @@ step_over:                    # sections III-B and IV
     time_factors: [2.0, 3.7, 1.0, 3.0]  # lift-off-P1, P1-cap, cap-P2, P2-touch-down
     omega1_deg: 20.0          # foot rotation at P1, toe up positive (chosen)
     omega2_deg: 10.0          # foot rotation at P2 (chosen)
-    lift_time: 0.3            # the lift point, an extra point of eqs. (7a)-(7b) on [t0, t1]:
-                              # at this fraction of it,
-    lift_back: 0.0            # m behind the lift-off point,
-    lift_height: 0.0          # times Z_P1 high (0: none, the paper's data sets)
+    lift: [0.0, 0.0, 0.0]     # the lift point, an extra point of eqs. (7a)-(7b) on [t0, t1]:
+                              # at this fraction of it, m behind the lift-off point, this
+                              # fraction of Z_P1 high (height 0: none, the paper's data sets)
   trailing:                   # the second leg
-    time_factors: [3.5, 2.0, 1.2, 3.0]  # (chosen: with the first leg's factors its knee
-                              # folds at 5.5 rad/s, past the 4.5 rad/s limit; over 0.20 m
-                              # eq. (R) brings these from the paper's 3.0 : 2.7 : 1.0 : 3.0)
+    time_factors: [3.0, 2.7, 1.0, 3.0]  # (chosen: with the first leg's factors its knee
+                              # folds at 5.5 rad/s, past the 4.5 rad/s limit)
     omega1_deg: -20.0         # at P1: toe down, heel up behind the obstacle (chosen)
     omega2_deg: 0.0           # at P2 (chosen)
-    lift_time: 0.3            # the foot rises behind itself before going on to P1 (chosen:
-    lift_back: 0.06           # over 0.20 m the hip passes over the obstacle while the foot
-    lift_height: 0.54         # is still behind it, and the folding knee lowers the shank
-                              # into the safety box, 13 mm with eqs. (7) alone)
+    lift: [0.0, 0.0, 0.0]     # none (the adaptive motion sets it, lift_point below)
   swing_cap_above_box: 0.04   # m, cap of the swing above the box top and P1, P2 (chosen)
   touchdown_points: 5         # extra points of eq. (8) on [t2, t3], >= 4 (chosen)
   cap_points: 4               # extra points of eq. (8) on each side of the cap (chosen)
@@ -81,6 +76,13 @@ step_over:                    # sections III-B and IV
                               # its parts need, and one whose ankle pitch leaves its range a
                               # foot rotation that brings it back; then it is planned again,
                               # up to this many times (0: the profile's own swings; chosen)
+  lift_point: [0.3, 0.06, 0.54]  # the adaptive motion: a second leg whose shank or calf
+                              # comes inside the safety box before P1 gets this lift point
+                              # (fraction of [t0, t1], m behind its lift-off, fraction of
+                              # Z_P1 high): the foot rises behind itself before going on to
+                              # P1 (chosen: over 0.20 m the hip passes over the obstacle while
+                              # the foot is still behind it, and the folding knee lowers the
+                              # shank 13 mm into the box with eqs. (7) alone; [0, 0, 0]: never)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m
   step_length_increments: 10

@@ -87,26 +87,23 @@ class WalkingSettings:
 class LegSwingSettings:
     """One leg's step-over swing (section III-B): the foot rotations omega_1 at P1 and
     omega_2 at P2 of eq. (6) (the paper's sign: toe up positive) and the relative durations
-    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down; and the lift point, an
-    extra point of data sets (7a)-(7b) on [t0, t1] (planner/foot_splines.py): at
-    ``lift_time`` of that interval, ``lift_back`` (m) behind the lift-off point and
-    ``lift_height`` times Z_P1 high (0: none, the paper's data sets). A field a profile leaves
-    out keeps the paper's value for that leg."""
+    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down; and its lift point, an
+    extra point of data sets (7a)-(7b) on [t0, t1] (planner/foot_splines.py: lift_point):
+    (fraction of [t0, t1], metres behind the lift-off point, height as a fraction of Z_P1),
+    none when the height is 0 (the paper's data sets). A field a profile leaves out keeps the
+    paper's value for that leg."""
 
     time_factors: tuple[float, float, float, float] = spec(check="positive",
                                                            doc="four positive numbers")
     omega1: float = spec(deg=True, doc="an angle in degrees")
     omega2: float = spec(deg=True, doc="an angle in degrees")
-    lift_time: float = spec(0.3, check="fraction", doc="a fraction from 0 to 1")
-    lift_back: float = spec(0.0, check="non_negative", maximum=MAX_LENGTH,
-                            doc="a length >= 0 in metres")
-    lift_height: float = spec(0.0, check="fraction", doc="a fraction from 0 to 1")
+    lift: tuple[float, float, float] = spec((0.0, 0.0, 0.0), check="non_negative",
+                                            doc="three numbers >= 0")
 
 
 def _leg_swing(time_factors: tuple[float, float, float, float], omega1_deg: float,
-               omega2_deg: float, **lift: float):
-    values = LegSwingSettings(time_factors, math.radians(omega1_deg), math.radians(omega2_deg),
-                              **lift)
+               omega2_deg: float):
+    values = LegSwingSettings(time_factors, math.radians(omega1_deg), math.radians(omega2_deg))
     return field(default_factory=lambda: values)
 
 
@@ -117,8 +114,7 @@ class StepOverSettings:
     single_support: float = duration(1.5)
     double_support: float = duration(0.04)
     leading: LegSwingSettings = _leg_swing((2.0, 3.7, 1.0, 3.0), 20.0, 10.0)
-    trailing: LegSwingSettings = _leg_swing((3.5, 2.0, 1.2, 3.0), -20.0, 0.0, lift_time=0.3,
-                                            lift_back=0.06, lift_height=0.54)
+    trailing: LegSwingSettings = _leg_swing((3.0, 2.7, 1.0, 3.0), -20.0, 0.0)
     swing_cap_above_box: float = spec(0.04, check="non_negative", doc="a length >= 0 in metres")
     touchdown_points: int = spec(5, minimum=4, maximum=50)
     cap_points: int = spec(4, minimum=1, maximum=50)
@@ -133,6 +129,8 @@ class StepOverSettings:
     adapt_rotations: bool = spec(True)
     sole_lift: float = spec(0.5, check="fraction", doc="a fraction from 0 to 1")
     adaptation_rounds: int = spec(4, maximum=20, doc="a number of rounds from 0 to 20")
+    lift_point: tuple[float, float, float] = spec((0.3, 0.06, 0.54), check="non_negative",
+                                                  doc="three numbers >= 0")
 
 
 @dataclass(frozen=True)

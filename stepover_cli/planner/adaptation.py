@@ -45,10 +45,10 @@ import numpy as np
 from ..config.profile import LegSwingSettings, Profile
 from ..config.robot_config import LEG_ROLES, Sole
 from ..robot import Robot, root_rotation, solve_leg
-from ..robot.geometry import sole_corners_in_world, sole_rotation
+from ..robot.geometry import leg_and_sole_segments, sole_corners_in_world, sole_rotation
 from ..robot.leg_ik import hip_from_ankle
 from .bounds import joint_speeds
-from .collision import SafetyBox
+from .collision import SafetyBox, segment_box_depth
 from .foot_splines import split_times, swing_trajectory
 from .footsteps import FootstepPlan, Step
 from .trajectories import FeetMotion, swing_knots_in_world
@@ -157,11 +157,13 @@ def _with_leg(over, name: str, leg: LegSwingSettings):
 
 def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
             times: np.ndarray, q: np.ndarray, profile: Profile, tolerance: float,
-            ground_tolerance: float) -> Profile | None:
+            ground_tolerance: float, contact_tolerance: float) -> Profile | None:
     """``profile`` with the root lowered where the planned motion ``q`` (N, nq) at ``times``
     (s), with the ``feet``, overstretches a leg (eq. (H)), the step-over swings it shows too
-    fast re-timed (eq. (R)) and those whose ankle pitch leaves its range re-rotated (eq. (A));
-    None when the motion needs none of them."""
+    fast re-timed (eq. (R)), those whose ankle pitch leaves its range re-rotated (eq. (A)),
+    and the second leg given the profile's lift point where its shank reaches more than
+    ``contact_tolerance`` (m) into the safety ``box`` before P1; None when the motion needs
+    none of them."""
     over = profile.step_over
     drop = min(_reach_drop(robot, steps, times, q, feet, tolerance), DROP_STEP)
     over = dataclasses.replace(over, root_drop=over.root_drop + drop)
@@ -169,6 +171,9 @@ def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
     for kind, name in LEGS.items():
         step = steps.step(kind)
         leg = getattr(over, name)
+        if kind == "over2":
+            leg = _lifted(robot, step, box, leg, over.lift_point, times, q,
+                          contact_tolerance) or leg
         timed = _retimed(step, leg, times, use, profile) or leg
         turned = _rerotated(robot, step, box, over, name, times, q, tolerance,
                             ground_tolerance)
@@ -201,6 +206,24 @@ def _reach_drop(robot: Robot, steps: FootstepPlan, times: np.ndarray, q: np.ndar
             reachable = np.sqrt(np.maximum(span**2 - flat[over]**2, 0.0))
             drop = max(drop, float((d[over, 2] - reachable).max()))
     return drop
+
+
+def _lifted(robot: Robot, step: Step, box: SafetyBox, leg: LegSwingSettings,
+            lift_point: tuple[float, float, float], times: np.ndarray, q: np.ndarray,
+            tolerance: float) -> LegSwingSettings | None:
+    """``leg`` with the lift point ``lift_point`` when it has none and, in the motion ``q``
+    at ``times`` (s), the shank or calf of the leg swinging in ``step`` reaches more than
+    ``tolerance`` (m) into the safety box between lift-off and P1 (while its foot is still
+    behind the obstacle); else None."""
+    if leg.lift[2] > 0.0 or lift_point[2] == 0.0:
+        return None
+    t1 = split_times(step.t_start, step.t_end, leg.time_factors)[0]
+    window = (times >= step.t_start) & (times <= t1)
+    shanks = leg_and_sole_segments(robot, q[window]).of_parts(("shin", "calf"))
+    mine = [j for j, i in enumerate(shanks.ids) if i.side == step.side]
+    depth = segment_box_depth(shanks.start[:, mine], shanks.end[:, mine], box)
+    return dataclasses.replace(leg, lift=lift_point) if depth.max(initial=0.0) > tolerance \
+        else None
 
 
 def _leg_speed_use(robot: Robot, q: np.ndarray, times: np.ndarray) -> np.ndarray:

@@ -234,20 +234,20 @@ def lift_point(t0: float, t1: float, x_start: float, z_p1: float,
                leg: LegSwingSettings) -> tuple[float, float, float] | None:
     """The leg's lift point (t, x, z) on (t0, t1), step frame, or None when it has none.
 
-    An extra point of data sets (7a)-(7b) (section III-B: the data sets "mold the trajectory
-    at will"): at t0 + lift_time (t1 - t0) the tracked sole point is lift_back behind its
-    lift-off point and lift_height Z_P1 high. It makes the foot rise behind itself before it
-    goes forward to P1: the second leg's foot leaves the ground behind the obstacle while the
-    hip, above the obstacle, moves on, and the knee, folding as the foot rises, lowers the
-    shank onto the near top corner of the safety box unless the foot is high or far back
-    (over 0.20 m, with (7) alone, 13 mm inside it).
+    An extra point of data sets (7a)-(7b) (section III-B: extra points "mold the trajectory
+    at will"): with the leg's lift (f, b, h), at t0 + f (t1 - t0) the tracked sole point is b
+    behind its lift-off point and h Z_P1 high. The foot rises behind itself before it goes
+    forward to P1: the second leg's foot leaves the ground behind the obstacle while the hip,
+    above the obstacle, moves on, and the knee, folding as the foot rises, lowers the shank
+    onto the near top edge of the safety box unless the foot is high or far back.
     """
-    if leg.lift_height == 0.0:
+    fraction, back, height = leg.lift
+    if height == 0.0:
         return None
-    if not 0.0 < leg.lift_time < 1.0:
-        raise InputError(SETTINGS, "step_over.lift_time", "a fraction strictly between 0 and 1 "
-                         "when lift_height is not 0", leg.lift_time)
-    return (t0 + leg.lift_time * (t1 - t0), x_start - leg.lift_back, leg.lift_height * z_p1)
+    if not 0.0 < fraction < 1.0:
+        raise InputError(SETTINGS, "step_over.lift", "a time fraction strictly between 0 and "
+                         "1 when the height is not 0", leg.lift)
+    return (t0 + fraction * (t1 - t0), x_start - back, height * z_p1)
 
 
 def _x_knots(times: np.ndarray, t: Sequence[float], x: Sequence[float], pitch: CubicSpline,

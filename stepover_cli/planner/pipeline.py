@@ -420,7 +420,8 @@ def _plan_over(robot: Robot, obstacle: Obstacle, profile: Profile, crossing: Cro
                 break
         better = (refined(robot, this.steps, crossing.box, this.ref.feet.cropped(keep),
                           this.ref.times[keep], this.stages.q[keep], this.profile,
-                          BOUND_TOLERANCE, GROUND_TOLERANCE) if round_ < rounds else None)
+                          BOUND_TOLERANCE, GROUND_TOLERANCE, CONTACT_TOLERANCE)
+                  if round_ < rounds else None)
         if better is None and (best is None or round_ < rounds):
             best = this
             break

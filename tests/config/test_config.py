@@ -83,10 +83,8 @@ def test_each_legs_swing_is_one_section(tmp_path):
     path.write_text("step_over:\n  trailing:\n    time_factors: [1, 1, 1, 1]\n"
                     "    omega1_deg: -10\n    omega2_deg: 5\n")
     over = load_profile(path).step_over
-    lift = Profile().step_over.trailing
     assert over.trailing == LegSwingSettings((1.0, 1.0, 1.0, 1.0), math.radians(-10),
-                                             math.radians(5), lift.lift_time, lift.lift_back,
-                                             lift.lift_height)
+                                             math.radians(5))
     assert over.leading == Profile().step_over.leading
     assert over.leading.omega1 == pytest.approx(math.radians(20))
     assert over.leading.time_factors == (2.0, 3.7, 1.0, 3.0)

@@ -220,7 +220,7 @@ def test_the_ankle_step_brings_the_trailing_ankle_back_through_rotations_the_gro
     k = inside[np.argmin(q[inside, index])]
     assert q[k, index] < low - np.radians(3.0)
     made = refined(hrp2, steps, box, this.ref.feet.cropped(keep), times, q, profile,
-                   1e-6, GROUND)
+                   1e-6, GROUND, pipeline.CONTACT_TOLERANCE)
     assert made is not None
     before = _trailing_ankle(hrp2, box, steps, profile, times, q, k)
     after = _trailing_ankle(hrp2, box, steps, made, times, q, k)

@@ -364,9 +364,10 @@ def test_the_swing_splines_each_column_as_if_alone():
                                        atol=1e-12)
 
 
-TRAILING_LIFT = LegSwingSettings((3.5, 2.0, 1.2, 3.0), np.radians(-20.0), 0.0, lift_time=0.3,
-                                 lift_back=0.06, lift_height=0.54)
-"""The paper profile's second leg: a lift point 6 cm behind its lift-off, 0.54 Z_P1 high."""
+TRAILING_LIFT = LegSwingSettings((3.5, 2.0, 1.2, 3.0), np.radians(-20.0), 0.0,
+                                 (0.3, 0.06, 0.54))
+"""A second leg with the paper profile's lift point: 6 cm behind its lift-off, 0.54 Z_P1 high,
+at 0.3 of [t0, t1]."""
 
 
 def second_leg_knots(leg):
@@ -380,7 +381,7 @@ def test_the_lift_point_is_a_knot_the_foot_rises_behind_its_lift_off_through():
     then on through P1, the cap and P2 as without it; it only ever goes back on [t0, t1]."""
     geometry, start, _ = LEGS["second leg"]
     with_lift, without = second_leg_knots(TRAILING_LIFT), second_leg_knots(
-        dataclasses.replace(TRAILING_LIFT, lift_height=0.0))
+        dataclasses.replace(TRAILING_LIFT, lift=(0.3, 0.06, 0.0)))
     t1 = SWING * 3.5 / 9.7
     (x_p1, z_p1), (x_p2, z_p2) = control_points(geometry, TRAILING_LIFT.omega1,
                                                 TRAILING_LIFT.omega2)
@@ -400,6 +401,6 @@ def test_the_lift_point_is_a_knot_the_foot_rises_behind_its_lift_off_through():
 
 
 def test_a_lift_point_at_the_ends_of_its_interval_is_refused():
-    for lift_time in (0.0, 1.0):
-        with pytest.raises(StepoverError, match="lift_time"):
-            second_leg_knots(dataclasses.replace(TRAILING_LIFT, lift_time=lift_time))
+    for fraction in (0.0, 1.0):
+        with pytest.raises(StepoverError, match="lift"):
+            second_leg_knots(dataclasses.replace(TRAILING_LIFT, lift=(fraction, 0.06, 0.54)))
