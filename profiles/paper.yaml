@@ -83,6 +83,16 @@ step_over:                    # sections III-B and IV
                               # P1 (chosen: over 0.20 m the hip passes over the obstacle while
                               # the foot is still behind it, and the folding knee lowers the
                               # shank 13 mm into the box with eqs. (7) alone; [0, 0, 0]: never)
+  tall:                       # obstacles at least this high step over more slowly, the
+                              # waist turned further (planner/adaptation.py: for_obstacle)
+    height: 0.18              # m of O_h (null: none; chosen: between the paper's 0.15 m
+                              # experiment and its 0.20 m simulation)
+    single_support: 1.7       # s, in place of step_over.single_support (chosen: over 0.20 m
+                              # with 1.5 s the second leg's hip, knee and ankle all turn at
+                              # the 95 % reserve and eq. (R) has no time left to share)
+    waist_yaw_deg: 35.0       # in place of step_over.waist_yaw_deg (chosen: with 25 deg the
+                              # rear shank comes 5 mm inside the safety box in the double
+                              # support; HRP-2's chest yaw turns +-45 deg)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m
   step_length_increments: 10

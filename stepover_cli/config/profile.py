@@ -108,6 +108,19 @@ def _leg_swing(time_factors: tuple[float, float, float, float], omega1_deg: floa
 
 
 @dataclass(frozen=True)
+class TallObstacleSettings:
+    """The step-over of an obstacle at least ``height`` high (O_h; null: none is): its
+    step-over steps (and those just before and after) last ``single_support`` and the waist
+    turns by ``waist_yaw`` over it, in place of the step-over's own (planner/adaptation.py:
+    for_obstacle)."""
+
+    height: float | None = spec(0.18, check="positive", maximum=MAX_LENGTH,
+                                doc="null, or a positive length in metres")
+    single_support: float = duration(1.7)
+    waist_yaw: float = spec(35.0, deg=True, doc="an angle in degrees")
+
+
+@dataclass(frozen=True)
 class StepOverSettings:
     """The step-over steps (sections III-B and IV)."""
 
@@ -131,6 +144,7 @@ class StepOverSettings:
     adaptation_rounds: int = spec(4, maximum=20, doc="a number of rounds from 0 to 20")
     lift_point: tuple[float, float, float] = spec((0.3, 0.06, 0.54), check="non_negative",
                                                   doc="three numbers >= 0")
+    tall: TallObstacleSettings = field(default_factory=TallObstacleSettings)
 
 
 @dataclass(frozen=True)

@@ -80,6 +80,24 @@ SPEED_AIM = 0.97
 neighbours' new durations also change its spline (chosen)."""
 
 
+def for_obstacle(profile: Profile, obstacle_height: float) -> Profile:
+    """``profile`` with its step-over's single support and waist turn those of
+    ``step_over.tall`` when the obstacle is at least ``tall.height`` high
+    (``obstacle_height``, O_h, m); unchanged otherwise.
+
+    The paper tunes its parameters by hand around the 0.15 m obstacle and notes that "some
+    rules for proper parameter selection still have to be developed" (section IV); this is
+    one such rule. Over 0.20 m, with the 1.5 s and 25 deg of the 0.15 m motion, the rear
+    shank comes inside the safety box in the double support (the waist, turned further,
+    takes the rear hip back) and the second leg's joints all reach the speed reserve (a
+    longer swing gives eq. (R) the time it needs)."""
+    over, tall = profile.step_over, profile.step_over.tall
+    if tall.height is None or obstacle_height < tall.height:
+        return profile
+    return dataclasses.replace(profile, step_over=dataclasses.replace(
+        over, single_support=tall.single_support, waist_yaw=tall.waist_yaw))
+
+
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,
                       profile: Profile, tolerance: float) -> Profile:
     """``profile`` with each step-over leg's omega_1 (or omega_2) scaled towards flat where,

@@ -23,7 +23,7 @@ from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
-from .adaptation import adapted_rotations, refined
+from .adaptation import adapted_rotations, for_obstacle, refined
 from .bounds import (
     Assessment,
     Margin,
@@ -310,6 +310,7 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     check_stance_width(robot.config.sole, profile.walking.step_width,
                        profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)
+    profile = for_obstacle(profile, obstacle.height)
     crossing = crossing_frame(obstacle, profile, robot.config.sole)
     still = standing(robot)
     preview = gains(profile.preview)
