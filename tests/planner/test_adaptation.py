@@ -20,11 +20,19 @@ from stepover_cli.planner.adaptation import (
     _factors,
     _in_degrees,
     adapted_rotations,
+    for_obstacle,
 )
+from stepover_cli.planner.collision import segment_box_depth
 from stepover_cli.planner.feasibility import search
 from stepover_cli.planner.foot_splines import swing_trajectory
 from stepover_cli.planner.trajectories import swing_knots_in_world
-from stepover_cli.robot.geometry import sole_corners_in_world, sole_rotation
+from stepover_cli.robot.geometry import (
+    leg_and_sole_segments,
+    rpy_to_matrix,
+    sole_corners_in_world,
+    sole_rotation,
+)
+from stepover_cli.robot.posture import configuration
 
 GROUND = pipeline.GROUND_TOLERANCE
 LOW = Obstacle(height=0.05, width=0.05, length=1.0, position=(0.8, 0.0))
@@ -280,3 +288,52 @@ def test_rounds_end_when_they_stop_raising_the_worst_margin_and_the_best_is_repo
         assert margin == max(margins)
         best = max(best, margin)
     assert caught.value.margin == pytest.approx(best)
+
+
+PAPER_SIMULATION = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 0.0))
+"""The paper's simulation result (section VI): 0.20 m high, 0.05 m wide."""
+
+
+def test_obstacles_from_the_tall_height_on_take_the_tall_step_over():
+    tall = PAPER.step_over.tall
+    for height, changed in ((tall.height - 1e-3, False), (tall.height, True), (0.25, True)):
+        over = for_obstacle(PAPER, height).step_over
+        assert (over.single_support, over.waist_yaw) == (
+            (tall.single_support, tall.waist_yaw) if changed
+            else (PAPER.step_over.single_support, PAPER.step_over.waist_yaw))
+        assert dataclasses.replace(over, single_support=PAPER.step_over.single_support,
+                                   waist_yaw=PAPER.step_over.waist_yaw) == PAPER.step_over
+    never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
+        PAPER.step_over, tall=dataclasses.replace(tall, height=None)))
+    assert for_obstacle(never, 0.25) == never
+
+
+def test_the_papers_simulation_result_plans_with_the_second_foot_rising_behind_itself(hrp2):
+    """Over 0.20 m x 0.05 m the second leg gets the lift point: its foot goes back behind its
+    lift-off before P1, its shank and calf stay out of the safety box (1 mm of touching) from
+    lift-off to P1, and every leg joint keeps the speed reserve. Without the lift point, or
+    with the 0.15 m motion's timing and waist turn, the same obstacle is refused."""
+    made = pipeline.plan_motion(hrp2, PAPER_SIMULATION, PAPER)
+    over = made.profile.step_over
+    assert over.trailing.lift == PAPER.step_over.lift_point
+    assert over.single_support == over.tall.single_support
+    m, step = made.motion, made.footsteps.step("over2")
+    t1 = step.t_start + (step.t_end - step.t_start) * over.trailing.time_factors[0] / sum(
+        over.trailing.time_factors)
+    rising = (m.times >= step.t_start) & (m.times <= t1)
+    assert m.feet_position[step.side][rising, 0].min() < step.start.x - 0.03
+    q = configuration(hrp2, m.root_xyz, rpy_to_matrix(m.root_rpy), m.joints)
+    shanks = leg_and_sole_segments(hrp2, q[rising]).of_parts(("shin", "calf"))
+    mine = [j for j, i in enumerate(shanks.ids) if i.side == step.side]
+    depth = segment_box_depth(shanks.start[:, mine], shanks.end[:, mine], made.box)
+    assert depth.max() <= pipeline.CONTACT_TOLERANCE
+    speed = np.abs(np.gradient(m.joints, m.times, axis=0))
+    reserve = PAPER.verify.joint_utilisation_max
+    assert np.all(speed <= reserve * hrp2.model.velocityLimit[hrp2.v_index] + 1e-9)
+    paper = PAPER.step_over
+    for refused in (dataclasses.replace(paper, lift_point=(0.0, 0.0, 0.0)),
+                    dataclasses.replace(paper, tall=dataclasses.replace(paper.tall,
+                                                                        height=None))):
+        with pytest.raises(InfeasibleError):
+            pipeline.plan_motion(hrp2, PAPER_SIMULATION,
+                                 dataclasses.replace(PAPER, step_over=refused))
