@@ -240,13 +240,16 @@ def test_the_ankle_step_brings_the_trailing_ankle_back_through_rotations_the_gro
 
 def test_rounds_end_when_they_stop_raising_the_worst_margin_and_the_best_is_reported(
         hrp2, monkeypatch):
-    """Over 0.20 m x 0.05 m no double support of three plans. Within each, a round is refined
-    further only while its worst normalised margin rises above every round before it (of
-    this double support and of the ones before); each refusal reports its best round, and
-    the whole refusal the best motion of all."""
+    """Over 0.20 m x 0.05 m with the 0.15 m motion's timing and waist turn (no tall-obstacle
+    rule) no double support of three plans. Within each, a round is refined further only
+    while its worst normalised margin rises above every round before it (of this double
+    support and of the ones before); each refusal reports its best round, and the whole
+    refusal the best motion of all."""
     obstacle = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 0.0))
-    profile = dataclasses.replace(PAPER, feasibility=dataclasses.replace(
-        PAPER.feasibility, motion_attempts=3))
+    profile = dataclasses.replace(
+        PAPER, feasibility=dataclasses.replace(PAPER.feasibility, motion_attempts=3),
+        step_over=dataclasses.replace(PAPER.step_over, tall=dataclasses.replace(
+            PAPER.step_over.tall, height=None)))
     assess, over, guarded = pipeline.assessment, pipeline._plan_over, pipeline.assessed
     attempts, reported, in_guard = [], [], []
 
