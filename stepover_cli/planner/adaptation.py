@@ -1,8 +1,8 @@
 """The adaptive step-over: the profile's swing settings shaped by the obstacle and the robot.
 
 The paper tunes its step-over parameters by hand around one obstacle ("fine tuning of several
-parameters and some online adaptation of trajectories", section IV). Two adaptations make the
-same settings fit other obstacles; each leaves alone a swing it does not need to change, so
+parameters and some online adaptation of trajectories", section IV). These adaptations make
+the same settings fit other obstacles; each leaves alone a swing it does not need to change, so
 the effective profile written beside a motion plans the same motion again:
 
 - **Foot rotations clear of the ground** (``step_over.adapt_rotations``). The rotations
@@ -28,8 +28,14 @@ the effective profile written beside a motion plans the same motion again:
   part's peak speed as a fraction of the joint's limit; the time left is shared in proportion
   to the old durations. When the swinging leg's ankle pitch leaves its range (over 0.20 m
   the trailing ankle passes HRP-2's -75 deg behind the obstacle), a foot rotation takes a
-  Newton step on it, eq. (A). Then the
+  Newton step on it, eq. (A). When the second leg's shank or calf reaches into the safety
+  box between lift-off and P1 (its foot still behind the obstacle, the hip passing over it,
+  the knee folding as the foot rises), that swing gets the lift point
+  ``step_over.lift_point`` (planner/foot_splines.py: lift_point). Then the
   motion is planned again, up to that many times.
+- **A tall obstacle's timing and waist turn** (``step_over.tall``). From ``tall.height`` on,
+  the step-over steps last ``tall.single_support`` and the waist turns by ``tall.waist_yaw``
+  (``for_obstacle``), before the double support is searched.
 
 Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
 above the ground z = 0.

@@ -340,3 +340,15 @@ def test_the_papers_simulation_result_plans_with_the_second_foot_rising_behind_i
         with pytest.raises(InfeasibleError):
             pipeline.plan_motion(hrp2, PAPER_SIMULATION,
                                  dataclasses.replace(PAPER, step_over=refused))
+
+
+def test_the_papers_own_obstacle_keeps_its_timing_waist_turn_and_second_swing(hrp2):
+    """Over 0.15 m x 0.05 m the second leg's shank stays out of the safety box without a lift
+    point and the obstacle is below the tall height: the paper's 1.5 s, 25 deg and data sets
+    (7) are kept."""
+    made = pipeline.plan_motion(hrp2, Obstacle(height=0.15, width=0.05, length=1.0,
+                                               position=(0.8, 0.0)), PAPER)
+    over = made.profile.step_over
+    assert over.trailing.lift[2] == 0.0
+    assert (over.single_support, over.waist_yaw) == (PAPER.step_over.single_support,
+                                                     PAPER.step_over.waist_yaw)
