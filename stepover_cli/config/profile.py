@@ -89,19 +89,37 @@ class WalkingSettings:
 class LegSwingSettings:
     """One leg's step-over swing (section III-B): the foot rotations omega_1 at P1 and
     omega_2 at P2 of eq. (6) (the paper's sign: toe up positive) and the relative durations
-    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down. A field a profile leaves
-    out keeps the paper's value for that leg."""
+    of lift-off -> P1, P1 -> cap, cap -> P2 and P2 -> touch-down; and its lift point, an
+    extra point of data sets (7a)-(7b) on [t0, t1] (planner/foot_splines.py: lift_point):
+    (fraction of [t0, t1], metres behind the lift-off point, height as a fraction of Z_P1),
+    none when the height is 0 (the paper's data sets). A field a profile leaves out keeps the
+    paper's value for that leg."""
 
     time_factors: tuple[float, float, float, float] = spec(check="positive",
                                                            doc="four positive numbers")
     omega1: float = spec(deg=True, doc="an angle in degrees")
     omega2: float = spec(deg=True, doc="an angle in degrees")
+    lift: tuple[float, float, float] = spec((0.0, 0.0, 0.0), check="non_negative",
+                                            doc="three numbers >= 0")
 
 
 def _leg_swing(time_factors: tuple[float, float, float, float], omega1_deg: float,
                omega2_deg: float):
     values = LegSwingSettings(time_factors, math.radians(omega1_deg), math.radians(omega2_deg))
     return field(default_factory=lambda: values)
+
+
+@dataclass(frozen=True)
+class TallObstacleSettings:
+    """The step-over of an obstacle at least ``height`` high (O_h; null: none is): its
+    step-over steps (and those just before and after) last ``single_support`` and the waist
+    turns by ``waist_yaw`` over it, in place of the step-over's own (planner/adaptation.py:
+    for_obstacle)."""
+
+    height: float | None = spec(0.18, check="positive", maximum=MAX_LENGTH,
+                                doc="null, or a positive length in metres")
+    single_support: float = duration(1.7)
+    waist_yaw: float = spec(35.0, deg=True, doc="an angle in degrees")
 
 
 @dataclass(frozen=True)
@@ -126,6 +144,9 @@ class StepOverSettings:
     adapt_rotations: bool = spec(True)
     sole_lift: float = spec(0.5, check="fraction", doc="a fraction from 0 to 1")
     adaptation_rounds: int = spec(4, maximum=20, doc="a number of rounds from 0 to 20")
+    lift_point: tuple[float, float, float] = spec((0.3, 0.06, 0.54), check="non_negative",
+                                                  doc="three numbers >= 0")
+    tall: TallObstacleSettings = field(default_factory=TallObstacleSettings)
 
 
 @dataclass(frozen=True)

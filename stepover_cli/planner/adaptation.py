@@ -1,8 +1,8 @@
 """The adaptive step-over: the profile's swing settings shaped by the obstacle and the robot.
 
 The paper tunes its step-over parameters by hand around one obstacle ("fine tuning of several
-parameters and some online adaptation of trajectories", section IV). Two adaptations make the
-same settings fit other obstacles; each leaves alone a swing it does not need to change, so
+parameters and some online adaptation of trajectories", section IV). These adaptations make
+the same settings fit other obstacles; each leaves alone a swing it does not need to change, so
 the effective profile written beside a motion plans the same motion again:
 
 - **Foot rotations clear of the ground** (``step_over.adapt_rotations``). The rotations
@@ -28,8 +28,14 @@ the effective profile written beside a motion plans the same motion again:
   part's peak speed as a fraction of the joint's limit; the time left is shared in proportion
   to the old durations. When the swinging leg's ankle pitch leaves its range (over 0.20 m
   the trailing ankle passes HRP-2's -75 deg behind the obstacle), a foot rotation takes a
-  Newton step on it, eq. (A). Then the
+  Newton step on it, eq. (A). When the second leg's shank or calf reaches into the safety
+  box between lift-off and P1 (its foot still behind the obstacle, the hip passing over it,
+  the knee folding as the foot rises), that swing gets the lift point
+  ``step_over.lift_point`` (planner/foot_splines.py: lift_point). Then the
   motion is planned again, up to that many times.
+- **A tall obstacle's timing and waist turn** (``step_over.tall``). From ``tall.height`` on,
+  the step-over steps last ``tall.single_support`` and the waist turns by ``tall.waist_yaw``
+  (``for_obstacle``), before the double support is searched.
 
 Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
 above the ground z = 0.
@@ -45,10 +51,10 @@ import numpy as np
 from ..config.profile import LegSwingSettings, Profile
 from ..config.robot_config import LEG_ROLES, Sole
 from ..robot import Robot, root_rotation, solve_leg
-from ..robot.geometry import sole_corners_in_world, sole_rotation
+from ..robot.geometry import leg_and_sole_segments, sole_corners_in_world, sole_rotation
 from ..robot.leg_ik import hip_from_ankle
 from .bounds import joint_speeds
-from .collision import SafetyBox
+from .collision import SafetyBox, segment_box_depth
 from .foot_splines import split_times, swing_trajectory
 from .footsteps import FootstepPlan, Step
 from .trajectories import FeetMotion, swing_knots_in_world
@@ -78,6 +84,24 @@ OVERUSE_STEP = 2.0
 SPEED_AIM = 0.97
 """u_aim / reserve of eq. (R): a retimed part aims a little under the reserve, since its
 neighbours' new durations also change its spline (chosen)."""
+
+
+def for_obstacle(profile: Profile, obstacle_height: float) -> Profile:
+    """``profile`` with its step-over's single support and waist turn those of
+    ``step_over.tall`` when the obstacle is at least ``tall.height`` high
+    (``obstacle_height``, O_h, m); unchanged otherwise.
+
+    The paper tunes its parameters by hand around the 0.15 m obstacle and notes that "some
+    rules for proper parameter selection still have to be developed" (section IV); this is
+    one such rule. Over 0.20 m, with the 1.5 s and 25 deg of the 0.15 m motion, the rear
+    shank comes inside the safety box in the double support (the waist, turned further,
+    takes the rear hip back) and the second leg's joints all reach the speed reserve (a
+    longer swing gives eq. (R) the time it needs)."""
+    over, tall = profile.step_over, profile.step_over.tall
+    if tall.height is None or obstacle_height < tall.height:
+        return profile
+    return dataclasses.replace(profile, step_over=dataclasses.replace(
+        over, single_support=tall.single_support, waist_yaw=tall.waist_yaw))
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,
@@ -157,11 +181,13 @@ def _with_leg(over, name: str, leg: LegSwingSettings):
 
 def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
             times: np.ndarray, q: np.ndarray, profile: Profile, tolerance: float,
-            ground_tolerance: float) -> Profile | None:
+            ground_tolerance: float, contact_tolerance: float) -> Profile | None:
     """``profile`` with the root lowered where the planned motion ``q`` (N, nq) at ``times``
     (s), with the ``feet``, overstretches a leg (eq. (H)), the step-over swings it shows too
-    fast re-timed (eq. (R)) and those whose ankle pitch leaves its range re-rotated (eq. (A));
-    None when the motion needs none of them."""
+    fast re-timed (eq. (R)), those whose ankle pitch leaves its range re-rotated (eq. (A)),
+    and the second leg given the profile's lift point where its shank reaches more than
+    ``contact_tolerance`` (m) into the safety ``box`` before P1; None when the motion needs
+    none of them."""
     over = profile.step_over
     drop = min(_reach_drop(robot, steps, times, q, feet, tolerance), DROP_STEP)
     over = dataclasses.replace(over, root_drop=over.root_drop + drop)
@@ -169,6 +195,9 @@ def refined(robot: Robot, steps: FootstepPlan, box: SafetyBox, feet: FeetMotion,
     for kind, name in LEGS.items():
         step = steps.step(kind)
         leg = getattr(over, name)
+        if kind == "over2":
+            leg = _lifted(robot, step, box, leg, over.lift_point, times, q,
+                          contact_tolerance) or leg
         timed = _retimed(step, leg, times, use, profile) or leg
         turned = _rerotated(robot, step, box, over, name, times, q, tolerance,
                             ground_tolerance)
@@ -201,6 +230,24 @@ def _reach_drop(robot: Robot, steps: FootstepPlan, times: np.ndarray, q: np.ndar
             reachable = np.sqrt(np.maximum(span**2 - flat[over]**2, 0.0))
             drop = max(drop, float((d[over, 2] - reachable).max()))
     return drop
+
+
+def _lifted(robot: Robot, step: Step, box: SafetyBox, leg: LegSwingSettings,
+            lift_point: tuple[float, float, float], times: np.ndarray, q: np.ndarray,
+            tolerance: float) -> LegSwingSettings | None:
+    """``leg`` with the lift point ``lift_point`` when it has none and, in the motion ``q``
+    at ``times`` (s), the shank or calf of the leg swinging in ``step`` reaches more than
+    ``tolerance`` (m) into the safety box between lift-off and P1 (while its foot is still
+    behind the obstacle); else None."""
+    if leg.lift[2] > 0.0 or lift_point[2] == 0.0:
+        return None
+    t1 = split_times(step.t_start, step.t_end, leg.time_factors)[0]
+    window = (times >= step.t_start) & (times <= t1)
+    shanks = leg_and_sole_segments(robot, q[window]).of_parts(("shin", "calf"))
+    mine = [j for j, i in enumerate(shanks.ids) if i.side == step.side]
+    depth = segment_box_depth(shanks.start[:, mine], shanks.end[:, mine], box)
+    return dataclasses.replace(leg, lift=lift_point) if depth.max(initial=0.0) > tolerance \
+        else None
 
 
 def _leg_speed_use(robot: Robot, q: np.ndarray, times: np.ndarray) -> np.ndarray:
