@@ -261,12 +261,14 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
 
 def in_range(angles: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
     """``angles`` (rad, (N, 6)) brought into [lower, upper]: an angle outside its range is
-    turned by a multiple of 2 pi into it where it fits (the same joint position), else
-    clipped to the range."""
+    turned by a multiple of 2 pi into it where it fits (the same joint position), else to
+    the turn nearest the range and clipped to it (an angle a rounding error below ``lower``
+    after whole turns goes to ``lower``, not to ``upper``)."""
     turned = lower + np.mod(angles - lower, 2.0 * np.pi)
+    below = turned - 2.0 * np.pi
+    nearest = np.where(turned - upper <= lower - below, turned, below)
     inside = (angles >= lower) & (angles <= upper)
-    return np.where(inside, angles, np.where(turned <= upper, turned,
-                                             np.clip(angles, lower, upper)))
+    return np.where(inside, angles, np.clip(nearest, lower, upper))
 
 
 def _at_a_limit(theta: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:

@@ -6,7 +6,7 @@ import pickle
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from stepover_cli.cli import main
@@ -22,6 +22,7 @@ from stepover_cli.robot import (
     solve_numerical,
 )
 from stepover_cli.robot.geometry import rpy_to_matrix
+from stepover_cli.robot.leg_ik import in_range
 from stepover_cli.robot.posture import configuration, frame_placements, half_sitting_joints, stand
 
 
@@ -161,6 +162,7 @@ def test_numerical_ik_reaches_random_reachable_targets_from_half_sitting(jvrc1_o
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(fractions=st.lists(st.floats(0.0, 1.0), min_size=6, max_size=6),
        turns=st.lists(st.integers(-40, 40), min_size=6, max_size=6))
+@example(fractions=[0, 0, 0, 0, 0, 1], turns=[0, 0, 11, 0, 11, 0])
 def test_numerical_ik_inverts_pinocchio_inside_the_ranges_from_any_turn(jvrc1_ordered,
                                                                          fractions, turns):
     """Any pose inside the joint ranges, started from the same angles turned by whole turns
@@ -177,6 +179,25 @@ def test_numerical_ik_inverts_pinocchio_inside_the_ranges_from_any_turn(jvrc1_or
     sol = solve_leg(robot, "left", starts, root_rotation(q), xyz[:, 0], rot[:, 0])
     assert sol.reachable[0] and inside_ranges(leg, sol.angles)
     assert max(sole_miss(robot, q, leg, sol.angles, xyz[:, 0], rot[:, 0])) < REACHED
+
+
+@given(lower=st.floats(-3.0, 0.0), span=st.floats(0.1, 5.0), turns=st.integers(-40, 40),
+       fraction=st.floats(0.0, 1.0))
+def test_in_range_gives_the_same_joint_position_inside_the_range(lower, span, turns, fraction):
+    """An angle of the range turned by whole turns comes back to it, also at the range's ends
+    where the turns' rounding puts it just outside; an angle no turn brings inside goes to the
+    nearer end."""
+    low, high = np.array([lower]), np.array([lower + span])
+    angle = low + fraction * (high - low)
+    back = in_range(angle + 2 * np.pi * turns, low, high)
+    assert low[0] <= back[0] <= high[0]
+    if span < 2 * np.pi - 1e-9:
+        assert np.cos(back[0] - angle[0]) == pytest.approx(1.0, abs=1e-9)
+    gap = 2 * np.pi - span
+    if gap > 1e-6:
+        above, under = np.array([high[0] + 0.3 * gap]), np.array([high[0] + 0.8 * gap])
+        assert in_range(above, low, high)[0] == high[0]
+        assert in_range(under, low, high)[0] == low[0]
 
 
 def swing(robot, side, n):
