@@ -38,6 +38,7 @@ from .bounds import (
     reach_margins,
     signed_box_clearance,
     stance,
+    support_margin,
 )
 from .collision import (
     SafetyBox,
@@ -479,11 +480,13 @@ def assessment(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, s
     """The margins of a (cropped) motion to the bounds planner/bounds.py normalises: joint
     ranges; joint speeds and torques, from inverse dynamics, with the reserve verify demands;
     knees; leg reach; the shanks and soles against the safety ``box``; soles above the
-    ground; the legs' clearance."""
+    ground; the legs' clearance; the multibody ZMP after the second stage inside the support
+    polygon of the standing soles."""
     times, q = ref.times, stages.q
     reserve = profile.verify.joint_utilisation_max
     v, a = velocities(robot.model, q, float(times[1] - times[0]))
-    torques = inverse_dynamics(robot, q, v, a, stance(steps, times), stages.zmp2).torques
+    standing = stance(steps, times)
+    torques = inverse_dynamics(robot, q, v, a, standing, stages.zmp2).torques
     bodies = leg_and_sole_segments(robot, q)
     legs = leg_clearance(bodies, times)
     return Assessment(
@@ -493,7 +496,9 @@ def assessment(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, s
         + (box_margin(bodies.of_parts(("shin", "calf", "sole")), times, box, profile),)
         + ground_margins(bodies, times, GROUND_TOLERANCE)
         + (clearance_margin("leg clearance", [legs.distance], [legs.where], [legs.time],
-                            profile.margins.leg_clearance, _clearance_scale(robot, profile)),))
+                            profile.margins.leg_clearance, _clearance_scale(robot, profile)),
+           support_margin(robot.config.support_polygon, stages.zmp2, ref.feet, standing,
+                          times)))
 
 
 def box_margin(segments: Segments, times: np.ndarray, box: SafetyBox, profile: Profile

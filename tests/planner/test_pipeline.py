@@ -373,3 +373,26 @@ def test_the_safety_box_margin_is_the_depth_inside_it_over_the_safety_margin():
     sliver = box_margin(across, times[:1], box, paper)
     assert sliver.value == pytest.approx(-0.002, abs=1e-9)
     assert sliver.margin == pytest.approx((-0.002 + 0.001) / 0.03, abs=1e-6)
+
+
+def test_the_assessment_bounds_the_zmp_by_the_standing_soles(hrp2, monkeypatch):
+    """The adaptive rounds' assessment of the paper's 0.20 m obstacle covers every bound
+    kind, and a multibody ZMP moved 0.2 m ahead of the planned one leaves the support
+    polygon: the assessment names it as a violation of its own kind."""
+    from stepover_cli.config import Obstacle, resolve_profile
+    from stepover_cli.planner import bounds, pipeline
+
+    calls = []
+    assess = pipeline.assessment
+    monkeypatch.setattr(pipeline, "assessment",
+                        lambda *args: calls.append(args) or assess(*args))
+    pipeline.plan_motion(hrp2, Obstacle(height=0.20, width=0.05, length=1.0,
+                                        position=(0.8, 0.0)), resolve_profile("paper"))
+    robot, profile, box, ref, stages, steps = calls[-1]
+    found = assess(robot, profile, box, ref, stages, steps)
+    assert {m.kind for m in found.margins} == set(bounds.KINDS)
+    support = next(m for m in found.margins if m.kind == "support polygon")
+    assert 0.0 < support.value <= 0.5 * robot.config.support_polygon.width
+    ahead = dataclasses.replace(stages, zmp2=stages.zmp2 + np.array([0.2, 0.0]))
+    moved = assess(robot, profile, box, ref, ahead, steps)
+    assert "support polygon" in {m.kind for m in moved.violations}
