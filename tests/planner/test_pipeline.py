@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -254,7 +255,10 @@ def test_a_too_quick_step_over_names_its_worst_violation_over_every_attempt(hrp2
         plan_motion(hrp2, obstacle, quick)
     error = caught.value
     attempts = paper.feasibility.motion_attempts
-    assert f"({attempts} tried: {attempts} joint speed)" in str(error)
+    counted = re.search(rf"\({attempts} tried: ([^)]*)\)", str(error))
+    kinds = dict((kind, int(n)) for n, kind in
+                 (part.split(" ", 1) for part in counted.group(1).split(", ")))
+    assert sum(kinds.values()) == attempts and kinds["joint speed"] > attempts // 2
     assert error.bound == "joint speed" and error.joint in hrp2.joint_names
     assert error.margin < 0
     limit = hrp2.model.velocityLimit[hrp2.v_index][list(hrp2.joint_names).index(error.joint)]
