@@ -107,7 +107,9 @@ class HalfSitting:
 
 @dataclass(frozen=True)
 class RobotConfig:
-    """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder."""
+    """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder.
+    ``leg_layout`` is never None once loaded (``load_robot_config`` derives it when robot.yaml
+    leaves it out)."""
 
     name: str = spec()
     urdf: str = spec(doc="the URDF file: relative to robot.yaml, absolute, or a "
@@ -121,9 +123,11 @@ class RobotConfig:
     left_arm: tuple[str, ...] = spec(doc="the left arm joints, from the shoulder")
     sole: Sole = spec()
     ankle_height: float = spec(check="positive", doc="a positive length in metres")
-    leg_layout: LegLayout = spec()
     knee_min: float = spec(deg=True, check="non_negative", doc="an angle >= 0 in degrees")
     half_sitting_deg: HalfSitting = spec()
+    leg_layout: LegLayout | None = spec(None, doc="{shin: [[x, z], ...], calf: [[x, z], "
+                                        "...]} in metres, or left out: derived from the "
+                                        "right shank's collision geometry by the loader")
     support: Sole | None = spec(None, doc="null (the sole rectangle), or the support polygon's "
                                 "rectangle in the sole frame: length, width, heel_to_ankle, "
                                 "ankle_to_tip, inside the sole's")
@@ -188,7 +192,28 @@ def load_robot_config(path: str | Path) -> RobotConfig:
     if not robot.urdf_path.is_file():
         raise InputError(path, "urdf", "an existing URDF file (a package:// URI: a file of an "
                          "installed package)", str(robot.urdf))
+    if robot.leg_layout is None:
+        robot = replace(robot, leg_layout=_derived_leg_layout(robot, path))
     return robot
+
+
+def _derived_leg_layout(robot: RobotConfig, path: Path) -> LegLayout:
+    """The leg layout robot.yaml leaves out: from the collision geometry of the right leg's
+    shank link, as `stepover robot init` derives it (robot/leg_layout.py; both shanks of a
+    humanoid have one sagittal outline). InputError naming robot.yaml and ``leg_layout``
+    when that link has no collision geometry."""
+    from ..robot.collision_geometry import has_collision_geometry, read_description
+    from ..robot.leg_layout import shank_leg_layout  # here: the robot layer imports this module
+
+    urdf = robot.urdf_path
+    described = read_description(urdf)
+    shank = robot.right_leg.shank_link
+    if shank not in described.link_map:
+        raise InputError(path, "right_leg.shank_link", f"a link of {urdf.name}", shank)
+    if not has_collision_geometry(described, shank):
+        raise InputError(path, "leg_layout", "shin and calf points, or collision geometry on "
+                         f"the shank link {shank} of {urdf.name} to derive them from", "none")
+    return shank_leg_layout(urdf, described, shank)
 
 
 def _sole_named(leg: Leg, side: str, path: Path) -> Leg:

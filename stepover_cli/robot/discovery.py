@@ -13,7 +13,8 @@ collision geometry (yourdfpy, trimesh), everything robot.yaml holds is found or 
   foot's collision geometry bounded in the sole frame), the shank link (the knee's child)
   and the leg layout of eqs. (2)-(4) (the convex outline of the shank's collision geometry
   in its sagittal plane, split at its top and bottom into the front shin and the rear calf
-  polylines);
+  polylines: robot/leg_layout.py, which the robot.yaml loader runs too when ``leg_layout``
+  is left out);
 - the chest (the joints between the root and where the head and arms branch), the head and
   the arms (the chains to the highest link and to the other two leaves either side);
 - the half-sitting posture (an SRDF group state when given, each leg its own angles where the
@@ -35,13 +36,14 @@ from xml.etree import ElementTree
 import coal
 import numpy as np
 import pinocchio as pin
-import trimesh
 import yourdfpy
 from scipy.spatial import ConvexHull, QhullError
 
 from ..config import packages
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
+from .collision_geometry import collision_points, read_description
+from .leg_layout import layout_fields, shank_leg_layout
 from .roles import leg_roles, shoulder_pitch
 
 SAME_ANGLE_DEG = 1e-3
@@ -71,8 +73,6 @@ SOLE_DEPTH = 0.001
 """m: a foot's collision geometry reaching this far below (or stopping this far above) the
 sole frame is reported: the simulated robot then stands that much higher (or lower) than
 planned."""
-OUTLINE_TOLERANCE = 0.002
-"""m: points of the shank's outline within this of the line through their neighbours go."""
 WORLD_AXES = ("x", "y", "z")
 
 
@@ -170,9 +170,7 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     guesses: list[Guess] = []
     legs = {side: _leg(tree, side) for side in ("right", "left")}
     upper = _upper_body(tree, legs, guesses)
-    described = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
-                                   build_collision_scene_graph=False,
-                                   load_collision_meshes=False)
+    described = read_description(urdf)
     feet = {side: _foot(urdf, described, tree, side, legs[side]) for side in legs}
     tree = _with_sole_frames(tree, feet)
     guesses += [Guess(f"{side}_leg.sole", f"no link named like 'sole' beneath the ankle: a "
@@ -180,7 +178,7 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
                       "geometry beneath the ankle") for side, f in feet.items() if f.mount]
     sole, sole_guesses = _sole(urdf, described, feet["right"])
     guesses += sole_guesses
-    layout = _leg_layout(urdf, described, feet["right"])
+    layout = layout_fields(shank_leg_layout(urdf, described, feet["right"].shank_link))
     guesses.append(Guess("leg_layout", "the convex outline of the right shank's collision "
                          "geometry in its sagittal plane"))
     half_sitting = _half_sitting(tree, legs, upper, srdf, guesses)
@@ -283,7 +281,7 @@ def _sole_mount(urdf: Path, described: yourdfpy.URDF, tree: _Tree, last: int, si
                          "(the foot)", "none")
     link = bodies[0]
     placement = tree.data.oMf[tree.model.getFrameId(link.name, pin.FrameType.BODY)]
-    points = _collision_points(urdf, described, (link.name,))
+    points = collision_points(urdf, described, (link.name,))
     world = points @ placement.rotation.T + placement.translation
     ankle = tree.joint_xyz(last)
     sole_in_world = np.array([ankle[0], ankle[1], world[:, 2].min()])
@@ -350,38 +348,10 @@ def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list
     return groups
 
 
-def _collision_points(urdf: Path, robot: yourdfpy.URDF, links: tuple[str, ...]) -> np.ndarray:
-    """The vertices (M, 2 or 3) of the links' collision geometry, each in its own link's
-    frame (the links given share one frame: a foot's, a shank's)."""
-    meshes = [_mesh(urdf, c.geometry).apply_transform(
-        c.origin if c.origin is not None else np.eye(4))
-        for name in links for c in robot.link_map[name].collisions]
-    if not meshes:
-        raise InputError(urdf, ", ".join(links), "collision geometry on the link", "none")
-    return np.concatenate([m.vertices for m in meshes])
-
-
-def _mesh(urdf: Path, geometry: yourdfpy.Geometry) -> trimesh.Trimesh:
-    if geometry.box is not None:
-        return trimesh.creation.box(extents=geometry.box.size)
-    if geometry.cylinder is not None:
-        return trimesh.creation.cylinder(radius=geometry.cylinder.radius,
-                                         height=geometry.cylinder.length)
-    if geometry.sphere is not None:
-        return trimesh.creation.icosphere(radius=geometry.sphere.radius)
-    path = packages.mesh_file(urdf, geometry.mesh.filename)
-    if path is None:
-        raise InputError(urdf, geometry.mesh.filename,
-                         "a mesh file found beside the URDF or in its package", "none")
-    mesh = trimesh.load(str(path), force="mesh")
-    scale = geometry.mesh.scale
-    return mesh.apply_scale(scale if scale is not None else 1.0)
-
-
 def _sole(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> tuple[dict, list[Guess]]:
     """The sole rectangle: the foot's collision geometry bounded in x and y in the foot
     link's frame (its origin at the ankle, above the sole frame's)."""
-    points = _collision_points(urdf, robot, foot.foot_links)
+    points = collision_points(urdf, robot, foot.foot_links)
     (x_min, y_min), (x_max, y_max) = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
     guesses = [Guess("sole", "the bounding rectangle of the foot's collision geometry")]
     if abs(y_max + y_min) > SOLE_OFF_CENTRE:
@@ -417,42 +387,6 @@ def _sole_contact(points: np.ndarray, foot: _Foot, area: float) -> list[Guess]:
                              "the sole frame: the simulated robot stands that much "
                              f"{'higher' if depth > 0 else 'lower'} than planned"))
     return guesses
-
-
-def _leg_layout(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> dict:
-    """Guan et al.'s leg layout: the shank's convex outline in its x-z plane, split at its
-    highest and lowest points (the front one of a level edge) into the front (shin, top
-    down) and the rear (calf, bottom up)."""
-    xz = _collision_points(urdf, robot, (foot.shank_link,))[:, [0, 2]]
-    hull = _convex_outline(xz)
-    top = int(np.lexsort((-hull[:, 0], -hull[:, 1]))[0])
-    bottom = int(np.lexsort((-hull[:, 0], hull[:, 1]))[0])
-    ring = np.roll(hull, -top, axis=0)
-    split = (bottom - top) % len(hull)
-    first, second = ring[: split + 1], np.vstack([ring[split:], ring[:1]])
-    shin, calf = (first, second) if first[:, 0].mean() > second[:, 0].mean() else (
-        second[::-1], first[::-1])
-    return {"shin": np.round(shin, 6).tolist(), "calf": np.round(calf, 6).tolist()}
-
-
-def _convex_outline(xz: np.ndarray) -> np.ndarray:
-    """The convex hull (K, 2) of points, counter-clockwise, simplified: the point nearest to
-    the chord of its two neighbours goes while it is within OUTLINE_TOLERANCE of it."""
-    hull = list(xz[ConvexHull(xz).vertices])
-    while len(hull) > 3:
-        offsets = [_chord_offset(hull[i - 1], hull[i], hull[(i + 1) % len(hull)])
-                   for i in range(len(hull))]
-        nearest = int(np.argmin(offsets))
-        if offsets[nearest] > OUTLINE_TOLERANCE:
-            break
-        del hull[nearest]
-    return np.array(hull)
-
-
-def _chord_offset(before: np.ndarray, point: np.ndarray, after: np.ndarray) -> float:
-    """The distance (m) of ``point`` from the line through ``before`` and ``after``."""
-    chord, arm = after - before, point - before
-    return abs(chord[0] * arm[1] - chord[1] * arm[0]) / max(float(np.linalg.norm(chord)), 1e-12)
 
 
 def _half_sitting(tree: _Tree, legs: dict, upper: dict, srdf: Path | None,

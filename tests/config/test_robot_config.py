@@ -1,9 +1,12 @@
 """robot.yaml's fields for robots other than HRP-2: each leg's own half-sitting, a sole
-frame made on a link, a support polygon smaller than the footprint; their errors name the
-file and the field."""
+frame made on a link, a support polygon smaller than the footprint, a leg layout derived
+from the shank's collision geometry; their errors name the file and the field."""
 
 import math
+import subprocess
+import sys
 from pathlib import Path
+from xml.etree import ElementTree
 
 import numpy as np
 import pytest
@@ -109,3 +112,67 @@ def test_a_zmp_on_the_footprint_but_off_the_support_polygon_is_refused(tmp_path)
     on_footprint = support_margin(robot.sole, zmp, feet, standing, times)
     assert on_support.value == pytest.approx(-0.01) and on_support.margin < 0.0
     assert on_footprint.value == pytest.approx(0.03) and on_footprint.margin > 0.0
+
+
+TALOS_DIR = Path(__file__).resolve().parents[2] / "robots" / "talos"
+
+
+def without_leg_layout(directory: Path, robot_dir: Path, urdf: str | None = None) -> Path:
+    """``robot_dir``'s robot.yaml written into ``directory`` without its leg_layout (its URDF
+    ``urdf`` when given)."""
+    config = yaml.safe_load((robot_dir / "robot.yaml").read_text(encoding="utf-8"))
+    del config["leg_layout"]
+    if urdf is not None:
+        config["urdf"] = urdf
+    path = directory / "robot.yaml"
+    path.write_text(yaml.safe_dump(config), encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def talos_derived(tmp_path_factory):
+    """TALOS's robot.yaml without its leg_layout, loaded: the layout derived at load."""
+    return load_robot_config(without_leg_layout(tmp_path_factory.mktemp("talos"), TALOS_DIR))
+
+
+def test_a_leg_layout_left_out_is_the_one_robot_init_wrote(talos_derived):
+    """robots/talos/robot.yaml's leg_layout was written by `stepover robot init` from the
+    right shank's collision geometry; left out, the loader derives the same points."""
+    written = load_robot_config(TALOS_DIR / "robot.yaml").leg_layout
+    derived = talos_derived.leg_layout
+    for part in ("shin", "calf"):
+        assert np.shape(getattr(derived, part)) == np.shape(getattr(written, part))
+        assert np.array(getattr(derived, part)) == pytest.approx(
+            np.array(getattr(written, part)), abs=1e-6)
+
+
+def test_a_derived_leg_layout_plans_the_same_motion(talos_derived):
+    """samples/talos-10x5.yaml planned with the derived layout and with the written one: the
+    same joint angles (the layout bounds the shin and calf clearances, eqs. (2)-(4))."""
+    from stepover_cli import plan
+
+    derived = plan("talos-10x5", robot=talos_derived).motion
+    written = plan("talos-10x5", robot="talos").motion
+    assert derived.joints.shape == written.joints.shape
+    assert np.abs(derived.joints - written.joints).max() <= 1e-9
+
+
+def test_a_shank_without_collision_geometry_needs_a_leg_layout(tmp_path):
+    """HRP-2's URDF with the right shank's <collision> shapes taken out: robot.yaml without
+    leg_layout is refused naming the field and the link, one line, exit 2 on the command
+    line."""
+    tree = ElementTree.parse(HRP2_DIR / "hrp2.urdf")
+    shank = tree.getroot().find("link[@name='RLEG_LINK3']")
+    for collision in shank.findall("collision"):
+        shank.remove(collision)
+    tree.write(tmp_path / "bare-shank.urdf")
+    path = without_leg_layout(tmp_path, HRP2_DIR, str(tmp_path / "bare-shank.urdf"))
+    with pytest.raises(InputError) as err:
+        load_robot_config(path)
+    message = str(err.value)
+    assert message.startswith(f"{path}: leg_layout: expected") and "RLEG_LINK3" in message
+    done = subprocess.run([sys.executable, "-m", "stepover_cli", "plan", "paper-15x5",
+                           "--robot", str(path), "-o", str(tmp_path / "motion")],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 2 and done.stderr.strip().splitlines() == [f"stepover: {message}"], done.stderr
+    assert not (tmp_path / "motion").exists()
