@@ -18,7 +18,9 @@ PyBullet runs in DIRECT mode (no window). Contact parameters, applied to every b
 
 The URDF's inertias are used as written (``URDF_USE_INERTIA_FROM_FILE``). PyBullet reports
 the root link by its inertial frame (its CoM); ``root_inertial`` converts it to the WAIST
-frame of the plan.
+frame of the plan. The masses PyBullet loads must be the planner's (Pinocchio's), body by
+body (``mass_differences``): the two URDF parsers differ on a <mass> value that is not a plain
+number (PyBullet reads its leading digits, Pinocchio's parser drops the link's inertial).
 
 The robot collides with itself (``URDF_USE_SELF_COLLISION``), except a link with its parent
 (``URDF_USE_SELF_COLLISION_EXCLUDE_PARENT``: the two bodies of a joint meet at the joint by
@@ -34,11 +36,14 @@ left out as well (none on HRP-2): it would report a contact at every instant of 
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from xml.etree import ElementTree
 
 import numpy as np
+import pinocchio as pin
 
 from ..config import packages
 from ..config.robot_config import SIDES, RobotConfig, Sole
@@ -56,6 +61,8 @@ ROBOT_LINK_FRICTION = 1.0
 GROUND_VISUAL_SIZE = 20.0
 """m, side of the grey square drawn as the ground in the snapshots."""
 OBSTACLE_RGBA = (0.85, 0.45, 0.15, 1.0)
+MASS_TOLERANCE = 1e-6
+"""Relative: a body's mass in PyBullet and in Pinocchio agree to this share of the larger."""
 URDF_FLAGS = (pybullet.URDF_USE_INERTIA_FROM_FILE | pybullet.URDF_USE_SELF_COLLISION
               | pybullet.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT)
 
@@ -139,6 +146,14 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
     info = [p.getJointInfo(robot, j, physicsClientId=client) for j in range(count)]
     names = {i[1].decode(): j for j, i in enumerate(info)}
     link_names = tuple(i[12].decode() for i in info)
+    bodies = (p.getBodyInfo(robot, physicsClientId=client)[0].decode(),) + link_names
+    loaded = {name: p.getDynamicsInfo(robot, link, physicsClientId=client)[0]
+              for name, link in zip(bodies, range(-1, count))}
+    try:
+        check_masses(urdf_path, loaded)
+    except InputError:
+        p.disconnect(physicsClientId=client)
+        raise
     missing = [n for n in config.joint_names if n not in names]
     if missing:
         p.disconnect(physicsClientId=client)
@@ -152,7 +167,6 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
                          angularDamping=0.0, jointDamping=0.0, physicsClientId=client)
     dynamics = [p.getDynamicsInfo(robot, link, physicsClientId=client)
                 for link in range(-1, count)]
-    bodies = (p.getBodyInfo(robot, physicsClientId=client)[0].decode(),) + link_names
     index = {name: i - 1 for i, name in enumerate(bodies)}
     unchecked = sorted(tuple(sorted(pair, key=index.get)) for pair in joint_bodies(urdf_path))
     for a, b in unchecked:
@@ -234,6 +248,65 @@ def check_simulable(urdf_path) -> None:
             if packages.mesh_file(Path(urdf_path), filename) is None:
                 raise InputError(urdf_path, f"link {name}", "collision meshes that exist",
                                  filename)
+
+
+@dataclass(frozen=True)
+class MassDifference:
+    """One of Pinocchio's bodies whose mass PyBullet loads otherwise: its links (the link
+    of its joint and the links fixed to it, which Pinocchio merges), and the two masses, kg."""
+
+    links: tuple[str, ...]
+    bullet: float
+    pinocchio: float
+
+    def __str__(self) -> str:
+        return (f"{'+'.join(self.links)} {self.bullet:.6g} kg in PyBullet, "
+                f"{self.pinocchio:.6g} kg in Pinocchio")
+
+
+def mass_differences(bullet: Mapping[str, float], pinocchio: Mapping[tuple[str, ...], float]
+                     ) -> tuple[MassDifference, ...]:
+    """The bodies whose masses differ by more than MASS_TOLERANCE (relative). ``pinocchio``
+    maps each of Pinocchio's bodies (its links' names) to its mass (kg), ``bullet`` each link
+    PyBullet loads (by name) to its own: a body's PyBullet mass is its links' sum, and a link
+    of PyBullet's in none of Pinocchio's bodies is a body of mass 0 there."""
+    known = {link for links in pinocchio for link in links}
+    bodies = dict(pinocchio) | {(link,): 0.0 for link in bullet if link not in known}
+    differences = []
+    for links, mass in bodies.items():
+        loaded = math.fsum(bullet.get(link, 0.0) for link in links)
+        if not math.isclose(loaded, mass, rel_tol=MASS_TOLERANCE, abs_tol=0.0):
+            differences.append(MassDifference(links=links, bullet=loaded, pinocchio=mass))
+    return tuple(differences)
+
+
+def pinocchio_bodies(urdf_path) -> dict[tuple[str, ...], float]:
+    """Pinocchio's bodies of the URDF (a free-flyer root, as the planner's model): for each
+    joint, the links it carries (its child link and the links fixed to it, merged into one
+    body) and their mass, kg."""
+    with silenced(2):  # the parser's own report of a mass it drops: check_masses names it
+        model = pin.buildModelFromUrdf(str(urdf_path), pin.JointModelFreeFlyer())
+    links: dict[int, list[str]] = {}
+    for frame in model.frames:
+        if frame.type == pin.FrameType.BODY:
+            links.setdefault(frame.parentJoint, []).append(frame.name)
+    return {tuple(names): float(model.inertias[joint].mass) for joint, names in links.items()}
+
+
+def check_masses(urdf_path, bullet: Mapping[str, float]) -> None:
+    """InputError naming the URDF and the links whose masses PyBullet (``bullet``, kg by
+    link name) loads otherwise than Pinocchio reads them (``mass_differences``), with both
+    figures and the whole robot's."""
+    pinocchio = pinocchio_bodies(urdf_path)
+    differences = mass_differences(bullet, pinocchio)
+    if differences:
+        links = [link for d in differences for link in d.links]
+        raise InputError(urdf_path, f"link{'s' if len(links) > 1 else ''} {', '.join(links)}",
+                         f"the same mass in PyBullet as in Pinocchio, to {MASS_TOLERANCE:g} "
+                         f"relative (the robot {math.fsum(bullet.values()):.6g} kg in PyBullet, "
+                         f"{math.fsum(pinocchio.values()):.6g} kg in Pinocchio; a <mass> value "
+                         "that is not a plain number is read by PyBullet only)",
+                         "; ".join(str(d) for d in differences))
 
 
 def joint_bodies(urdf_path) -> set[frozenset[str]]:

@@ -1,5 +1,6 @@
 """The PyBullet world: the robot collides with itself, but not at rest and not across the
-bodies of one joint."""
+bodies of one joint; it is refused when PyBullet would simulate another robot than the
+planner's (a link without an inertial, a mesh not found, a mass PyBullet reads otherwise)."""
 
 import numpy as np
 import pytest
@@ -9,11 +10,17 @@ from stepover_cli.errors import InputError
 from stepover_cli.motion.record import ObstacleRecord, SafetyMargin
 from stepover_cli.verification.bullet import pybullet
 from stepover_cli.verification.world import (
+    MASS_TOLERANCE,
+    MassDifference,
     build_world,
     check_simulable,
     joint_bodies,
+    mass_differences,
     place_robot,
 )
+
+OBSTACLE = ObstacleRecord(position=(0.8, 0.0), yaw=0.0, height=0.15, width=0.05, length=1.0,
+                          safety_margin=SafetyMargin(0.03, 0.03))
 
 
 @pytest.fixture(scope="module")
@@ -97,6 +104,55 @@ def test_a_urdf_that_would_not_simulate_the_planned_robot_is_named(tmp_path, cha
     (tmp_path / "meshes").symlink_to(source.parent / "meshes")
     with pytest.raises(InputError, match=words):
         check_simulable(urdf)
+
+
+@pytest.mark.parametrize("name", ["hrp2", "talos"])
+def test_the_bundled_robots_load_the_masses_pinocchio_reads(name):
+    """HRP-2 (its sole links fixed to the ankles, merged by Pinocchio) and TALOS from its
+    package: the world is built, the robot weighs in PyBullet what Pinocchio's model does."""
+    import pinocchio as pin
+
+    config = resolve_robot(name)
+    built = build_world(config.urdf_path, config, OBSTACLE, 0.8, 0.001)
+    built.close()
+    model = pin.buildModelFromUrdf(str(config.urdf_path), pin.JointModelFreeFlyer())
+    assert built.mass == pytest.approx(pin.computeTotalMass(model), rel=MASS_TOLERANCE)
+
+
+def test_a_mass_pybullet_reads_otherwise_than_pinocchio_is_refused_naming_the_link(tmp_path):
+    """HRP-2's right shank's mass written "1.8 kg": PyBullet reads 1.8 kg, Pinocchio's URDF
+    parser drops the link's inertial (0 kg). verify refuses the URDF, naming the link and
+    both masses, and the whole robot's (58 kg and 56.2 kg)."""
+    config = resolve_robot("hrp2")
+    text = config.urdf_path.read_text()
+    start = text.index('<link name="RLEG_LINK3">')
+    urdf = tmp_path / "robot.urdf"
+    urdf.write_text(text[:start] + text[start:].replace('<mass value="1.8"/>',
+                                                        '<mass value="1.8 kg"/>', 1))
+    (tmp_path / "meshes").symlink_to(config.urdf_path.parent / "meshes")
+    with pytest.raises(InputError) as err:
+        build_world(urdf, config, OBSTACLE, 0.8, 0.001)
+    message = str(err.value)
+    assert message.startswith(f"{urdf}: link RLEG_LINK3: expected the same mass"), message
+    assert "RLEG_LINK3 1.8 kg in PyBullet, 0 kg in Pinocchio" in message
+    assert "58 kg in PyBullet, 56.2 kg in Pinocchio" in message and "\n" not in message
+
+
+def test_masses_are_compared_body_by_body_as_pinocchio_merges_fixed_links():
+    """A body Pinocchio merges (a foot and the sole link fixed to it) weighs its PyBullet
+    links' sum; a body off by more than the tolerance, or a link PyBullet loads that is in
+    none of Pinocchio's bodies, is named with both masses."""
+    pinocchio = {("WAIST",): 6.5, ("RLEG_LINK5", "RLEG_SOLE"): 0.8}
+    bullet = {"WAIST": 6.5, "RLEG_LINK5": 0.75, "RLEG_SOLE": 0.05}
+    assert mass_differences(bullet, pinocchio) == ()
+    near = dict(bullet, WAIST=6.5 * (1.0 + 0.5 * MASS_TOLERANCE))
+    assert mass_differences(near, pinocchio) == ()
+    off = dict(bullet, RLEG_SOLE=0.05 + 3.0 * MASS_TOLERANCE)
+    assert mass_differences(off, pinocchio) == (
+        MassDifference(("RLEG_LINK5", "RLEG_SOLE"), pytest.approx(0.8 + 3.0 * MASS_TOLERANCE),
+                       0.8),)
+    extra = dict(bullet, HAND=1.0)
+    assert mass_differences(extra, pinocchio) == (MassDifference(("HAND",), 1.0, 0.0),)
 
 
 def test_sole_frames_made_on_the_ankle_links_are_where_the_urdfs_were(tmp_path):
