@@ -14,9 +14,13 @@ from ..errors import InputError
 
 
 def read_description(urdf: Path) -> yourdfpy.URDF:
-    """The URDF's links and joints as yourdfpy reads them, no mesh loaded."""
-    return yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
-                              build_collision_scene_graph=False, load_collision_meshes=False)
+    """The URDF's links and joints as yourdfpy reads them, no mesh loaded. InputError naming
+    the URDF when it is not one (yourdfpy's TypeError or ValueError, lxml's SyntaxError)."""
+    try:
+        return yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
+                                  build_collision_scene_graph=False, load_collision_meshes=False)
+    except (OSError, SyntaxError, TypeError, ValueError) as exc:
+        raise InputError(urdf, "", "a URDF file yourdfpy can read", str(exc)) from None
 
 
 def has_collision_geometry(robot: yourdfpy.URDF, link: str) -> bool:

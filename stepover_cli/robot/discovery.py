@@ -180,7 +180,8 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     guesses += sole_guesses
     layout = layout_fields(shank_leg_layout(urdf, described, feet["right"].shank_link))
     guesses.append(Guess("leg_layout", "the convex outline of the right shank's collision "
-                         "geometry in its sagittal plane"))
+                         "geometry in its sagittal plane (left out, the loader derives the "
+                         "same)"))
     half_sitting = _half_sitting(tree, legs, upper, srdf, guesses)
     standing_q = _half_sitting_q(tree, legs, upper, half_sitting)
     near = _arms_near_the_body(urdf, tree, legs, upper, standing_q)

@@ -174,5 +174,6 @@ def test_a_shank_without_collision_geometry_needs_a_leg_layout(tmp_path):
     done = subprocess.run([sys.executable, "-m", "stepover_cli", "plan", "paper-15x5",
                            "--robot", str(path), "-o", str(tmp_path / "motion")],
                           capture_output=True, text=True, check=False)
-    assert done.returncode == 2 and done.stderr.strip().splitlines() == [f"stepover: {message}"], done.stderr
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.strip().splitlines() == [f"stepover: {message}"], done.stderr
     assert not (tmp_path / "motion").exists()
