@@ -10,6 +10,8 @@ import numpy as np
 
 from ..errors import InputError
 from . import packages
+from .collision_geometry import has_collision_geometry, read_description
+from .leg_layout import LegLayout, shank_leg_layout
 from .schema import from_mapping, spec
 from .yaml_input import read_yaml
 
@@ -73,17 +75,6 @@ class Sole:
         return (other.heel_to_ankle <= self.heel_to_ankle + SOLE_LENGTH_TOLERANCE
                 and other.ankle_to_tip <= self.ankle_to_tip + SOLE_LENGTH_TOLERANCE
                 and other.width <= self.width + SOLE_LENGTH_TOLERANCE)
-
-
-@dataclass(frozen=True)
-class LegLayout:
-    """Guan et al.'s leg layout: (x, z) points in the shank frame (origin on the knee axis).
-
-    ``shin`` is the polyline in front of the shank (p1..p4), ``calf`` behind it (p5..p7).
-    """
-
-    shin: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
-    calf: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
 
 
 @dataclass(frozen=True)
@@ -199,12 +190,9 @@ def load_robot_config(path: str | Path) -> RobotConfig:
 
 def _derived_leg_layout(robot: RobotConfig, path: Path) -> LegLayout:
     """The leg layout robot.yaml leaves out: from the collision geometry of the right leg's
-    shank link, as `stepover robot init` derives it (robot/leg_layout.py; both shanks of a
-    humanoid have one sagittal outline). InputError naming robot.yaml and ``leg_layout``
-    when that link has no collision geometry."""
-    from ..robot.collision_geometry import has_collision_geometry, read_description
-    from ..robot.leg_layout import shank_leg_layout  # here: the robot layer imports this module
-
+    shank link, as `stepover robot init` derives it (config/leg_layout.py; the planner takes
+    one layout for both legs). InputError naming robot.yaml and ``leg_layout`` when that
+    link has no collision geometry."""
     urdf = robot.urdf_path
     described = read_description(urdf)
     shank = robot.right_leg.shank_link

@@ -13,7 +13,7 @@ collision geometry (yourdfpy, trimesh), everything robot.yaml holds is found or 
   foot's collision geometry bounded in the sole frame), the shank link (the knee's child)
   and the leg layout of eqs. (2)-(4) (the convex outline of the shank's collision geometry
   in its sagittal plane, split at its top and bottom into the front shin and the rear calf
-  polylines: robot/leg_layout.py, which the robot.yaml loader runs too when ``leg_layout``
+  polylines: config/leg_layout.py, which the robot.yaml loader runs too when ``leg_layout``
   is left out);
 - the chest (the joints between the root and where the head and arms branch), the head and
   the arms (the chains to the highest link and to the other two leaves either side);
@@ -40,10 +40,10 @@ import yourdfpy
 from scipy.spatial import ConvexHull, QhullError
 
 from ..config import packages
+from ..config.collision_geometry import collision_points, read_description
+from ..config.leg_layout import layout_fields, shank_leg_layout
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
-from .collision_geometry import collision_points, read_description
-from .leg_layout import layout_fields, shank_leg_layout
 from .roles import leg_roles, shoulder_pitch
 
 SAME_ANGLE_DEG = 1e-3

@@ -1,4 +1,4 @@
-"""The leg layout from a shank's collision geometry (robot/leg_layout.py): an outline that
+"""The leg layout from a shank's collision geometry (config/leg_layout.py): an outline that
 holds the shank, the shin in front from the top down and the calf behind from the bottom up."""
 
 from pathlib import Path
@@ -8,8 +8,8 @@ import pytest
 import shapely
 
 from stepover_cli.config import resolve_robot
-from stepover_cli.robot.collision_geometry import collision_points, read_description
-from stepover_cli.robot.leg_layout import LAYOUT_DIGITS, OUTLINE_TOLERANCE, shank_leg_layout
+from stepover_cli.config.collision_geometry import collision_points, read_description
+from stepover_cli.config.leg_layout import LAYOUT_DIGITS, OUTLINE_TOLERANCE, shank_leg_layout
 
 ROUNDING = 10.0 ** -LAYOUT_DIGITS
 

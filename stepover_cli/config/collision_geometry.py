@@ -9,8 +9,8 @@ import numpy as np
 import trimesh
 import yourdfpy
 
-from ..config import packages
 from ..errors import InputError
+from . import packages
 
 
 def read_description(urdf: Path) -> yourdfpy.URDF:

@@ -9,19 +9,31 @@ axis), m, rounded to ``LAYOUT_DIGITS`` decimals as robot.yaml holds them.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import yourdfpy
 from scipy.spatial import ConvexHull
 
-from ..config.robot_config import LegLayout
 from .collision_geometry import collision_points
+from .schema import spec
 
 OUTLINE_TOLERANCE = 0.002
 """m: points of the shank's outline within this of the line through their neighbours go."""
 LAYOUT_DIGITS = 6
 """Decimals (m) of the layout's points: micrometres, as robot init writes them."""
+
+
+@dataclass(frozen=True)
+class LegLayout:
+    """Guan et al.'s leg layout: (x, z) points in the shank frame (origin on the knee axis).
+
+    ``shin`` is the polyline in front of the shank (p1..p4), ``calf`` behind it (p5..p7).
+    """
+
+    shin: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
+    calf: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
 
 
 def shank_leg_layout(urdf: Path, robot: yourdfpy.URDF, shank_link: str) -> LegLayout:
