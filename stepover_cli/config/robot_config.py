@@ -10,6 +10,8 @@ import numpy as np
 
 from ..errors import InputError
 from . import packages
+from .collision_geometry import has_collision_geometry, read_description
+from .leg_layout import LegLayout, shank_leg_layout
 from .schema import from_mapping, spec
 from .yaml_input import read_yaml
 
@@ -76,17 +78,6 @@ class Sole:
 
 
 @dataclass(frozen=True)
-class LegLayout:
-    """Guan et al.'s leg layout: (x, z) points in the shank frame (origin on the knee axis).
-
-    ``shin`` is the polyline in front of the shank (p1..p4), ``calf`` behind it (p5..p7).
-    """
-
-    shin: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
-    calf: tuple[tuple[float, float], ...] = spec(doc="a list of [x, z] points in metres")
-
-
-@dataclass(frozen=True)
 class HalfSitting:
     """The half-sitting posture, per group of joints, in the order of the group's joints:
     ``leg`` for both legs, or ``right_leg`` and ``left_leg`` each its own."""
@@ -107,7 +98,9 @@ class HalfSitting:
 
 @dataclass(frozen=True)
 class RobotConfig:
-    """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder."""
+    """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder.
+    ``leg_layout`` is never None once loaded (``load_robot_config`` derives it when robot.yaml
+    leaves it out)."""
 
     name: str = spec()
     urdf: str = spec(doc="the URDF file: relative to robot.yaml, absolute, or a "
@@ -121,9 +114,11 @@ class RobotConfig:
     left_arm: tuple[str, ...] = spec(doc="the left arm joints, from the shoulder")
     sole: Sole = spec()
     ankle_height: float = spec(check="positive", doc="a positive length in metres")
-    leg_layout: LegLayout = spec()
     knee_min: float = spec(deg=True, check="non_negative", doc="an angle >= 0 in degrees")
     half_sitting_deg: HalfSitting = spec()
+    leg_layout: LegLayout | None = spec(None, doc="{shin: [[x, z], ...], calf: [[x, z], "
+                                        "...]} in metres, or left out: derived from the "
+                                        "right shank's collision geometry by the loader")
     support: Sole | None = spec(None, doc="null (the sole rectangle), or the support polygon's "
                                 "rectangle in the sole frame: length, width, heel_to_ankle, "
                                 "ankle_to_tip, inside the sole's")
@@ -188,7 +183,25 @@ def load_robot_config(path: str | Path) -> RobotConfig:
     if not robot.urdf_path.is_file():
         raise InputError(path, "urdf", "an existing URDF file (a package:// URI: a file of an "
                          "installed package)", str(robot.urdf))
+    if robot.leg_layout is None:
+        robot = replace(robot, leg_layout=_derived_leg_layout(robot, path))
     return robot
+
+
+def _derived_leg_layout(robot: RobotConfig, path: Path) -> LegLayout:
+    """The leg layout robot.yaml leaves out: from the collision geometry of the right leg's
+    shank link, as `stepover robot init` derives it (config/leg_layout.py; the planner takes
+    one layout for both legs). InputError naming robot.yaml and ``leg_layout`` when that
+    link has no collision geometry."""
+    urdf = robot.urdf_path
+    described = read_description(urdf)
+    shank = robot.right_leg.shank_link
+    if shank not in described.link_map:
+        raise InputError(path, "right_leg.shank_link", f"a link of {urdf.name}", shank)
+    if not has_collision_geometry(described, shank):
+        raise InputError(path, "leg_layout", "shin and calf points, or collision geometry on "
+                         f"the shank link {shank} of {urdf.name} to derive them from", "none")
+    return shank_leg_layout(urdf, described, shank)
 
 
 def _sole_named(leg: Leg, side: str, path: Path) -> Leg:
