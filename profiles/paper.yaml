@@ -93,6 +93,18 @@ step_over:                    # sections III-B and IV
     waist_yaw_deg: 35.0       # in place of step_over.waist_yaw_deg (chosen: with 25 deg the
                               # rear shank comes 5 mm inside the safety box in the double
                               # support; HRP-2's chest yaw turns +-45 deg)
+  zmp_lead: [0.0, 0.0]        # m the ZMP goes forward along the rear foot while the first
+                              # leg swings, and back along the front foot while the second
+                              # swings, from the sole's middle (the adaptive motion sets it,
+                              # wide below)
+  wide:                       # obstacles at least this wide lead the ZMP through the
+                              # step-over (planner/adaptation.py: for_obstacle)
+    width: 0.15               # m of O_w (null: none; chosen: between the 0.10 m and 0.20 m
+                              # widths of the envelope)
+    zmp_lead: [0.06, 0.06]    # in place of step_over.zmp_lead (chosen: over 0.20 m the step
+                              # is 0.50 m long and, the ZMP in the middle of each foot, the
+                              # hip is 0.45 m behind the first foot as it lands and as far
+                              # ahead of the second as it lifts off: both legs overstretch)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m (HRP-2's generator; null: the robot's leg length, thigh +
                               # shank, times 1.0, HRP-2's 0.60 m over its 0.60 m leg)

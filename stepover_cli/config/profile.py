@@ -123,6 +123,18 @@ class TallObstacleSettings:
 
 
 @dataclass(frozen=True)
+class WideObstacleSettings:
+    """The step-over of an obstacle at least ``width`` wide (O_w; null: none is): its
+    ZMP led by ``zmp_lead`` in place of the step-over's own (planner/adaptation.py:
+    for_obstacle)."""
+
+    width: float | None = spec(0.15, check="positive", maximum=MAX_LENGTH,
+                               doc="null, or a positive length in metres")
+    zmp_lead: tuple[float, float] = spec((0.06, 0.06), check="non_negative",
+                                         maximum=MAX_LENGTH, doc="two lengths >= 0 in metres")
+
+
+@dataclass(frozen=True)
 class StepOverSettings:
     """The step-over steps (sections III-B and IV)."""
 
@@ -147,6 +159,9 @@ class StepOverSettings:
     lift_point: tuple[float, float, float] = spec((0.3, 0.06, 0.54), check="non_negative",
                                                   doc="three numbers >= 0")
     tall: TallObstacleSettings = field(default_factory=TallObstacleSettings)
+    zmp_lead: tuple[float, float] = spec((0.0, 0.0), check="non_negative", maximum=MAX_LENGTH,
+                                         doc="two lengths >= 0 in metres")
+    wide: WideObstacleSettings = field(default_factory=WideObstacleSettings)
 
 
 @dataclass(frozen=True)

@@ -36,6 +36,11 @@ the effective profile written beside a motion plans the same motion again:
 - **A tall obstacle's timing and waist turn** (``step_over.tall``). From ``tall.height`` on,
   the step-over steps last ``tall.single_support`` and the waist turns by ``tall.waist_yaw``
   (``for_obstacle``), before the double support is searched.
+- **A wide obstacle's ZMP lead** (``step_over.wide``). From ``wide.width`` on, the ZMP of the
+  step-over single supports is led by ``wide.zmp_lead`` (``step_over.zmp_lead``: forward
+  on the rear foot while the first leg swings, back on the front foot while the second
+  swings), so that the hip comes nearer to the landing foot and stays nearer to the lifting
+  one (``for_obstacle``).
 
 Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
 above the ground z = 0.
@@ -86,22 +91,32 @@ SPEED_AIM = 0.97
 neighbours' new durations also change its spline (chosen)."""
 
 
-def for_obstacle(profile: Profile, obstacle_height: float) -> Profile:
+def for_obstacle(profile: Profile, obstacle_height: float, obstacle_width: float) -> Profile:
     """``profile`` with its step-over's single support and waist turn those of
     ``step_over.tall`` when the obstacle is at least ``tall.height`` high
-    (``obstacle_height``, O_h, m); unchanged otherwise.
+    (``obstacle_height``, O_h, m), and its ZMP lead that of ``step_over.wide`` when it is at
+    least ``wide.width`` wide (``obstacle_width``, O_w, m); unchanged otherwise.
 
     The paper tunes its parameters by hand around the 0.15 m obstacle and notes that "some
-    rules for proper parameter selection still have to be developed" (section IV); this is
-    one such rule. Over 0.20 m, with the 1.5 s and 25 deg of the 0.15 m motion, the rear
+    rules for proper parameter selection still have to be developed" (section IV); these are
+    two such rules. Over 0.20 m, with the 1.5 s and 25 deg of the 0.15 m motion, the rear
     shank comes inside the safety box in the double support (the waist, turned further,
     takes the rear hip back) and the second leg's joints all reach the speed reserve (a
-    longer swing gives eq. (R) the time it needs)."""
-    over, tall = profile.step_over, profile.step_over.tall
-    if tall.height is None or obstacle_height < tall.height:
-        return profile
-    return dataclasses.replace(profile, step_over=dataclasses.replace(
-        over, single_support=tall.single_support, waist_yaw=tall.waist_yaw))
+    longer swing gives eq. (R) the time it needs). Over a wide obstacle the step over it is
+    long (0.50 m over 0.20 m with the margins, against 0.40 m over 0.05 m) and the hip, with
+    the ZMP in the middle of each stance foot, is still about 0.45 m behind the first foot
+    when it lands and as far ahead of the second when it lifts off: both legs overstretch
+    (section IV: the hip must lead through the landing); the ZMP led forward on the rear
+    foot and held back on the front one brings the hip nearer to both
+    (footsteps.zmp_reference)."""
+    over, tall, wide = profile.step_over, profile.step_over.tall, profile.step_over.wide
+    if tall.height is not None and obstacle_height >= tall.height:
+        over = dataclasses.replace(over, single_support=tall.single_support,
+                                   waist_yaw=tall.waist_yaw)
+    if wide.width is not None and obstacle_width >= wide.width:
+        over = dataclasses.replace(over, zmp_lead=wide.zmp_lead)
+    return profile if over == profile.step_over else dataclasses.replace(profile,
+                                                                          step_over=over)
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,

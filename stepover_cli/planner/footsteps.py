@@ -159,14 +159,20 @@ def zmp_point(foot: Foothold, offset_x: float) -> np.ndarray:
 
 
 def zmp_reference(plan: FootstepPlan, times: np.ndarray, sole_centre_x: float,
-                  centre_on_step_over: bool, zmp_shift: float) -> np.ndarray:
+                  centre_on_step_over: bool, zmp_shift: float,
+                  lead: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
     """Desired ZMP (N, 2), world frame: on the stance foot during single support, moving
     linearly between feet during double support; from and back to midway between the feet at
     the start and the end, shifting over ``zmp_shift`` s (at most half the standing time; the
     standing time before it should be at least the preview window, so that the robot starts
-    from rest)."""
+    from rest). ``lead`` (m): how far the ZMP of over1 goes forward along its stance (rear)
+    foot and that of over2 back along its stance (front) foot, from where it would be: the
+    preview-controlled CoM, and the hip with it, then comes nearer to the foot landing
+    beyond the obstacle and stays nearer to the one lifting off behind it."""
     offset = {s.kind: (sole_centre_x if centre_on_step_over and s.kind in STEP_OVER_KINDS
                        else 0.0) for s in plan.steps}
+    offset["over1"] += lead[0]
+    offset["over2"] -= lead[1]
     points = [zmp_point(s.stance, offset[s.kind]) for s in plan.steps]
     start_mid = 0.5 * (plan.initial["right"].xy + plan.initial["left"].xy)
     final = plan.final

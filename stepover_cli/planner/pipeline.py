@@ -18,7 +18,7 @@ import numpy as np
 from ..config import Obstacle, Profile
 from ..config.profile import PreviewSettings
 from ..config.robot_config import Sole
-from ..errors import InfeasibleError, SolverError, StepoverError
+from ..errors import InfeasibleError, InputError, SolverError, StepoverError
 from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
@@ -250,7 +250,7 @@ def reference(robot: Robot, profile: Profile, box: SafetyBox, ds: DoubleSupport,
     pre, walk, over, sole = profile.preview, profile.walking, profile.step_over, robot.config.sole
     times = sample_times(steps, pre, pad)
     zmp = zmp_reference(steps, times, robot.config.support_polygon.centre_x,
-                        over.zmp_at_sole_centre, walk.zmp_shift)
+                        over.zmp_at_sole_centre, walk.zmp_shift, over.zmp_lead)
     feet = feet_motion(steps, times, box, sole, walk.step_height, over)
     body = body_motion(steps, times, feet, walking_root_height, ds.root_height - over.root_drop,
                        ds.waist_yaw - box.yaw, over.chest_pitch,
@@ -322,7 +322,8 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     check_stance_width(robot.config.sole, profile.walking.step_width,
                        profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)
-    profile = for_obstacle(profile, obstacle.height)
+    profile = for_obstacle(profile, obstacle.height, obstacle.width)
+    check_zmp_lead(robot.config.support_polygon, profile)
     crossing = crossing_frame(obstacle, profile, robot.config.sole)
     still = standing(robot)
     preview = gains(profile.preview)
@@ -576,6 +577,23 @@ def pinned(profile: Profile, ds: DoubleSupport) -> Profile:
     """``profile`` with the double support ``ds`` pinned: planning with it tries ``ds`` alone."""
     return dataclasses.replace(profile, feasibility=dataclasses.replace(
         profile.feasibility, step_length=ds.step_length, root_height=ds.root_height))
+
+
+def check_zmp_lead(support: Sole, profile: Profile) -> None:
+    """InputError naming ``step_over.zmp_lead`` (or ``step_over.wide.zmp_lead``) when the
+    ZMP it leads leaves the ``support`` polygon (sole frame: forward of the tip on the rear
+    foot, behind the heel on the front one)."""
+    over = profile.step_over
+    base = support.centre_x if over.zmp_at_sole_centre else 0.0
+    forward, back = over.zmp_lead
+    if base + forward < support.ankle_to_tip and base - back > -support.heel_to_ankle:
+        return
+    field = ("step_over.wide.zmp_lead" if over.zmp_lead == over.wide.zmp_lead != (0.0, 0.0)
+             else "step_over.zmp_lead")
+    raise InputError(profile.source, field,
+                     f"a lead keeping the ZMP on the support polygon (at most "
+                     f"{support.ankle_to_tip - base:.3f} m forward, "
+                     f"{support.heel_to_ankle + base:.3f} m back)", over.zmp_lead)
 
 
 def check_joint_limits(robot: Robot, q: np.ndarray, times: np.ndarray, reserve: float) -> None:
