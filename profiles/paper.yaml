@@ -101,10 +101,12 @@ step_over:                    # sections III-B and IV
                               # step-over (planner/adaptation.py: for_obstacle)
     width: 0.15               # m of O_w (null: none; chosen: between the 0.10 m and 0.20 m
                               # widths of the envelope)
-    zmp_lead: [0.06, 0.06]    # in place of step_over.zmp_lead (chosen: over 0.20 m the step
+    zmp_lead: [0.06, 0.08]    # in place of step_over.zmp_lead (chosen: over 0.20 m the step
                               # is 0.50 m long and, the ZMP in the middle of each foot, the
                               # hip is 0.45 m behind the first foot as it lands and as far
-                              # ahead of the second as it lifts off: both legs overstretch)
+                              # ahead of the second as it lifts off: both legs overstretch;
+                              # [0.06, 0.06] steps over 0.02-0.10 m x 0.20 m too, but not
+                              # 0.15 m x 0.15 m)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m (HRP-2's generator; null: the robot's leg length, thigh +
                               # shank, times 1.0, HRP-2's 0.60 m over its 0.60 m leg)

@@ -130,7 +130,7 @@ class WideObstacleSettings:
 
     width: float | None = spec(0.15, check="positive", maximum=MAX_LENGTH,
                                doc="null, or a positive length in metres")
-    zmp_lead: tuple[float, float] = spec((0.06, 0.06), check="non_negative",
+    zmp_lead: tuple[float, float] = spec((0.06, 0.08), check="non_negative",
                                          maximum=MAX_LENGTH, doc="two lengths >= 0 in metres")
 
 

@@ -300,7 +300,7 @@ PAPER_SIMULATION = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 
 def test_obstacles_from_the_tall_height_on_take_the_tall_step_over():
     tall = PAPER.step_over.tall
     for height, changed in ((tall.height - 1e-3, False), (tall.height, True), (0.25, True)):
-        over = for_obstacle(PAPER, height).step_over
+        over = for_obstacle(PAPER, height, 0.05).step_over
         assert (over.single_support, over.waist_yaw) == (
             (tall.single_support, tall.waist_yaw) if changed
             else (PAPER.step_over.single_support, PAPER.step_over.waist_yaw))
@@ -308,7 +308,73 @@ def test_obstacles_from_the_tall_height_on_take_the_tall_step_over():
                                    waist_yaw=PAPER.step_over.waist_yaw) == PAPER.step_over
     never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
         PAPER.step_over, tall=dataclasses.replace(tall, height=None)))
-    assert for_obstacle(never, 0.25) == never
+    assert for_obstacle(never, 0.25, 0.05) == never
+
+
+def test_obstacles_from_the_wide_width_on_lead_the_zmp_and_nothing_else():
+    wide = PAPER.step_over.wide
+    assert PAPER.step_over.zmp_lead == (0.0, 0.0)
+    for width, changed in ((wide.width - 1e-3, False), (wide.width, True), (0.30, True)):
+        over = for_obstacle(PAPER, 0.05, width).step_over
+        assert over.zmp_lead == (wide.zmp_lead if changed else (0.0, 0.0))
+        assert dataclasses.replace(over, zmp_lead=(0.0, 0.0)) == PAPER.step_over
+    both = for_obstacle(PAPER, 0.25, 0.30).step_over
+    assert (both.single_support, both.zmp_lead) == (PAPER.step_over.tall.single_support,
+                                                    wide.zmp_lead)
+    never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
+        PAPER.step_over, wide=dataclasses.replace(wide, width=None)))
+    assert for_obstacle(never, 0.05, 0.30) == never
+    led = for_obstacle(PAPER, 0.05, 0.30)
+    assert for_obstacle(led, 0.05, 0.30) == led
+
+
+WIDE_LOW = Obstacle(height=0.02, width=0.20, length=1.0, position=(0.8, 0.0))
+"""A low, wide obstacle: the step over it is 0.50 m long (0.26 m with its margins)."""
+
+
+def test_a_wide_obstacle_plans_with_the_hip_led_over_the_landing_foot(hrp2):
+    """Over 0.02 m x 0.20 m the ZMP is led forward on the rear foot while the first leg
+    swings and back on the front foot while the second swings (the paper profile's 0.06 m and
+    0.08 m), inside the support polygon; the hip is then
+    within reach of the landing foot at touch-down and of the lifting foot at lift-off, both
+    knees stay above q_min, every leg joint keeps the speed reserve. With the ZMP in the
+    middle of each foot (no wide-obstacle rule) the same obstacle is refused."""
+    made = pipeline.plan_motion(hrp2, WIDE_LOW, PAPER)
+    over = made.profile.step_over
+    assert over.zmp_lead == over.wide.zmp_lead
+    m, sole = made.motion, hrp2.config.support_polygon
+    for kind, sign in (("over1", 1.0), ("over2", -1.0)):
+        step = made.footsteps.step(kind)
+        inside = (m.times > step.t_start + 1e-9) & (m.times < step.t_end - 1e-9)
+        along = (m.zmp_ref[inside] - step.stance.xy) @ [math.cos(step.stance.yaw),
+                                                       math.sin(step.stance.yaw)]
+        lead = over.zmp_lead[0] if kind == "over1" else over.zmp_lead[1]
+        assert along == pytest.approx(sole.centre_x + sign * lead, abs=1e-9)
+        assert (along < sole.ankle_to_tip).all() and (along > -sole.heel_to_ankle).all()
+    for side, knee in m.knee.items():
+        assert knee.min() >= hrp2.config.knee_min - 1e-6
+    speed = np.abs(np.gradient(m.joints, m.times, axis=0))
+    reserve = PAPER.verify.joint_utilisation_max
+    assert np.all(speed <= reserve * hrp2.model.velocityLimit[hrp2.v_index] + 1e-9)
+    centred = dataclasses.replace(PAPER, step_over=dataclasses.replace(
+        PAPER.step_over, wide=dataclasses.replace(PAPER.step_over.wide, width=None)))
+    with pytest.raises(InfeasibleError):
+        pipeline.plan_motion(hrp2, WIDE_LOW, centred)
+
+
+def test_a_lead_taking_the_zmp_off_the_foot_is_refused_as_input(hrp2):
+    from stepover_cli.errors import InputError
+
+    sole = hrp2.config.support_polygon
+    too_far = dataclasses.replace(PAPER, step_over=dataclasses.replace(
+        PAPER.step_over, wide=dataclasses.replace(
+            PAPER.step_over.wide, zmp_lead=(sole.ankle_to_tip - sole.centre_x, 0.0))))
+    with pytest.raises(InputError, match="step_over.wide.zmp_lead"):
+        pipeline.plan_motion(hrp2, WIDE_LOW, too_far)
+    back = dataclasses.replace(PAPER, step_over=dataclasses.replace(
+        PAPER.step_over, zmp_lead=(0.0, sole.heel_to_ankle + sole.centre_x + 1e-3)))
+    with pytest.raises(InputError, match="step_over.zmp_lead"):
+        pipeline.plan_motion(hrp2, LOW, back)
 
 
 def test_the_papers_simulation_result_plans_with_the_second_foot_rising_behind_itself(hrp2):

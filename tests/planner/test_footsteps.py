@@ -69,6 +69,27 @@ def test_zmp_reference_is_continuous_and_starts_and_ends_between_the_feet():
     assert np.abs(zmp[t < 1.6]).max() == 0.0
 
 
+@pytest.mark.parametrize("yaw", [0.0, math.radians(20)])
+def test_zmp_lead_moves_the_step_over_zmp_along_its_stance_foot(yaw):
+    """The lead takes over1's ZMP forward along the rear (stance) foot and over2's back
+    along the front one, by exactly the lead through each single support; outside the two
+    step-over steps and their double supports the reference is unchanged."""
+    plan = footsteps(double_support(yaw=yaw))
+    t = np.arange(0.0, plan.duration + 1e-9, 0.005)
+    centred = zmp_reference(plan, t, 0.02, True, ZMP_SHIFT)
+    led = zmp_reference(plan, t, 0.02, True, ZMP_SHIFT, (0.06, 0.04))
+    heading = np.array([math.cos(yaw), math.sin(yaw)])
+    moved = np.zeros(len(t), dtype=bool)
+    for kind, lead in (("over1", 0.06), ("over2", -0.04)):
+        step = plan.step(kind)
+        inside = (t >= step.t_start) & (t <= step.t_end)
+        assert led[inside] - centred[inside] == pytest.approx(
+            np.tile(lead * heading, (inside.sum(), 1)), abs=1e-12)
+        moved |= (t > step.t_start - OVER.double_support) & (t < step.t_end
+                                                              + OVER.double_support)
+    assert np.array_equal(led[~moved], centred[~moved])
+
+
 def test_obstacle_behind_the_start_is_refused():
     with pytest.raises(InfeasibleError, match="too close"):
         footsteps(double_support(rear_x=-0.3))
