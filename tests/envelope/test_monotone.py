@@ -1,5 +1,5 @@
 """The envelope is monotone: an obstacle no larger in any dimension than one that plans also
-plans (issue 11's property), on the shipped HRP-2 model with the paper profile.
+plans, on the shipped HRP-2 model with the paper profile.
 
 Each example plans a larger obstacle and a smaller one beside it on the same path; the
 examples are derandomised so a run of the suite is repeatable. The listed ones: a low box as
