@@ -1,21 +1,29 @@
 """A URDF's collision geometry as points: the vertices of each link's <collision> shapes
-(boxes, cylinders, spheres and meshes, through yourdfpy and trimesh), in the link's frame."""
+(boxes, cylinders, spheres and meshes, through yourdfpy and trimesh), in the link's frame.
+
+yourdfpy and trimesh (0.6 s of imports, with SciPy's spatial module) are imported when a
+URDF is first read here: a robot.yaml that gives its leg layout never needs them."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import trimesh
-import yourdfpy
 
 from ..errors import InputError
 from . import packages
+
+if TYPE_CHECKING:
+    import trimesh
+    import yourdfpy
 
 
 def read_description(urdf: Path) -> yourdfpy.URDF:
     """The URDF's links and joints as yourdfpy reads them, no mesh loaded. InputError naming
     the URDF when it is not one (yourdfpy's TypeError or ValueError, lxml's SyntaxError)."""
+    import yourdfpy
+
     try:
         return yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False,
                                   build_collision_scene_graph=False, load_collision_meshes=False)
@@ -41,6 +49,8 @@ def collision_points(urdf: Path, robot: yourdfpy.URDF, links: tuple[str, ...]) -
 
 
 def _mesh(urdf: Path, geometry: yourdfpy.Geometry) -> trimesh.Trimesh:
+    import trimesh
+
     if geometry.box is not None:
         return trimesh.creation.box(extents=geometry.box.size)
     if geometry.cylinder is not None:

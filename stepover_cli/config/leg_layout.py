@@ -11,13 +11,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import yourdfpy
-from scipy.spatial import ConvexHull
 
 from .collision_geometry import collision_points
 from .schema import spec
+
+if TYPE_CHECKING:
+    import yourdfpy
 
 OUTLINE_TOLERANCE = 0.002
 """m: points of the shank's outline within this of the line through their neighbours go."""
@@ -66,6 +68,8 @@ def _points(xz: np.ndarray) -> tuple[tuple[float, float], ...]:
 def _convex_outline(xz: np.ndarray) -> np.ndarray:
     """The convex hull (K, 2) of points, counter-clockwise, simplified: the point nearest to
     the chord of its two neighbours goes while it is within OUTLINE_TOLERANCE of it."""
+    from scipy.spatial import ConvexHull  # qhull: only when a layout is derived
+
     hull = list(xz[ConvexHull(xz).vertices])
     while len(hull) > 3:
         offsets = [_chord_offset(hull[i - 1], hull[i], hull[(i + 1) % len(hull)])
