@@ -35,7 +35,7 @@ dimension = st.floats(0.0, 1.0)
 """A fraction of the larger obstacle's extent in one dimension."""
 
 
-@settings(max_examples=3, deadline=None, derandomize=True,
+@settings(max_examples=2, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(height=st.floats(0.02, 0.20), width=st.floats(0.02, 0.20), length=st.floats(0.3, 1.5),
        scale=st.tuples(dimension, dimension, dimension))

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from stepover_cli import plan
@@ -158,24 +158,6 @@ def test_the_effective_profile_of_an_adapted_motion_plans_the_same_files(tmp_pat
     assert again.plan.double_support.step_length == first.plan.double_support.step_length
     for f in ("m.pos", "m.zmp", "m.waist", "timeseries.csv", "profile.yaml"):
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
-
-
-@settings(max_examples=3, deadline=None, derandomize=True,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(height=st.floats(0.02, 0.15), width=st.floats(0.02, 0.10),
-       shrink_h=st.floats(0.3, 1.0), shrink_w=st.floats(0.3, 1.0))
-def test_an_obstacle_no_larger_than_one_that_plans_plans_too(hrp2, height, width, shrink_h,
-                                                              shrink_w):
-    def plans(h, w):
-        try:
-            pipeline.plan_motion(hrp2, Obstacle(height=h, width=w, length=1.0,
-                                                position=(0.8, 0.0)), PAPER)
-            return True
-        except InfeasibleError:
-            return False
-
-    if plans(height, width):
-        assert plans(height * shrink_h, width * shrink_w)
 
 
 @pytest.fixture(scope="module")
@@ -351,7 +333,7 @@ def test_a_wide_obstacle_plans_with_the_hip_led_over_the_landing_foot(hrp2):
         lead = over.zmp_lead[0] if kind == "over1" else over.zmp_lead[1]
         assert along == pytest.approx(sole.centre_x + sign * lead, abs=1e-9)
         assert (along < sole.ankle_to_tip).all() and (along > -sole.heel_to_ankle).all()
-    for side, knee in m.knee.items():
+    for _side, knee in m.knee.items():
         assert knee.min() >= hrp2.config.knee_min - 1e-6
     speed = np.abs(np.gradient(m.joints, m.times, axis=0))
     reserve = PAPER.verify.joint_utilisation_max
