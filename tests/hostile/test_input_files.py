@@ -50,7 +50,7 @@ def test_a_profile_asking_for_endless_work_is_refused(stepover, tmp_path, text, 
 
 
 def test_an_exponent_without_a_dot_is_a_number(stepover, obstacle_file, tmp_path):
-    path = obstacle_file(height="1e-9")
+    path = obstacle_file(height="1e-1")
     result = stepover("plan", path, "-o", tmp_path / "m", "--json")
-    assert result.exit_code in (0, 3), result.json
+    assert result.exit_code == 0, result.json
     assert "expected" not in result.stdout

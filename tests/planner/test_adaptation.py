@@ -341,7 +341,7 @@ def test_a_wide_obstacle_plans_with_the_hip_led_over_the_landing_foot(hrp2):
     centred = dataclasses.replace(PAPER, step_over=dataclasses.replace(
         PAPER.step_over, wide=dataclasses.replace(PAPER.step_over.wide, width=None)))
     with pytest.raises(InfeasibleError):
-        pipeline.plan_motion(hrp2, WIDE_LOW, centred)
+        pipeline.plan_motion(hrp2, WIDE_LOW, pipeline.pinned(centred, made.double_support))
 
 
 def test_a_lead_taking_the_zmp_off_the_foot_is_refused_as_input(hrp2):
@@ -363,7 +363,8 @@ def test_the_papers_simulation_result_plans_with_the_second_foot_rising_behind_i
     """Over 0.20 m x 0.05 m the second leg gets the lift point: its foot goes back behind its
     lift-off before P1, its shank and calf stay out of the safety box (1 mm of touching) from
     lift-off to P1, and every leg joint keeps the speed reserve. Without the lift point, or
-    with the 0.15 m motion's timing and waist turn, the same obstacle is refused."""
+    with the 0.15 m motion's timing and waist turn, the same obstacle is refused on the
+    double support the rules planned on."""
     made = pipeline.plan_motion(hrp2, PAPER_SIMULATION, PAPER)
     over = made.profile.step_over
     assert over.trailing.lift == PAPER.step_over.lift_point
@@ -386,8 +387,8 @@ def test_the_papers_simulation_result_plans_with_the_second_foot_rising_behind_i
                     dataclasses.replace(paper, tall=dataclasses.replace(paper.tall,
                                                                         height=None))):
         with pytest.raises(InfeasibleError):
-            pipeline.plan_motion(hrp2, PAPER_SIMULATION,
-                                 dataclasses.replace(PAPER, step_over=refused))
+            pipeline.plan_motion(hrp2, PAPER_SIMULATION, pipeline.pinned(
+                dataclasses.replace(PAPER, step_over=refused), made.double_support))
 
 
 def test_the_papers_own_obstacle_keeps_its_timing_waist_turn_and_second_swing(hrp2):
