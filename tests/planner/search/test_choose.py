@@ -14,14 +14,16 @@ PAPER_BOX = Obstacle(height=0.15, width=0.05, length=1.0, position=(0.8, 0.0))
 
 
 def quick(budget: int):
-    """The paper's profile with step-over steps of 0.8 s: every attempt turns a knee too
-    fast (tests/planner/test_pipeline.py); the adaptive motion's rounds off (a 0.8 s swing
-    has no time to share out, tests/planner/test_adaptation.py tests them)."""
+    """The paper's profile with step-over steps of 0.8 s: its attempts turn a knee too fast
+    (tests/planner/test_pipeline.py); the adaptive motion's rounds off (a 0.8 s swing has no
+    time to share out, tests/planner/test_adaptation.py tests them); four double supports
+    tried, and one in each trial."""
     paper = resolve_profile("paper")
     return dataclasses.replace(
         paper, step_over=dataclasses.replace(paper.step_over, single_support=0.8,
                                              adaptation_rounds=0),
-        search=dataclasses.replace(paper.search, budget=budget))
+        feasibility=dataclasses.replace(paper.feasibility, motion_attempts=4),
+        search=dataclasses.replace(paper.search, budget=budget, attempts=1))
 
 
 def test_a_motion_inside_every_bound_needs_no_search(hrp2):
