@@ -87,9 +87,10 @@ step_over:                    # sections III-B and IV
                               # waist turned further (planner/adaptation.py: for_obstacle)
     height: 0.18              # m of O_h (null: none; chosen: between the paper's 0.15 m
                               # experiment and its 0.20 m simulation)
-    single_support: 1.7       # s, in place of step_over.single_support (chosen: over 0.20 m
+    single_support: 1.8       # s, in place of step_over.single_support (chosen: over 0.20 m
                               # with 1.5 s the second leg's hip, knee and ankle all turn at
-                              # the 95 % reserve and eq. (R) has no time left to share)
+                              # the 95 % reserve and eq. (R) has no time left to share; with
+                              # 1.7 s a 0.02 m thin bar's rear shin comes 1.1 mm into the box)
     waist_yaw_deg: 35.0       # in place of step_over.waist_yaw_deg (chosen: with 25 deg the
                               # rear shank comes 5 mm inside the safety box in the double
                               # support; HRP-2's chest yaw turns +-45 deg)

@@ -118,7 +118,7 @@ class TallObstacleSettings:
 
     height: float | None = spec(0.18, check="positive", maximum=MAX_LENGTH,
                                 doc="null, or a positive length in metres")
-    single_support: float = duration(1.7)
+    single_support: float = duration(1.8)
     waist_yaw: float = spec(35.0, deg=True, doc="an angle in degrees")
 
 

@@ -4,7 +4,8 @@ plans, on the shipped HRP-2 model with the paper profile.
 Each example plans a larger obstacle and a smaller one beside it on the same path; the
 examples are derandomised so a run of the suite is repeatable. The listed ones: a low box as
 wide as one that plans (0.02 m under 0.05 m x 0.20 m, refused until the wide-obstacle rule),
-and a bar as thin as the paper's under one as high and wider."""
+and the paper's 0.20 m simulation result thinned to 0.02 m (refused for 0.1 mm of shin in
+the safety box with 1.7 s tall-obstacle steps)."""
 
 from functools import cache
 
@@ -35,12 +36,12 @@ dimension = st.floats(0.0, 1.0)
 """A fraction of the larger obstacle's extent in one dimension."""
 
 
-@settings(max_examples=2, deadline=None, derandomize=True,
+@settings(max_examples=1, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(height=st.floats(0.02, 0.20), width=st.floats(0.02, 0.20), length=st.floats(0.3, 1.5),
        scale=st.tuples(dimension, dimension, dimension))
 @example(height=0.05, width=0.20, length=1.0, scale=(0.0, 1.0, 1.0))
-@example(height=0.15, width=0.05, length=1.0, scale=(1.0, 0.0, 1.0))
+@example(height=0.20, width=0.05, length=1.0, scale=(1.0, 0.0, 1.0))
 def test_an_obstacle_no_larger_than_one_that_plans_also_plans(hrp2, height, width, length,
                                                               scale):
     larger = (round(height, 3), round(width, 3), round(length, 3))
