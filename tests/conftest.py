@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLES = ROOT / "samples"
@@ -21,6 +22,22 @@ def hrp2():
     from stepover_cli.robot import load_robot
 
     return load_robot(resolve_robot("hrp2"))
+
+
+@pytest.fixture
+def hrp2_yaml(tmp_path):
+    """A writer of HRP-2's robot.yaml edited by ``change`` (a function of its mapping), beside
+    HRP-2's URDF, into tmp_path; it returns the file's path."""
+    def write(change) -> Path:
+        config = yaml.safe_load((ROOT / "robots" / "hrp2" / "robot.yaml").read_text(
+            encoding="utf-8"))
+        config["urdf"] = str(ROOT / "robots" / "hrp2" / "hrp2.urdf")
+        change(config)
+        path = tmp_path / "robot.yaml"
+        path.write_text(yaml.safe_dump(config), encoding="utf-8")
+        return path
+
+    return write
 
 
 @pytest.fixture(scope="session")

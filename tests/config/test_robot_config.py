@@ -22,23 +22,14 @@ RIGHT = [1.0, -2.0, -26.0, 50.0, -24.0, 2.0]
 LEFT = [-1.0, 2.0, -27.0, 52.0, -25.0, -2.0]
 
 
-def robot_yaml(tmp_path: Path, change) -> Path:
-    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
-    config["urdf"] = str(HRP2_DIR / "hrp2.urdf")
-    change(config)
-    path = tmp_path / "robot.yaml"
-    path.write_text(yaml.safe_dump(config), encoding="utf-8")
-    return path
-
-
 def per_side(config):
     hs = config["half_sitting_deg"]
     del hs["leg"]
     hs["right_leg"], hs["left_leg"] = RIGHT, LEFT
 
 
-def test_each_leg_its_own_half_sitting(tmp_path):
-    robot = load_robot_config(robot_yaml(tmp_path, per_side))
+def test_each_leg_its_own_half_sitting(hrp2_yaml):
+    robot = load_robot_config(hrp2_yaml(per_side))
     angles = robot.half_sitting()
     for side, want in (("right", RIGHT), ("left", LEFT)):
         got = [angles[j] for j in robot.leg(side).joints]
@@ -69,26 +60,26 @@ def test_one_leg_list_is_both_legs():
                                  "ankle_to_tip": 0.1}), "support.length",
      "heel_to_ankle + ankle_to_tip"),
 ])
-def test_errors_name_the_file_and_the_field(tmp_path, change, field, words):
-    path = robot_yaml(tmp_path, change)
+def test_errors_name_the_file_and_the_field(hrp2_yaml, change, field, words):
+    path = hrp2_yaml(change)
     with pytest.raises(InputError) as err:
         load_robot_config(path)
     message = str(err.value)
     assert message.startswith(f"{path}: {field}: expected") and words in message, message
 
 
-def test_a_sole_frame_made_on_a_link_is_named_after_its_leg(tmp_path):
+def test_a_sole_frame_made_on_a_link_is_named_after_its_leg(hrp2_yaml):
     def mounted(config):
         for side in ("right", "left"):
             del config[f"{side}_leg"]["sole_frame"]
             config[f"{side}_leg"]["sole"] = {"link": "LINK", "offset": [0.0, 0.0, -0.1]}
 
-    robot = load_robot_config(robot_yaml(tmp_path, mounted))
+    robot = load_robot_config(hrp2_yaml(mounted))
     assert robot.right_leg.sole_frame == "right_leg_sole"
     assert robot.left_leg.sole.offset == (0.0, 0.0, -0.1)
 
 
-def test_a_zmp_on_the_footprint_but_off_the_support_polygon_is_refused(tmp_path):
+def test_a_zmp_on_the_footprint_but_off_the_support_polygon_is_refused(hrp2_yaml):
     """A support polygon 4 cm short of HRP-2's toe and 2 cm narrower each side: a ZMP 3 cm
     behind the toe is inside the footprint and outside the support polygon; the planner's
     support bound (planner/bounds.py) refuses it there, 1 cm outside, and keeps it inside
@@ -97,7 +88,7 @@ def test_a_zmp_on_the_footprint_but_off_the_support_polygon_is_refused(tmp_path)
         config["support"] = {"length": 0.20, "width": 0.10, "heel_to_ankle": 0.10,
                              "ankle_to_tip": 0.10}
 
-    robot = load_robot_config(robot_yaml(tmp_path, smaller))
+    robot = load_robot_config(hrp2_yaml(smaller))
     assert robot.support_polygon.ankle_to_tip == 0.10 and robot.sole.ankle_to_tip == 0.14
     own = load_robot_config(HRP2_DIR / "robot.yaml")
     assert own.support_polygon == own.sole

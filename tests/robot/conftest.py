@@ -28,30 +28,42 @@ ROLE_FIELDS = ("axis", "limit_deg", "velocity", "effort")
 """What a joint takes from its role; the rest (offset, mass, shapes) is its chain place's."""
 
 
-def reordered_robot(directory: Path, order: tuple[str, ...], knee_offset: float):
-    """HRP-2 with its legs' joints in ``order`` from the waist and the knee ``knee_offset``
-    (m) ahead: its model.yaml, URDF and robot.yaml written into ``directory``, loaded."""
+def hrp2_variant(directory: Path, name: str, edit_params, edit_config) -> Path:
+    """HRP-2 built with the project's URDF builder after ``edit_params`` changed its
+    model.yaml's leg chain and ``edit_config`` its robot.yaml's mapping (each called with the
+    mapping to change): model.yaml, ``name``.urdf and robot.yaml written into ``directory``;
+    returns the folder."""
     params = load_params(HRP2_DIR / "model.yaml")
-    leg = next(chain for chain in params["chains"] if chain["prefix"] == "LEG")
-    by_role = dict(zip(HRP2_ORDER, leg["joints"]))
-    joints = []
-    for place, role in zip(leg["joints"], order):
-        joints.append(dict(place, **{field: by_role[role][field] for field in ROLE_FIELDS}))
-    joints[3]["xyz"] = [knee_offset, 0.0, joints[3]["xyz"][2]]
-    joints[4]["xyz"] = [-knee_offset, 0.0, joints[4]["xyz"][2]]
-    leg["joints"] = joints
-    params["name"] = "reordered"
-    params["urdf_file"] = "reordered.urdf"
+    edit_params(next(chain for chain in params["chains"] if chain["prefix"] == "LEG"))
+    params.update(name=name, urdf_file=f"{name}.urdf")
     directory.mkdir(parents=True, exist_ok=True)
     (directory / "model.yaml").write_text(yaml.safe_dump(params), encoding="utf-8")
     write_robot(directory)
     config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
-    config.update(name="reordered", urdf="reordered.urdf")
-    for side in "RL":
-        names = [f"{side}LEG_JOINT{order.index(role)}" for role in HRP2_ORDER]
-        config[f"{'right' if side == 'R' else 'left'}_leg"]["joints"] = names
+    config.update(name=name, urdf=f"{name}.urdf")
+    edit_config(config)
     (directory / "robot.yaml").write_text(yaml.safe_dump(config), encoding="utf-8")
-    return load_robot(load_robot_config(directory / "robot.yaml"))
+    return directory
+
+
+def reordered_robot(directory: Path, order: tuple[str, ...], knee_offset: float):
+    """HRP-2 with its legs' joints in ``order`` from the waist and the knee ``knee_offset``
+    (m) ahead: its model.yaml, URDF and robot.yaml written into ``directory``, loaded."""
+    def reorder(leg):
+        by_role = dict(zip(HRP2_ORDER, leg["joints"]))
+        joints = [dict(place, **{field: by_role[role][field] for field in ROLE_FIELDS})
+                  for place, role in zip(leg["joints"], order)]
+        joints[3]["xyz"] = [knee_offset, 0.0, joints[3]["xyz"][2]]
+        joints[4]["xyz"] = [-knee_offset, 0.0, joints[4]["xyz"][2]]
+        leg["joints"] = joints
+
+    def rename(config):
+        for side in "RL":
+            names = [f"{side}LEG_JOINT{order.index(role)}" for role in HRP2_ORDER]
+            config[f"{'right' if side == 'R' else 'left'}_leg"]["joints"] = names
+
+    built = hrp2_variant(directory, "reordered", reorder, rename)
+    return load_robot(load_robot_config(built / "robot.yaml"))
 
 
 @pytest.fixture(scope="session")
@@ -76,22 +88,13 @@ def soleless_robot_dir(directory: Path) -> Path:
     """HRP-2 built without its sole links (RLEG_SOLE, LLEG_SOLE): its model.yaml and URDF
     written into ``directory`` with a robot.yaml that makes each sole frame on the ankle
     link, SOLE_OFFSET below it, as robot.yaml's ``sole: {link, offset}``."""
-    params = load_params(HRP2_DIR / "model.yaml")
-    leg = next(chain for chain in params["chains"] if chain["prefix"] == "LEG")
-    del leg["end_frame"]
-    params["name"] = "soleless"
-    params["urdf_file"] = "soleless.urdf"
-    directory.mkdir(parents=True, exist_ok=True)
-    (directory / "model.yaml").write_text(yaml.safe_dump(params), encoding="utf-8")
-    write_robot(directory)
-    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
-    config.update(name="soleless", urdf="soleless.urdf")
-    for side in "RL":
-        leg_config = config[f"{'right' if side == 'R' else 'left'}_leg"]
-        del leg_config["sole_frame"]
-        leg_config["sole"] = {"link": f"{side}LEG_LINK5", "offset": list(SOLE_OFFSET)}
-    (directory / "robot.yaml").write_text(yaml.safe_dump(config), encoding="utf-8")
-    return directory
+    def mount(config):
+        for side in "RL":
+            leg_config = config[f"{'right' if side == 'R' else 'left'}_leg"]
+            del leg_config["sole_frame"]
+            leg_config["sole"] = {"link": f"{side}LEG_LINK5", "offset": list(SOLE_OFFSET)}
+
+    return hrp2_variant(directory, "soleless", lambda leg: leg.pop("end_frame"), mount)
 
 
 @pytest.fixture(scope="session")

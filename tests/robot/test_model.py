@@ -3,7 +3,6 @@ trip; the leg chain against the whole model."""
 
 import numpy as np
 import pytest
-import yaml
 
 from stepover_cli.config.robot_config import load_robot_config
 from stepover_cli.errors import InputError
@@ -17,7 +16,7 @@ from stepover_cli.robot.model import (
 )
 from stepover_cli.robot.posture import configuration, frame_placements, half_sitting_joints
 
-from .conftest import HRP2_DIR, JVRC1_ORDER
+from .conftest import JVRC1_ORDER
 
 MISSED_BY_ORDER = 0.05
 """m: a straight leg with JVRC-1's hip order, solved as if it were HRP-2's, misses by more
@@ -80,12 +79,12 @@ def test_the_leg_chain_places_the_sole_as_the_whole_model_does(fixture, request)
         assert np.abs(root @ local_rot - rot[:, 0]).max() < 1e-12
 
 
-def test_a_leg_whose_joints_are_not_its_chain_is_refused(tmp_path):
+def test_a_leg_whose_joints_are_not_its_chain_is_refused(hrp2_yaml):
     """robot.yaml's leg joints must be the six joints from the root to the sole."""
-    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
-    config["urdf"] = str(HRP2_DIR / "hrp2.urdf")
-    config["right_leg"]["joints"][0] = "CHEST_JOINT0"
-    (tmp_path / "robot.yaml").write_text(yaml.safe_dump(config), encoding="utf-8")
+    def chest_first(config):
+        config["right_leg"]["joints"][0] = "CHEST_JOINT0"
+
+    path = hrp2_yaml(chest_first)
     with pytest.raises(InputError, match=r"right_leg\.joints: expected the six one-angle "
                                          r"joints .* got \['RLEG_JOINT0'"):
-        load_robot(load_robot_config(tmp_path / "robot.yaml"))
+        load_robot(load_robot_config(path))

@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
-import yaml
 
 from stepover_cli.config import Profile, load_robot_config, resolve_robot
 from stepover_cli.errors import InputError
@@ -15,16 +14,6 @@ from stepover_cli.planner.robot_fit import fitted
 from stepover_cli.robot import load_robot
 
 HRP2_DIR = Path(__file__).resolve().parents[2] / "robots" / "hrp2"
-
-
-def hrp2_listed(tmp_path: Path, change) -> Path:
-    """HRP-2's robot.yaml with ``change`` applied to its mapping, beside HRP-2's URDF."""
-    config = yaml.safe_load((HRP2_DIR / "robot.yaml").read_text(encoding="utf-8"))
-    config["urdf"] = str(HRP2_DIR / "hrp2.urdf")
-    change(config)
-    path = tmp_path / "robot.yaml"
-    path.write_text(yaml.safe_dump(config), encoding="utf-8")
-    return path
 
 
 def turned(robot, joint: str, angle: float, frame: str) -> tuple[pin.SE3, pin.SE3]:
@@ -47,8 +36,8 @@ def reversed_upper_body(config: dict) -> None:
         config["half_sitting_deg"][group] = config["half_sitting_deg"][group][::-1]
 
 
-def test_chest_and_shoulders_listed_out_of_order_keep_their_roles(tmp_path):
-    robot = load_robot(load_robot_config(hrp2_listed(tmp_path, reversed_upper_body)))
+def test_chest_and_shoulders_listed_out_of_order_keep_their_roles(hrp2_yaml):
+    robot = load_robot(load_robot_config(hrp2_yaml(reversed_upper_body)))
     assert robot.chest_joint("yaw") == "CHEST_JOINT0"
     assert robot.chest_joint("pitch") == "CHEST_JOINT1"
     assert robot.shoulder_pitch_joints == ("RARM_JOINT0", "LARM_JOINT0")
@@ -63,13 +52,13 @@ def test_chest_and_shoulders_listed_out_of_order_keep_their_roles(tmp_path):
         assert abs(after.translation[0] - before.translation[0]) > 0.1
 
 
-def test_a_chest_without_a_pitch_joint_is_refused(tmp_path):
+def test_a_chest_without_a_pitch_joint_is_refused(hrp2_yaml):
     def two_yaws(config):
         config["chest"] = ["CHEST_JOINT0", "HEAD_JOINT0"]
 
     with pytest.raises(InputError, match=r"chest: expected one joint turning about z \(yaw\) "
                                          r"and one about y \(pitch\)"):
-        load_robot(load_robot_config(hrp2_listed(tmp_path, two_yaws)))
+        load_robot(load_robot_config(hrp2_yaml(two_yaws)))
 
 
 def test_talos_has_no_shoulder_pitch_and_the_arm_swing_is_refused():
@@ -88,7 +77,7 @@ def test_talos_has_no_shoulder_pitch_and_the_arm_swing_is_refused():
     assert not profile.step_over.arm_motion
 
 
-def test_leg_joints_listed_out_of_their_roles_order_are_refused(tmp_path):
+def test_leg_joints_listed_out_of_their_roles_order_are_refused(hrp2_yaml):
     """robot.yaml lists a leg hip yaw, roll, pitch, knee, ankle pitch, roll; HRP-2's right
     leg with its hip pitch and knee swapped would bound the hip by the knee's q_min."""
     def swapped(config):
@@ -97,4 +86,4 @@ def test_leg_joints_listed_out_of_their_roles_order_are_refused(tmp_path):
 
     with pytest.raises(InputError, match=r"right_leg\.joints: expected the joints in the order "
                                          r"hip yaw, hip roll, hip pitch, knee"):
-        load_robot(load_robot_config(hrp2_listed(tmp_path, swapped)))
+        load_robot(load_robot_config(hrp2_yaml(swapped)))
