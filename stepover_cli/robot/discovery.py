@@ -44,12 +44,10 @@ from ..config.collision_geometry import collision_points, read_description
 from ..config.leg_layout import layout_fields, shank_leg_layout
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
-from .roles import leg_roles, shoulder_pitch
+from .roles import WORLD_AXES, axis_in_world, leg_roles, shoulder_pitch, world_axis
 
 SAME_ANGLE_DEG = 1e-3
 """deg: the two legs' half-sitting angles this close are one ``leg`` list in robot.yaml."""
-AXIS_COSINE = math.cos(math.radians(10.0))
-"""A joint axis within 10 deg of a world axis turns about that axis."""
 HALF_SITTING_REACH = 0.9
 """The hip-to-ankle distance at half-sitting over the straight leg's: HRP-2's half-sitting
 (knee 50 deg, 0.3 m thigh and shank) gives 0.906, TALOS's (SRDF: knee 0.859 rad, 0.38 and
@@ -73,7 +71,6 @@ SOLE_DEPTH = 0.001
 """m: a foot's collision geometry reaching this far below (or stopping this far above) the
 sole frame is reported: the simulated robot then stands that much higher (or lower) than
 planned."""
-WORLD_AXES = ("x", "y", "z")
 
 
 @dataclass(frozen=True)
@@ -121,20 +118,20 @@ class _Tree:
         return self.data.oMi[joint].translation
 
     def axis(self, joint: int) -> str:
-        """The world axis ("x", "y", "z") the 1-dof revolute ``joint`` turns about."""
-        local = _local_axis(self.model.joints[joint])
-        world = self.data.oMi[joint].rotation @ local
-        k = int(np.argmax(np.abs(world)))
-        if abs(world[k]) < AXIS_COSINE:
+        """The world axis ("x", "y", "z") the 1-dof revolute ``joint`` turns about
+        (roles.world_axis); InputError naming the joint when it turns about none of them."""
+        axis = world_axis(self.model, self.data, joint)
+        if axis is None:
+            world = axis_in_world(self.model, self.data, joint)
             raise InputError(self.source, self.model.names[joint],
-                             "a joint turning about the robot's x, y or z axis at zero angles",
+                             "a revolute joint turning about the robot's x, y or z axis at "
+                             "zero angles", "another joint" if world is None else
                              f"axis {np.round(world, 3).tolist()}")
-        return WORLD_AXES[k]
+        return axis
 
     def axis_sign(self, joint: int) -> float:
-        local = _local_axis(self.model.joints[joint])
-        return float(np.sign((self.data.oMi[joint].rotation @ local)[WORLD_AXES.index(
-            self.axis(joint))]))
+        world = axis_in_world(self.model, self.data, joint)
+        return float(np.sign(world[WORLD_AXES.index(self.axis(joint))]))
 
     def chain(self, joint: int) -> list[int]:
         """The 1-dof joints from the root to ``joint``, root side first."""
@@ -151,15 +148,6 @@ class _Tree:
 
     def frames_on(self, joint: int) -> list[pin.Frame]:
         return [f for f in self.model.frames if f.parentJoint == joint]
-
-
-def _local_axis(joint: pin.JointModel) -> np.ndarray:
-    name = joint.shortname()
-    if name in ("JointModelRX", "JointModelRY", "JointModelRZ"):
-        return np.eye(3)["XYZ".index(name[-1])]
-    if name == "JointModelRevoluteUnaligned":
-        return np.asarray(joint.extract().axis, dtype=float)
-    raise InputError("", name, "revolute leg, chest, head and arm joints", name)
 
 
 def discover(urdf: Path, srdf: Path | None = None) -> Discovery:

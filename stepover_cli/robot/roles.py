@@ -30,10 +30,9 @@ LEG_AXES = {"z": ("hip_yaw",), "x": ("hip_roll", "ankle_roll"),
 """The leg roles turning about each world axis, from the root to the sole."""
 
 
-def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
-    """The world axis ("x", "y" or "z") the one-angle revolute ``joint`` turns about at the
-    placements of ``data`` (zero angles), None when it turns about none of them or is no
-    revolute joint."""
+def axis_in_world(model: pin.Model, data: pin.Data, joint: int) -> np.ndarray | None:
+    """The unit axis (3,) the one-angle revolute ``joint`` turns about, in the world frame at
+    the placements of ``data`` (zero angles); None when it is no revolute joint."""
     kind = model.joints[joint].shortname()
     if kind in ("JointModelRX", "JointModelRY", "JointModelRZ"):
         local = np.eye(3)["XYZ".index(kind[-1])]
@@ -41,7 +40,16 @@ def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
         local = np.asarray(model.joints[joint].extract().axis, dtype=float)
     else:
         return None
-    world = data.oMi[joint].rotation @ local
+    return data.oMi[joint].rotation @ local
+
+
+def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
+    """The world axis ("x", "y" or "z") the one-angle revolute ``joint`` turns about at the
+    placements of ``data`` (zero angles), None when it turns about none of them or is no
+    revolute joint."""
+    world = axis_in_world(model, data, joint)
+    if world is None:
+        return None
     k = int(np.argmax(np.abs(world)))
     return WORLD_AXES[k] if abs(world[k]) >= AXIS_COSINE else None
 
