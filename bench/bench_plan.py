@@ -10,7 +10,8 @@ CPU time is its process's, user and system):
     ``plan(sample, output=...)`` (cProfile, so the stages are found by name in the run
     itself and the breakdown follows the pipeline as it is);
   - ``python -m stepover_cli plan SAMPLE -o DIR`` as a subprocess (target <= 1.0 s), its
-    imports (``import stepover_cli.api, stepover_cli.cli``) and ``--help`` (target <= 0.3 s).
+    start-up in layers (IMPORT_LAYERS: the interpreter, the libraries, SciPy, the package)
+    and ``--help`` (target <= 0.3 s).
 
 Run: python bench/bench_plan.py
 """
@@ -87,6 +88,19 @@ for run in range({RUNS} + 1):
         print(time.perf_counter() - start, time.process_time() - cpu)
 """
 """plan_motion timed in a process of its own, where OpenBLAS picks its thread count."""
+
+
+IMPORT_LAYERS = (
+    ("the interpreter's own start-up", ("sys",)),
+    ("+ numpy, Pinocchio, coal, PyYAML, click", ("numpy", "pinocchio", "coal", "yaml", "click")),
+    ("+ scipy.linalg and scipy.interpolate", ("numpy", "pinocchio", "coal", "yaml", "click",
+                                              "scipy.linalg", "scipy.interpolate")),
+    ("+ the package's modules of the plan command", (
+        "stepover_cli.cli", "stepover_cli.api", "stepover_cli.planner.pipeline",
+        "stepover_cli.motion.writers")),
+)
+"""What the plan command's start-up is made of: each line imports its modules in a fresh
+process (the interpreter and the libraries are a floor the package cannot lower)."""
 
 
 def cpu_time() -> float:
@@ -179,14 +193,10 @@ def whole_command() -> None:
         print(line(f"python -m stepover_cli plan {SAMPLE} -o DIR",
                    command("plan", SAMPLE, "-o", str(Path(folder) / SAMPLE)), TARGET_COMMAND))
     print(line("python -m stepover_cli --help", command("--help"), TARGET_HELP))
-    imports = timings(lambda: subprocess.run(
-        [sys.executable, "-c", "import stepover_cli.api, stepover_cli.cli"], cwd=ROOT,
-        check=True), COMMAND_RUNS)
-    bare = timings(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True),
-                   COMMAND_RUNS)
-    print(line("  imports of the plan command (python -c 'import ...')", imports))
-    print(line("  of which the interpreter's own start-up", bare))
-
+    for label, modules in IMPORT_LAYERS:
+        print(line(f"  {label}", timings(lambda modules=modules: subprocess.run(
+            [sys.executable, "-c", "import " + ", ".join(modules)], cwd=ROOT, check=True),
+            COMMAND_RUNS)))
 
 if __name__ == "__main__":
     in_process()
