@@ -100,7 +100,7 @@ def _cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-@pytest.mark.parametrize("cpu_seconds", [0.05, 0.3, 0.8])
+@pytest.mark.parametrize("cpu_seconds", [0.15, 0.4, 0.8])
 def test_an_interrupted_start_up_is_one_line(tmp_path, cpu_seconds):
     # Ctrl-C as a terminal sends it: with SIGINT's default action (a job started in the
     # background of a non-interactive shell inherits SIGINT ignored, and so would the command).
@@ -108,7 +108,9 @@ def test_an_interrupted_start_up_is_one_line(tmp_path, cpu_seconds):
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # Interrupted while it imports its libraries (compiled ones among them) or starts
-    # planning: after so much of its own CPU time, whatever the load of the machine.
+    # planning: after so much of its own CPU time, whatever the load of the machine. Not
+    # sooner: the interpreter's own start-up (its site packages, 0.03-0.1 s) ends a Ctrl-C in
+    # Python's traceback before any of the command's code has run.
     while _cpu_seconds(run.pid) < cpu_seconds and run.poll() is None:
         time.sleep(0.01)
     run.send_signal(signal.SIGINT)
