@@ -82,10 +82,10 @@ class HalfSitting:
     """The half-sitting posture, per group of joints, in the order of the group's joints:
     ``leg`` for both legs, or ``right_leg`` and ``left_leg`` each its own."""
 
-    chest: tuple[float, ...] = spec(doc="angles in degrees")
-    head: tuple[float, ...] = spec(doc="angles in degrees")
-    right_arm: tuple[float, ...] = spec(doc="angles in degrees")
-    left_arm: tuple[float, ...] = spec(doc="angles in degrees")
+    chest: tuple[float, ...] = spec((), doc="angles in degrees")
+    head: tuple[float, ...] = spec((), doc="angles in degrees")
+    right_arm: tuple[float, ...] = spec((), doc="angles in degrees")
+    left_arm: tuple[float, ...] = spec((), doc="angles in degrees")
     leg: tuple[float, ...] | None = spec(None, doc="six angles in degrees, both legs'")
     right_leg: tuple[float, ...] | None = spec(None, doc="six angles in degrees")
     left_leg: tuple[float, ...] | None = spec(None, doc="six angles in degrees")
@@ -96,7 +96,7 @@ class HalfSitting:
         return own if own is not None else self.leg
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class RobotConfig:
     """Everything in robot.yaml. ``urdf`` is resolved against the robot.yaml's folder.
     ``leg_layout`` is never None once loaded (``load_robot_config`` derives it when robot.yaml
@@ -108,10 +108,13 @@ class RobotConfig:
     joint_names: tuple[str, ...] = spec(doc="the joint names in .pos column order")
     right_leg: Leg = spec()
     left_leg: Leg = spec()
-    chest: tuple[str, ...] = spec(doc="the chest joints (a yaw and a pitch, any order)")
-    head: tuple[str, ...] = spec(doc="the head joints")
-    right_arm: tuple[str, ...] = spec(doc="the right arm joints, from the shoulder")
-    left_arm: tuple[str, ...] = spec(doc="the left arm joints, from the shoulder")
+    chest: tuple[str, ...] = spec((), doc="the chest joints between the root and the head "
+                                  "and arms (0 to 3: a yaw, a pitch, others; any order)")
+    head: tuple[str, ...] = spec((), doc="the head joints (none: no head)")
+    right_arm: tuple[str, ...] = spec((), doc="the right arm joints, from the shoulder "
+                                      "(none: no arm)")
+    left_arm: tuple[str, ...] = spec((), doc="the left arm joints, from the shoulder (none: "
+                                     "no arm)")
     sole: Sole = spec()
     ankle_height: float = spec(check="positive", doc="a positive length in metres")
     knee_min: float = spec(deg=True, check="non_negative", doc="an angle >= 0 in degrees")
@@ -145,7 +148,8 @@ class RobotConfig:
         return self.support if self.support is not None else self.sole
 
     def half_sitting(self) -> dict[str, float]:
-        """Half-sitting joint angles (rad) by joint name."""
+        """Half-sitting joint angles (rad) by joint name (the joints of the groups; a joint
+        of ``joint_names`` in none of them stands at 0)."""
         hs = self.half_sitting_deg
         groups = [(self.right_leg.joints, hs.of_leg("right")),
                   (self.left_leg.joints, hs.of_leg("left")),

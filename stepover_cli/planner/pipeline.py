@@ -562,14 +562,23 @@ def motion_record(robot: Robot, ref: Reference, stages: Stages,
 
 
 def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
-    """Half-sitting for every joint, with the chest and shoulder-pitch profiles (.pos order);
-    the legs are left to the inverse kinematics."""
+    """Half-sitting for every joint, with the chest and shoulder-pitch profiles (.pos order),
+    each along its joint's axis (robot/roles.py: a joint turning about -z turns the chest's
+    yaw by minus its angle); the legs are left to the inverse kinematics. ValueError when a
+    profile moves a role the robot has no joint for (planner/robot_fit.py refuses such a
+    profile first)."""
     joints = np.tile(half_sitting_joints(robot), (n, 1))
     names = list(robot.joint_names)
-    joints[:, names.index(robot.chest_joint("yaw"))] += body.chest_yaw
-    joints[:, names.index(robot.chest_joint("pitch"))] += body.chest_pitch
-    for shoulder in robot.shoulder_pitch_joints:
-        joints[:, names.index(shoulder)] += body.arm_pitch
+    moves = [(robot.chest.get("yaw"), body.chest_yaw, "chest yaw"),
+             (robot.chest.get("pitch"), body.chest_pitch, "chest pitch")]
+    moves += [(joint, body.arm_pitch, "shoulder pitch") for joint in robot.shoulder_pitches]
+    if not robot.shoulder_pitches:
+        moves.append((None, body.arm_pitch, "shoulder pitch"))
+    for joint, angles, role in moves:
+        if joint is not None:
+            joints[:, names.index(joint.name)] += joint.sign * angles
+        elif np.any(angles):
+            raise ValueError(f"{robot.config.name} has no {role} joint for the motion's {role}")
     return joints
 
 

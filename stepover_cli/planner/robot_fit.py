@@ -24,7 +24,10 @@ similarity, ``feasibility.step_length_max`` = STEP_LENGTH_MAX_RATIO l (HRP-2: 0.
 TALOS: 0.705 m) and ``feasibility.root_height_span`` = ROOT_HEIGHT_SPAN_RATIO l (HRP-2:
 0.095 m, TALOS: 0.112 m). A profile's value more than RANGE_TOLERANCE of the robot's from
 it is reported. ``step_over.arm_motion`` needs a shoulder pitch on either arm
-(robot/roles.py): a profile asking for the arm swing on a robot without is refused.
+(robot/roles.py): a profile asking for the arm swing on a robot without (or without arms) is
+refused; likewise a waist turn (``step_over.waist_yaw_deg``, and ``step_over.tall``'s when it
+applies) on a robot whose chest has no yaw joint to turn the upper body back, and a chest
+pitch on one whose chest has no pitch joint: such a profile sets them to 0.
 """
 
 from __future__ import annotations
@@ -103,8 +106,9 @@ def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
     over = profile.step_over
     if over.arm_motion and over.arm_pitch_back != 0.0 and not robot.shoulder_pitch_joints:
         raise InputError(profile.source, "step_over.arm_motion", f"false: {robot.config.name}'s "
-                         "shoulders have no pitch joint (a joint about y at the shoulder) "
-                         "for the arm swing", True)
+                         "shoulders have no pitch joint (a joint about y at the shoulder of "
+                         "either arm) for the arm swing", True)
+    _check_chest(profile, robot)
     own = com_height(robot)
     given = profile.preview.com_height
     if given is None:
@@ -124,6 +128,23 @@ def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
                         f"width at half-sitting ({own:.3f} m); set it nearer, or to null to "
                         "take the robot's")
     return profile, tuple(warnings)
+
+
+def _check_chest(profile: Profile, robot: Robot) -> None:
+    """InputError naming the profile's field when it turns the waist (the upper body turned
+    back by the chest yaw) on a robot without a chest yaw joint, or pitches the chest on one
+    without a chest pitch joint (robot/roles.py)."""
+    over, name = profile.step_over, robot.config.name
+    turns = [("step_over.waist_yaw_deg", over.waist_yaw)]
+    if over.tall.height is not None:
+        turns.append(("step_over.tall.waist_yaw_deg", over.tall.waist_yaw))
+    needs = [(field, value, "yaw", "z") for field, value in turns]
+    needs.append(("step_over.chest_pitch_deg", over.chest_pitch, "pitch", "y"))
+    for field, value, role, axis in needs:
+        if value != 0.0 and robot.chest_joint(role) is None:
+            raise InputError(profile.source, field, f"0: {name}'s chest has no {role} joint "
+                             f"(a joint about {axis} between the root and the arms) for it",
+                             round(float(np.degrees(value)), 6))
 
 
 def _fitted_ranges(profile: Profile, robot: Robot) -> tuple[Profile, list[str]]:

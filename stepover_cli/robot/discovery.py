@@ -15,8 +15,11 @@ collision geometry (yourdfpy, trimesh), everything robot.yaml holds is found or 
   in its sagittal plane, split at its top and bottom into the front shin and the rear calf
   polylines: config/leg_layout.py, which the robot.yaml loader runs too when ``leg_layout``
   is left out);
-- the chest (the joints between the root and where the head and arms branch), the head and
-  the arms (the chains to the highest link and to the other two leaves either side);
+- the head and the arms (the chains to the highest leaf near the x-z plane and to the leaf
+  farthest out on either side; a robot may lack any of them, reported) and the chest (the
+  joints their chains share, 0 to 3 or more: its yaw and pitch found by axis, joints without
+  a role held at half-sitting; a role it lacks reported with the step-over motion it takes
+  away);
 - the half-sitting posture (an SRDF group state when given, each leg its own angles where the
   two legs' differ; else the legs bent so that the ankle is beneath the hip at
   HALF_SITTING_REACH of the straight leg, foot flat, the upper body at zero), its CoM height,
@@ -44,8 +47,21 @@ from ..config.collision_geometry import collision_points, read_description
 from ..config.leg_layout import layout_fields, shank_leg_layout
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
-from .roles import WORLD_AXES, axis_in_world, leg_roles, shoulder_pitch, world_axis
+from .roles import (
+    AXIS_TILT_REPORT_DEG,
+    WORLD_AXES,
+    axis_in_world,
+    chest_roles,
+    leg_roles,
+    role_joint,
+    shoulder_pitch,
+    world_axis,
+)
 
+MIDLINE = 0.05
+"""m: a leaf of the upper body this close to the x-z plane ends the head's chain, one further
+out an arm's (HRP-2's, TALOS's, Romeo's heads end on the plane; their hands, G1's and iCub's
+at 0.11-0.25 m to the side)."""
 SAME_ANGLE_DEG = 1e-3
 """deg: the two legs' half-sitting angles this close are one ``leg`` list in robot.yaml."""
 HALF_SITTING_REACH = 0.9
@@ -157,6 +173,7 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     tree = _load(urdf)
     guesses: list[Guess] = []
     legs = {side: _leg(tree, side) for side in ("right", "left")}
+    guesses += _leg_tilts(tree, legs)
     upper = _upper_body(tree, legs, guesses)
     described = read_description(urdf)
     feet = {side: _foot(urdf, described, tree, side, legs[side]) for side in legs}
@@ -184,7 +201,8 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
         **{f"{side}_leg": {"joints": [tree.model.names[legs[side][r]] for r in LEG_ROLES],
                            "shank_link": feet[side].shank_link, **_sole_fields(feet[side])}
            for side in legs},
-        **{group: [tree.model.names[j] for j in joints] for group, joints in upper.items()},
+        **{group: [tree.model.names[j] for j in joints] for group, joints in upper.items()
+           if joints},
         "sole": sole, "ankle_height": round(feet["right"].ankle_height, 9),
         "leg_layout": layout, "knee_min_deg": KNEE_MIN_DEG,
         "half_sitting_deg": _half_sitting_fields(half_sitting),
@@ -235,6 +253,13 @@ def _leg(tree: _Tree, side: str) -> dict[str, int]:
                          "(hip and ankle roll) and three about y (hip pitch, knee, ankle pitch)",
                          ", ".join(f"{n} about {tree.axis(j)}" for n, j in zip(names, chain)))
     return leg_roles(tree.model, tree.data, chain)
+
+
+def _leg_tilts(tree: _Tree, legs: dict[str, dict[str, int]]) -> list[Guess]:
+    """The guesses on the legs' joint axes tilted off the world axes of their roles."""
+    return [g for side, leg in legs.items()
+            for g in _tilt_guesses(tree, f"{side}_leg.joints",
+                                   {r.replace("_", " "): leg[r] for r in LEG_ROLES})]
 
 
 def _foot(urdf: Path, described: yourdfpy.URDF, tree: _Tree, side: str,
@@ -306,35 +331,81 @@ def _sole_fields(foot: _Foot) -> dict:
 
 
 def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list[int]]:
-    """The chest, head and arm chains: the leaves that are not feet; the head the highest."""
+    """The chest, head and arm chains, any of them possibly empty: the leaves that are not
+    feet; an arm the one farthest out on its side beyond MIDLINE, the head the highest of
+    those within MIDLINE of the x-z plane; the chest the joints their chains share (0 to 3
+    and more: its yaw and pitch found by axis, robot/roles.py). Each missing part, chest role
+    or shoulder pitch is a guess naming the step-over motion it takes away."""
     leg_joints = {j for leg in legs.values() for j in leg.values()}
     others = [j for j in tree.leaves() if not set(tree.chain(j)) & leg_joints]
-    if len(others) < 3:
-        raise InputError(tree.source, "", "a head and two arms besides the legs",
-                         f"{len(others)} other chains")
-    head = max(others, key=lambda j: tree.joint_xyz(j)[2])
-    arms = {side: max((j for j in others if j != head and sign * tree.joint_xyz(j)[1] > 0),
-                      key=lambda j: abs(tree.joint_xyz(j)[1]), default=None)
-            for side, sign in (("right", -1.0), ("left", 1.0))}
-    chains = {"head": tree.chain(head), **{f"{s}_arm": tree.chain(j) for s, j in arms.items()
-                                           if j is not None}}
-    if len(chains) < 3:
-        raise InputError(tree.source, "", "an arm on either side", "one side has none")
-    common = [j for j in chains["head"] if all(j in c for c in chains.values())]
-    groups = {"chest": common, **{g: [j for j in c if j not in common]
-                                  for g, c in chains.items()}}
-    if sorted(tree.axis(j) for j in common) != ["y", "z"]:
-        raise InputError(tree.source, "chest", "two joints between the root and the head and "
-                         "arms, one about z (yaw) and one about y (pitch)",
-                         [tree.model.names[j] for j in common])
-    groups["chest"] = sorted(common, key=lambda j: tree.axis(j) == "y")
-    for side in ("right", "left"):
+    sides = {"right": -1.0, "left": 1.0}
+    ends = {f"{side}_arm": max((j for j in others if sign * tree.joint_xyz(j)[1] > MIDLINE),
+                               key=lambda j: abs(tree.joint_xyz(j)[1]), default=None)
+            for side, sign in sides.items()}
+    ends["head"] = max((j for j in others if abs(tree.joint_xyz(j)[1]) <= MIDLINE),
+                       key=lambda j: tree.joint_xyz(j)[2], default=None)
+    chains = {g: tree.chain(j) for g, j in ends.items() if j is not None}
+    common = ([j for j in next(iter(chains.values())) if all(j in c for c in chains.values())]
+              if len(chains) > 1 else [])
+    groups = {"chest": common, **{g: [j for j in chains.get(g, []) if j not in common]
+                                  for g in ("head", "right_arm", "left_arm")}}
+    guesses += [Guess(g, f"none found (no chain to a leaf {where}): " + lost)
+                for g, where, lost in (
+                    ("head", f"within {MIDLINE:g} m of the x-z plane", "nothing to hold"),
+                    ("right_arm", f"more than {MIDLINE:g} m to the right", "no arm swing "
+                     "(set step_over.arm_motion: false)"),
+                    ("left_arm", f"more than {MIDLINE:g} m to the left", "no arm swing "
+                     "(set step_over.arm_motion: false)"))
+                if not groups[g]]
+    guesses += _chest_guesses(tree, common)
+    for side in sides:
         arm = groups[f"{side}_arm"]
-        if shoulder_pitch(tree.model, tree.data, arm) is None:
+        pitch = shoulder_pitch(tree.model, tree.data, arm)
+        if arm and pitch is None:
             guesses.append(Guess(f"{side}_arm", "its shoulder has no pitch joint (none of its "
                                  "joints at the shoulder turns about y): the step-over's arm "
                                  "swing needs one (set step_over.arm_motion: false)"))
+        elif pitch is not None:
+            guesses += _tilt_guesses(tree, f"{side}_arm", {"shoulder pitch": pitch})
     return groups
+
+
+def _chest_guesses(tree: _Tree, chest: list[int]) -> list[Guess]:
+    """The chest's guesses: a yaw or pitch joint it lacks (the step-over's waist turn or
+    chest pitch then not used), its joints without a role (held at half-sitting), its role
+    axes tilted; InputError when two chest joints turn about one role's axis."""
+    try:
+        roles = chest_roles(tree.model, tree.data, chest)
+    except ValueError as exc:
+        raise InputError(tree.source, "chest", "at most one joint about z (yaw) and one about "
+                         "y (pitch) between the root and the head and arms", str(exc)) from None
+    guesses = []
+    if "yaw" not in roles:
+        guesses.append(Guess("chest", "no chest joint turns about z: the step-over's waist "
+                             "turn is not used (set step_over.waist_yaw_deg: 0 and "
+                             "step_over.tall.waist_yaw_deg: 0)"))
+    if "pitch" not in roles:
+        guesses.append(Guess("chest", "no chest joint turns about y: the step-over's chest "
+                             "pitch is not used (keep step_over.chest_pitch_deg: 0)"))
+    idle = [tree.model.names[j] for j in chest if j not in roles.values()]
+    if idle:
+        guesses.append(Guess("chest", f"{', '.join(idle)}: no role in the step-over (neither "
+                             "its yaw nor its pitch), held at half-sitting"))
+    return guesses + _tilt_guesses(tree, "chest", {f"chest {r}": j for r, j in roles.items()})
+
+
+def _tilt_guesses(tree: _Tree, field: str, joints: dict[str, int]) -> list[Guess]:
+    """A guess per joint of ``joints`` (by role) whose axis is more than
+    AXIS_TILT_REPORT_DEG off the world axis its role is read from (robot/roles.py)."""
+    guesses = []
+    for role, j in joints.items():
+        found = role_joint(tree.model, tree.data, j)
+        if found.tilt_deg > AXIS_TILT_REPORT_DEG:
+            guesses.append(Guess(field, f"{found.name} ({role}) turns about an axis "
+                                 f"{found.tilt_deg:.1f} deg off {tree.axis(j)}, its role that "
+                                 "of the nearest world axis: turned by the planner as such, it "
+                                 "also moves its link about the others"))
+    return guesses
 
 
 def _sole(urdf: Path, robot: yourdfpy.URDF, foot: _Foot) -> tuple[dict, list[Guess]]:
@@ -399,7 +470,7 @@ def _half_sitting_fields(half_sitting: dict) -> dict:
     """robot.yaml's half_sitting_deg: one ``leg`` list when the two legs' angles agree to
     SAME_ANGLE_DEG, else ``right_leg`` and ``left_leg``; the upper-body groups as they are."""
     right, left = half_sitting["right_leg"], half_sitting["left_leg"]
-    upper = {g: v for g, v in half_sitting.items() if not g.endswith("_leg")}
+    upper = {g: v for g, v in half_sitting.items() if not g.endswith("_leg") and v}
     if np.allclose(right, left, atol=SAME_ANGLE_DEG, rtol=0.0):
         return {"leg": right, **upper}
     return {"right_leg": right, "left_leg": left, **upper}

@@ -14,7 +14,7 @@ import pinocchio as pin
 
 from ..config.robot_config import LEG_ROLES, SIDES, RobotConfig
 from ..errors import InputError
-from .roles import chest_roles, leg_roles, shoulder_pitch
+from .roles import RoleJoint, chest_roles, leg_roles, role_joint, shoulder_pitch
 
 ANKLE_HEIGHT_TOLERANCE = 1e-6
 """m: robot.yaml's ankle_height and the URDF's ankle-to-sole distance agree to this."""
@@ -95,14 +95,24 @@ class Robot:
     pos_index: np.ndarray
     legs: dict[str, LegGeometry]
     mass: float
-    chest: dict[str, str]
-    shoulder_pitch_joints: tuple[str, ...]
-    """The shoulder-pitch joints, right then left; () when an arm's shoulder has none (the
-    step-over's arm swing then needs ``step_over.arm_motion: false``, planner/robot_fit.py)."""
+    chest: dict[str, RoleJoint]
+    """The chest joints by role ("yaw", "pitch"); a role the chest has no joint for is left
+    out (the step-over's waist turn or chest pitch then needs 0, planner/robot_fit.py)."""
+    shoulder_pitches: tuple[RoleJoint, ...]
+    """The shoulder-pitch joints, right then left; () when an arm (or its shoulder's pitch
+    joint) is missing (the step-over's arm swing then needs ``step_over.arm_motion: false``,
+    planner/robot_fit.py)."""
 
-    def chest_joint(self, role: str) -> str:
-        """The name of the chest joint of ``role`` ("yaw" or "pitch")."""
-        return self.chest[role]
+    def chest_joint(self, role: str) -> str | None:
+        """The name of the chest joint of ``role`` ("yaw" or "pitch"), None when the chest
+        has none."""
+        joint = self.chest.get(role)
+        return joint.name if joint is not None else None
+
+    @property
+    def shoulder_pitch_joints(self) -> tuple[str, ...]:
+        """The names of ``shoulder_pitches``."""
+        return tuple(joint.name for joint in self.shoulder_pitches)
 
     @property
     def v_index(self) -> np.ndarray:
@@ -139,7 +149,7 @@ def load_robot(config: RobotConfig) -> Robot:
     chest, shoulders = _upper_body_roles(model, config)
     return Robot(config=config, model=model, pos_index=pos_index, legs=legs,
                  mass=float(pin.computeTotalMass(model)), chest=chest,
-                 shoulder_pitch_joints=shoulders)
+                 shoulder_pitches=shoulders)
 
 
 def _add_sole_frame(model: pin.Model, config: RobotConfig, side: str) -> None:
@@ -162,25 +172,27 @@ def _add_sole_frame(model: pin.Model, config: RobotConfig, side: str) -> None:
                              pin.FrameType.OP_FRAME))
 
 
-def _upper_body_roles(model: pin.Model, config: RobotConfig) -> tuple[dict[str, str],
-                                                                      tuple[str, ...]]:
-    """The chest joints by role and the two shoulder pitches (or ()), from their axes at
-    zero angles (robot/roles.py); InputError when the chest has no yaw or no pitch."""
+def _upper_body_roles(model: pin.Model, config: RobotConfig) -> tuple[dict[str, RoleJoint],
+                                                                      tuple[RoleJoint, ...]]:
+    """The chest joints by role (those it has) and the two shoulder pitches (or ()), from
+    their axes at zero angles (robot/roles.py); InputError when two chest joints turn about
+    one role's axis."""
     data = model.createData()
     pin.forwardKinematics(model, data, pin.neutral(model))
 
     def ids(names):
         return [model.getJointId(n) for n in names]
 
-    chest = chest_roles(model, data, ids(config.chest))
-    if chest is None:
-        raise InputError(config.path, "chest", "one joint turning about z (yaw) and one "
-                         "about y (pitch) at zero angles", list(config.chest))
+    try:
+        chest = chest_roles(model, data, ids(config.chest))
+    except ValueError as exc:
+        raise InputError(config.path, "chest", "at most one joint turning about z (yaw) and "
+                         "one about y (pitch) at zero angles", str(exc)) from None
     shoulders = [shoulder_pitch(model, data, ids(config.right_arm)),
                  shoulder_pitch(model, data, ids(config.left_arm))]
-    names = tuple(model.names[j] for j in shoulders if j is not None)
-    return ({role: model.names[j] for role, j in chest.items()},
-            names if len(names) == 2 else ())
+    found = tuple(role_joint(model, data, j) for j in shoulders if j is not None)
+    return ({role: role_joint(model, data, j) for role, j in chest.items()},
+            found if len(found) == 2 else ())
 
 
 def _frame(model: pin.Model, name: str, source: str, field_name: str) -> int:

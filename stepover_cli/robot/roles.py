@@ -6,20 +6,33 @@ states (checked against the model: the knee bound and the IK read them by role).
 A role follows from the joint's axis in the world frame at zero joint angles (x forward, z
 up): a leg's joint about z is its hip yaw, those about x from the root its hip and ankle
 roll, those about y its hip pitch, knee and ankle pitch; the chest joint about z is its yaw,
-the one about y its pitch; an arm's shoulder pitch is
-its joint about y among the joints at its shoulder, those within SHOULDER_SPAN of the arm's
-highest joint centre (HRP-2's three shoulder joints share one point, its elbow is 0.25 m
-below; TALOS's shoulder joints turn about x and z, the first about y is its elbow, 0.27 m
-below: TALOS has no shoulder pitch).
+the one about y its pitch (a chest joint about x, such as a waist roll, has no role: it is
+held at half-sitting); an arm's shoulder pitch is its joint about y among the joints at its
+shoulder, those within SHOULDER_SPAN of the arm's highest joint centre (HRP-2's three
+shoulder joints share one point, its elbow is 0.25 m below; TALOS's shoulder joints turn
+about x and z, the first about y is its elbow, 0.27 m below: TALOS has no shoulder pitch).
+
+A joint turns "about" the world axis nearest to its own when that one is clearly the nearest:
+at most AXIS_TILT_MAX_DEG from it, so at least twice as far from each other axis. Designed
+tilts stay within it (Unitree G1's hip roll axes 10.0 deg off x, its hip yaw 10.0 deg off z,
+its shoulder pitch 16.0 deg off y; Romeo's shoulder pitch 26.5 deg off y); a joint the
+planner turns by role about a tilted axis turns its link partly about another axis, which
+`stepover robot init` reports from AXIS_TILT_REPORT_DEG on.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pinocchio as pin
 
-AXIS_COSINE = float(np.cos(np.radians(10.0)))
-"""A joint axis within 10 deg of a world axis turns about that axis."""
+AXIS_TILT_MAX_DEG = 30.0
+"""deg: a joint axis this close to a world axis turns about it (then at least 60 deg from
+each other axis: twice as far)."""
+AXIS_COSINE = float(np.cos(np.radians(AXIS_TILT_MAX_DEG)))
+AXIS_TILT_REPORT_DEG = 3.0
+"""deg: a joint axis with a role tilted more than this off its world axis is reported."""
 SHOULDER_SPAN = 0.05
 """m: the arm joints this close to the arm's highest joint centre are its shoulder's."""
 WORLD_AXES = ("x", "y", "z")
@@ -28,6 +41,17 @@ CHEST_AXES = {"yaw": "z", "pitch": "y"}
 LEG_AXES = {"z": ("hip_yaw",), "x": ("hip_roll", "ankle_roll"),
             "y": ("hip_pitch", "knee", "ankle_pitch")}
 """The leg roles turning about each world axis, from the root to the sole."""
+
+
+@dataclass(frozen=True)
+class RoleJoint:
+    """A joint found by its role: its name, the sign of its axis along the role's world axis
+    (+1 or -1: a positive angle turns about +axis or -axis) and the axis's tilt off that world
+    axis (deg)."""
+
+    name: str
+    sign: float
+    tilt_deg: float
 
 
 def axis_in_world(model: pin.Model, data: pin.Data, joint: int) -> np.ndarray | None:
@@ -45,8 +69,8 @@ def axis_in_world(model: pin.Model, data: pin.Data, joint: int) -> np.ndarray | 
 
 def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
     """The world axis ("x", "y" or "z") the one-angle revolute ``joint`` turns about at the
-    placements of ``data`` (zero angles), None when it turns about none of them or is no
-    revolute joint."""
+    placements of ``data`` (zero angles): the nearest to its axis when at most
+    AXIS_TILT_MAX_DEG from it; None when no axis is that near or it is no revolute joint."""
     world = axis_in_world(model, data, joint)
     if world is None:
         return None
@@ -54,18 +78,33 @@ def world_axis(model: pin.Model, data: pin.Data, joint: int) -> str | None:
     return WORLD_AXES[k] if abs(world[k]) >= AXIS_COSINE else None
 
 
-def chest_roles(model: pin.Model, data: pin.Data, chest: list[int]) -> dict[str, int] | None:
-    """The chest joints by role ("yaw", "pitch"); None unless exactly one turns about z and
-    one about y."""
+def role_joint(model: pin.Model, data: pin.Data, joint: int) -> RoleJoint:
+    """``joint`` (turning about a world axis, ``world_axis``) with its axis's sign and tilt."""
+    world = axis_in_world(model, data, joint)
+    along = float(world[WORLD_AXES.index(world_axis(model, data, joint))])
+    return RoleJoint(name=model.names[joint], sign=float(np.sign(along)),
+                     tilt_deg=float(np.degrees(np.arccos(min(1.0, abs(along))))))
+
+
+def chest_roles(model: pin.Model, data: pin.Data, chest: list[int]) -> dict[str, int]:
+    """The chest joints by role ("yaw", "pitch"), each the chest's one joint about its world
+    axis (CHEST_AXES); a role without a joint is left out. ValueError naming the axis when
+    two chest joints turn about it (no role would follow from the axes)."""
     axes = [world_axis(model, data, j) for j in chest]
-    if any(axes.count(axis) != 1 for axis in CHEST_AXES.values()):
-        return None
-    return {role: chest[axes.index(axis)] for role, axis in CHEST_AXES.items()}
+    roles = {}
+    for role, axis in CHEST_AXES.items():
+        joints = [j for j, a in zip(chest, axes) if a == axis]
+        if len(joints) > 1:
+            raise ValueError(f"{len(joints)} chest joints turn about {axis} "
+                             f"({', '.join(model.names[j] for j in joints)}): which is the "
+                             f"{role}?")
+        roles.update({role: joints[0]} if joints else {})
+    return roles
 
 
 def shoulder_pitch(model: pin.Model, data: pin.Data, arm: list[int]) -> int | None:
     """The arm's shoulder-pitch joint: about y, within SHOULDER_SPAN of the arm's highest
-    joint centre; None when the shoulder has none."""
+    joint centre; None when the shoulder has none (or there is no arm)."""
     if not arm:
         return None
     top = max((data.oMi[j].translation for j in arm), key=lambda xyz: xyz[2])
