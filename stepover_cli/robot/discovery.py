@@ -173,6 +173,7 @@ def discover(urdf: Path, srdf: Path | None = None) -> Discovery:
     tree = _load(urdf)
     guesses: list[Guess] = []
     legs = {side: _leg(tree, side) for side in ("right", "left")}
+    _check_facing(tree, legs)
     guesses += _leg_tilts(tree, legs)
     upper = _upper_body(tree, legs, guesses)
     described = read_description(urdf)
@@ -255,6 +256,27 @@ def _leg(tree: _Tree, side: str) -> dict[str, int]:
     return leg_roles(tree.model, tree.data, chain)
 
 
+def _check_facing(tree: _Tree, legs: dict[str, dict[str, int]]) -> None:
+    """InputError unless the robot faces the root frame's +x: each knee, bent from zero
+    towards the farther end of its range (its flexion), takes the ankle backwards (-x), as
+    a knee does. A robot whose knees take the ankle forwards faces -x (iCub's root frame
+    points backwards: its SRDF stands it turned 180 deg about z); its sides, read from the
+    root's y, would swap, so it is refused rather than planned walking backwards."""
+    for side, leg in legs.items():
+        knee = leg["knee"]
+        idx = tree.model.joints[knee].idx_q
+        low, high = tree.model.lowerPositionLimit[idx], tree.model.upperPositionLimit[idx]
+        flexion = 1.0 if abs(high) >= abs(low) else -1.0
+        axis = axis_in_world(tree.model, tree.data, knee)
+        shank = tree.joint_xyz(leg["ankle_pitch"]) - tree.joint_xyz(knee)
+        ankle_moves = np.cross(flexion * axis, shank)
+        if ankle_moves[0] > 0.0:
+            raise InputError(tree.source, f"{side} leg", "a robot facing the +x axis of its "
+                             "root frame (its knees bending the ankle backwards, to -x)",
+                             f"{tree.model.names[knee]} flexes the ankle forwards, to +x: the "
+                             "robot faces -x of its root frame")
+
+
 def _leg_tilts(tree: _Tree, legs: dict[str, dict[str, int]]) -> list[Guess]:
     """The guesses on the legs' joint axes tilted off the world axes of their roles."""
     return [g for side, leg in legs.items()
@@ -334,7 +356,8 @@ def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list
     """The chest, head and arm chains, any of them possibly empty: the leaves that are not
     feet; an arm the one farthest out on its side beyond MIDLINE, the head the highest of
     those within MIDLINE of the x-z plane; the chest the joints their chains share (0 to 3
-    and more: its yaw and pitch found by axis, robot/roles.py). Each missing part, chest role
+    and more: its yaw and pitch found by axis, robot/roles.py), or the one chain on the
+    midline of a robot without arms. Each missing part, chest role
     or shoulder pitch is a guess naming the step-over motion it takes away."""
     leg_joints = {j for leg in legs.values() for j in leg.values()}
     others = [j for j in tree.leaves() if not set(tree.chain(j)) & leg_joints]
@@ -345,13 +368,18 @@ def _upper_body(tree: _Tree, legs: dict, guesses: list[Guess]) -> dict[str, list
     ends["head"] = max((j for j in others if abs(tree.joint_xyz(j)[1]) <= MIDLINE),
                        key=lambda j: tree.joint_xyz(j)[2], default=None)
     chains = {g: tree.chain(j) for g, j in ends.items() if j is not None}
+    if list(chains) == ["head"]:
+        chains = {"chest": chains["head"]}
+        guesses.append(Guess("chest", "one chain above the root, on the midline, no arms: "
+                             "taken as the chest, no head"))
     common = ([j for j in next(iter(chains.values())) if all(j in c for c in chains.values())]
-              if len(chains) > 1 else [])
+              if len(chains) > 1 else chains.get("chest", []))
     groups = {"chest": common, **{g: [j for j in chains.get(g, []) if j not in common]
                                   for g in ("head", "right_arm", "left_arm")}}
     guesses += [Guess(g, f"none found (no chain to a leaf {where}): " + lost)
                 for g, where, lost in (
-                    ("head", f"within {MIDLINE:g} m of the x-z plane", "nothing to hold"),
+                    ("head", f"within {MIDLINE:g} m of the x-z plane beside the "
+                     "chest's", "no head joint to hold"),
                     ("right_arm", f"more than {MIDLINE:g} m to the right", "no arm swing "
                      "(set step_over.arm_motion: false)"),
                     ("left_arm", f"more than {MIDLINE:g} m to the left", "no arm swing "
