@@ -40,9 +40,10 @@ def limit(name: str, value: float, threshold: float, unit: str, detail: str = ""
 
 
 def groups(config: RobotConfig) -> dict[str, tuple[str, ...]]:
-    """The joint groups reported: legs, chest, head and arms."""
-    return {"legs": config.right_leg.joints + config.left_leg.joints, "chest": config.chest,
-            "head": config.head, "arms": config.right_arm + config.left_arm}
+    """The joint groups reported: legs, chest, head and arms, those the robot has."""
+    found = {"legs": config.right_leg.joints + config.left_leg.joints, "chest": config.chest,
+             "head": config.head, "arms": config.right_arm + config.left_arm}
+    return {group: names for group, names in found.items() if names}
 
 
 def evaluate(s: Signals, record: PlanRecord, joint_names: list[str], period: float,

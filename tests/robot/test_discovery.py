@@ -5,6 +5,7 @@ hold."""
 import math
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -191,3 +192,169 @@ def test_the_legs_half_sitting_goes_through_robot_init_side_by_side(tmp_path, le
     posture = load_robot_config(tmp_path / "robot" / "robot.yaml").half_sitting()
     for name, deg in angles.items():
         assert math.degrees(posture[name]) == pytest.approx(deg, abs=1e-6), name
+
+
+def example_robot(*parts: str) -> Path:
+    """A file of the installed example-robot-data package (a dependency), under robots/."""
+    share = [Path(p) / "cmeel.prefix" / "share" / "example-robot-data" / "robots" for p in sys.path]
+    folder = next((f for f in share if f.is_dir()), None)
+    if folder is None:
+        pytest.fail("example-robot-data is a dependency: its robots are not installed")
+    return folder.joinpath(*parts)
+
+
+G1 = ("g1_description", "urdf", "g1_29dof_rev_1_0.urdf")
+ROMEO = ("romeo_description", "urdf", "romeo_small.urdf")
+ROMEO_SRDF = ("romeo_description", "srdf", "romeo.srdf")
+ICUB = ("icub_description", "robots", "icub_reduced.urdf")
+ICUB_SRDF = ("icub_description", "srdf", "icub.srdf")
+G1_LEG = [f"{{}}_{j}_joint" for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch",
+                                      "ankle_roll")]
+ROMEO_LEG = [f"{{}}{j}" for j in ("HipYaw", "HipRoll", "HipPitch", "KneePitch", "AnklePitch",
+                                  "AnkleRoll")]
+
+
+@pytest.fixture(scope="module", params=["g1", "romeo"])
+def humanoid(request, tmp_path_factory):
+    """Unitree G1 and Aldebaran's Romeo (example-robot-data) through robot init: its
+    discovery and the robot the planner loads from the robot.yaml written."""
+    from stepover_cli.api import init_robot
+    from stepover_cli.robot import load_robot
+
+    urdf, srdf, leg, sides = {
+        "g1": (example_robot(*G1), None, G1_LEG, {"right": "right", "left": "left"}),
+        "romeo": (example_robot(*ROMEO), example_robot(*ROMEO_SRDF), ROMEO_LEG,
+                  {"right": "R", "left": "L"})}[request.param]
+    out = tmp_path_factory.mktemp(request.param) / "robot"
+    found = init_robot(urdf, out, srdf, name=request.param)
+    robot = load_robot(load_robot_config(out / "robot.yaml"))
+    return request.param, found, robot, {s: [j.format(p) for j in leg] for s, p in sides.items()}
+
+
+def test_g1_and_romeo_go_through_robot_init_with_their_legs_by_role(humanoid):
+    """Each leg's joints by role, as their names say; the soles the lowest frames of the
+    robot at zero angles, straight beneath the ankles, the left one on the +y side."""
+    name, found, robot, legs = humanoid
+    model, data = robot.model, robot.model.createData()
+    pin.framesForwardKinematics(model, data, pin.neutral(model))
+    lowest = min(data.oMf[f].translation[2] for f in range(len(model.frames)))
+    for side, joints in legs.items():
+        assert list(robot.config.leg(side).joints) == joints
+        leg = robot.legs[side]
+        sole = data.oMf[leg.sole_frame].translation
+        ankle = data.oMi[model.getJointId(robot.config.leg(side).joint("ankle_roll"))].translation
+        assert sole[2] == pytest.approx(lowest, abs=1e-3)
+        assert sole[:2] == pytest.approx(ankle[:2], abs=1e-6)
+        assert np.sign(sole[1]) == (1.0 if side == "left" else -1.0)
+        assert ankle[2] - sole[2] == pytest.approx(robot.config.ankle_height, abs=1e-6)
+
+
+def test_g1_s_tilted_hips_are_reported_and_solved_numerically(humanoid):
+    """G1's hip roll and yaw axes are tilted 10.0 deg off x and z (its design): their roles
+    still follow, the tilt is a guess to check, and the closed-form IK, whose axes are
+    aligned, gives way to the numerical one; its three waist joints give the chest's yaw and
+    pitch, the roll in between held. Romeo's chest is a yaw alone: no chest pitch, said."""
+    name, found, robot, _ = humanoid
+    reasons = [g.reason for g in found.guesses]
+    if name == "g1":
+        for side in ("right", "left"):
+            assert any(f"{side}_hip_roll_joint (hip roll) turns about an axis 10.0 deg off x"
+                       in r for r in reasons)
+            assert not robot.legs[side].closed_form
+        assert {r: j.name for r, j in robot.chest.items()} == {
+            "yaw": "waist_yaw_joint", "pitch": "waist_pitch_joint"}
+        assert any(r.startswith("waist_roll_joint: no role") for r in reasons)
+        assert not robot.config.head and any(g.field == "head" for g in found.guesses)
+    else:
+        assert {r: j.name for r, j in robot.chest.items()} == {"yaw": "TrunkYaw"}
+        assert any("no chest joint turns about y" in r for r in reasons)
+    assert robot.shoulder_pitch_joints == {
+        "g1": ("right_shoulder_pitch_joint", "left_shoulder_pitch_joint"),
+        "romeo": ("RShoulderPitch", "LShoulderPitch")}[name]
+
+
+def test_the_shoulder_pitch_found_swings_the_arm_backwards(humanoid):
+    """The arm swing turns each shoulder pitch along its axis (16 deg off y on G1, 26.5 on
+    Romeo): from half-sitting, +0.3 rad of the swing takes the arm's last link backwards."""
+    from stepover_cli.robot.posture import half_sitting_joints
+
+    _, _, robot, _ = humanoid
+    model, data = robot.model, robot.model.createData()
+    arms = (robot.config.right_arm, robot.config.left_arm)
+    for joint, arm in zip(robot.shoulder_pitches, arms):
+        hand = model.frames[[f for f in range(len(model.frames))
+                             if model.frames[f].parentJoint == model.getJointId(arm[-1])][0]]
+        xs = []
+        for swing in (0.0, 0.3):
+            q = pin.neutral(model)
+            q[robot.pos_index] = half_sitting_joints(robot)
+            q[model.joints[model.getJointId(joint.name)].idx_q] += joint.sign * swing
+            pin.framesForwardKinematics(model, data, q)
+            xs.append(data.oMf[model.getFrameId(hand.name)].translation[0])
+        assert xs[1] < xs[0] - 0.03, joint.name
+
+
+def test_icub_s_root_facing_backwards_is_refused_not_swapped():
+    """iCub's root frame points backwards (its SRDF stands it turned 180 deg about z, and its
+    knees flex the ankle towards the root's +x): robot init refuses it, one error naming
+    the leg, rather than take its left leg, on the root's -y side, for the right one."""
+    from xml.etree import ElementTree
+
+    state = ElementTree.parse(example_robot(*ICUB_SRDF)).getroot().find(
+        "group_state[@name='half_sitting']/joint[@name='root_joint']")
+    x, y, z, w = (float(v) for v in state.get("value").split()[3:])
+    assert abs(z) == pytest.approx(1.0) and w == pytest.approx(0.0)     # 180 deg about z
+    with pytest.raises(InputError, match=r"right leg: expected a robot facing the \+x axis of "
+                                         r"its root frame.*l_knee flexes the ankle forwards"):
+        discover(example_robot(*ICUB), example_robot(*ICUB_SRDF))
+
+
+def test_a_robot_without_head_and_arms_goes_through_robot_init_and_plans(tmp_path):
+    """HRP-2 built by the project's URDF builder with its legs and chest alone: robot init
+    finds no head and no arms (reported, the arm swing with them) and the chest's yaw and
+    pitch; the paper profile's arm swing is refused for it, and without it a 0.05 m x 0.05 m
+    obstacle plans: the .pos columns are the legs and the chest, the chest yaw turns the
+    upper body back against the waist rotation (the chest link keeps the feet's heading),
+    and the motion keeps the knee bound and the safety box."""
+    import yaml
+
+    from stepover_cli import plan
+    from stepover_cli.api import init_robot
+    from stepover_cli.config import Profile
+    from stepover_cli.robot.urdf_builder import load_params, write_robot
+
+    params = load_params(HRP2 / "model.yaml")
+    params["chains"] = [c for c in params["chains"] if c["prefix"] in ("LEG", "CHEST")]
+    params.update(name="trunk", urdf_file="trunk.urdf")
+    (tmp_path / "model.yaml").write_text(yaml.safe_dump(params), encoding="utf-8")
+    found = init_robot(write_robot(tmp_path), tmp_path / "robot")
+    assert {"head", "right_arm", "left_arm"} <= {g.field for g in found.guesses}
+    config = load_robot_config(tmp_path / "robot" / "robot.yaml")
+    assert config.chest == ("CHEST_JOINT0", "CHEST_JOINT1") and not config.right_arm
+    obstacle = tmp_path / "low.yaml"
+    obstacle.write_text("obstacle: {height: 0.05, width: 0.05, length: 1.0, position: [0.8, "
+                        "0.0]}\n", encoding="utf-8")
+    with pytest.raises(InputError, match=r"step_over\.arm_motion: expected false"):
+        plan(obstacle, robot=config, profile=Profile())
+    profile = Profile()
+    profile = replace(profile, step_over=replace(profile.step_over, arm_motion=False))
+    result = plan(obstacle, robot=config, profile=profile)
+    motion = result.motion
+    assert len(motion.joints[0]) == len(config.joint_names) == 14
+    assert np.ptp(motion.waist_rotation) > np.radians(20.0)
+    model, data = result.robot.model, result.robot.model.createData()
+    chest_yaw = []
+    for k in range(0, len(motion.times), 20):
+        q = pin.neutral(model)
+        q[:3] = motion.root_xyz[k]
+        q[3:7] = pin.Quaternion(pin.utils.rpyToMatrix(*motion.root_rpy[k])).coeffs()
+        q[result.robot.pos_index] = motion.joints[k]
+        pin.framesForwardKinematics(model, data, q)
+        rot = data.oMf[model.getFrameId("CHEST_LINK1")].rotation
+        feet = np.angle(np.exp(1j * motion.feet_yaw["right"][k])
+                        + np.exp(1j * motion.feet_yaw["left"][k]))
+        chest_yaw.append(np.angle(np.exp(1j * (np.arctan2(rot[1, 0], rot[0, 0]) - feet))))
+    assert np.abs(chest_yaw).max() < 1e-9
+    knee = min(leg.min() for leg in motion.knee.values())
+    assert knee >= config.knee_min
+    assert result.plan.min_clearance_box >= 0.0
