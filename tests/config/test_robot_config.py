@@ -43,6 +43,22 @@ def test_one_leg_list_is_both_legs():
                                                           robot.left_leg.joints]
 
 
+def without_head_and_arms(config):
+    for group in ("head", "right_arm", "left_arm"):
+        del config[group], config["half_sitting_deg"][group]
+
+
+def test_head_and_arms_may_be_left_out(hrp2_yaml):
+    """A robot without a head or arms leaves their groups out (robot init writes none): they
+    are empty, and their joints, still in joint_names, stand at zero."""
+    robot = load_robot_config(hrp2_yaml(without_head_and_arms))
+    assert robot.head == robot.right_arm == robot.left_arm == ()
+    assert robot.half_sitting_deg.head == ()
+    angles = robot.half_sitting()
+    assert "HEAD_JOINT0" in robot.joint_names and "HEAD_JOINT0" not in angles
+    assert angles["RLEG_JOINT3"] > 0.0
+
+
 @pytest.mark.parametrize("change, field, words", [
     (lambda c: c["half_sitting_deg"].update(right_leg=RIGHT), "half_sitting_deg.leg",
      "not both"),
@@ -59,6 +75,7 @@ def test_one_leg_list_is_both_legs():
     (lambda c: c.update(support={"length": 0.2, "width": 0.1, "heel_to_ankle": 0.05,
                                  "ankle_to_tip": 0.1}), "support.length",
      "heel_to_ankle + ankle_to_tip"),
+    (lambda c: c["half_sitting_deg"].pop("head"), "half_sitting_deg.head", "2 angles"),
 ])
 def test_errors_name_the_file_and_the_field(hrp2_yaml, change, field, words):
     path = hrp2_yaml(change)
