@@ -48,6 +48,7 @@ from ..config.leg_layout import layout_fields, shank_leg_layout
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
 from .roles import (
+    AXIS_TILT_MAX_DEG,
     AXIS_TILT_REPORT_DEG,
     WORLD_AXES,
     axis_in_world,
@@ -141,7 +142,8 @@ class _Tree:
             world = axis_in_world(self.model, self.data, joint)
             raise InputError(self.source, self.model.names[joint],
                              "a revolute joint turning about the robot's x, y or z axis at "
-                             "zero angles", "another joint" if world is None else
+                             f"zero angles (within {AXIS_TILT_MAX_DEG:g} deg)",
+                             "another joint" if world is None else
                              f"axis {np.round(world, 3).tolist()}")
         return axis
 
