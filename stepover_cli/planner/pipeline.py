@@ -569,11 +569,10 @@ def upper_body_joints(robot: Robot, body: BodyMotion, n: int) -> np.ndarray:
     profile first)."""
     joints = np.tile(half_sitting_joints(robot), (n, 1))
     names = list(robot.joint_names)
+    arms = [(joint, body.arm_pitch, "shoulder pitch") for joint in robot.shoulder_pitches]
     moves = [(robot.chest.get("yaw"), body.chest_yaw, "chest yaw"),
-             (robot.chest.get("pitch"), body.chest_pitch, "chest pitch")]
-    moves += [(joint, body.arm_pitch, "shoulder pitch") for joint in robot.shoulder_pitches]
-    if not robot.shoulder_pitches:
-        moves.append((None, body.arm_pitch, "shoulder pitch"))
+             (robot.chest.get("pitch"), body.chest_pitch, "chest pitch"),
+             *(arms or [(None, body.arm_pitch, "shoulder pitch")])]
     for joint, angles, role in moves:
         if joint is not None:
             joints[:, names.index(joint.name)] += joint.sign * angles
