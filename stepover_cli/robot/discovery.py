@@ -259,9 +259,10 @@ def _leg(tree: _Tree, side: str) -> dict[str, int]:
 
 
 def _check_facing(tree: _Tree, legs: dict[str, dict[str, int]]) -> None:
-    """InputError unless the robot faces the root frame's +x: each knee, bent from zero
-    towards the farther end of its range (its flexion), takes the ankle backwards (-x), as
-    a knee does. A robot whose knees take the ankle forwards faces -x (iCub's root frame
+    """InputError unless the robot faces the root frame's +x and its knees flex at positive
+    angles: each knee, bent from zero towards the farther end of its range (its flexion),
+    takes the ankle backwards (-x), as a knee does, at positive angles, as the knee bound
+    q_min reads them. A robot whose knees take the ankle forwards faces -x (iCub's root frame
     points backwards: its SRDF stands it turned 180 deg about z); its sides, read from the
     root's y, would swap, so it is refused rather than planned walking backwards."""
     for side, leg in legs.items():
@@ -277,6 +278,12 @@ def _check_facing(tree: _Tree, legs: dict[str, dict[str, int]]) -> None:
                              "root frame (its knees bending the ankle backwards, to -x)",
                              f"{tree.model.names[knee]} flexes the ankle forwards, to +x: the "
                              "robot faces -x of its root frame")
+        if flexion < 0.0:
+            span = " to ".join(f"{math.degrees(a) + 0.0:.0f}" for a in (low, high))
+            raise InputError(tree.source, f"{side} leg", "a knee flexing at positive angles "
+                             "(the knee bound q_min and the IK read the knee's angle as its "
+                             "flexion)", f"{tree.model.names[knee]} flexes at negative angles "
+                             f"(range {span} deg)")
 
 
 def _leg_tilts(tree: _Tree, legs: dict[str, dict[str, int]]) -> list[Guess]:

@@ -358,3 +358,21 @@ def test_a_robot_without_head_and_arms_goes_through_robot_init_and_plans(tmp_pat
     knee = min(leg.min() for leg in motion.knee.values())
     assert knee >= config.knee_min
     assert result.plan.min_clearance_box >= 0.0
+
+
+def test_a_knee_flexing_at_negative_angles_is_refused(tmp_path):
+    """HRP-2 with its knees turning about -y, their range mirrored: the same leg, the same
+    flexion backwards, but at negative angles, which the knee bound q_min (the knee's angle
+    at least 15 deg) would read as a straight knee: robot init refuses it, naming the knee."""
+    from tests.robot.conftest import hrp2_variant
+
+    def flipped_knee(leg):
+        knee = leg["joints"][3]
+        knee["axis"] = [0, -1, 0]
+        knee["limit_deg"] = [-knee["limit_deg"][1], -knee["limit_deg"][0]]
+
+    built = hrp2_variant(tmp_path, "flipped", flipped_knee, lambda config: None)
+    with pytest.raises(InputError, match=r"right leg: expected a knee flexing at positive "
+                                         r"angles.*RLEG_JOINT3 flexes at negative angles "
+                                         r"\(range -150 to 0 deg\)"):
+        discover(built / "flipped.urdf")
