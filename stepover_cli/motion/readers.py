@@ -16,6 +16,8 @@ from .record import PlanRecord
 from .timeseries import motion_from_columns, read_timeseries
 
 PLAN_FILE = "plan.json"
+PROFILE_FILE = "profile.yaml"
+"""The effective profile beside plan.json."""
 TIME_TOLERANCE = 1e-6
 """s: timeseries.csv prints times with 10 significant digits, the hrpsys files with 12."""
 

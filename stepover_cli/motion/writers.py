@@ -22,11 +22,8 @@ from ..planner.search.choose import Chosen
 from ..robot import Robot
 from .hrpsys import write_pos, write_waist, write_zmp, zmp_in_root_frame
 from .plan_file import plan_record
-from .readers import PLAN_FILE
+from .readers import PLAN_FILE, PROFILE_FILE
 from .timeseries import to_csv
-
-PROFILE_FILE = "profile.yaml"
-"""The effective profile beside plan.json."""
 
 
 def check_replaceable(directory: Path) -> None:

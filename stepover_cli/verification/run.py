@@ -14,7 +14,7 @@ from ..config import Profile, RobotConfig, resolve_profile
 from ..config.profile import VerifySettings
 from ..config.robot_config import LEG_ROLES
 from ..errors import InputError
-from ..motion.planned_robot import planned_robot
+from ..motion.planned_robot import planned_profile, planned_robot
 from ..motion.readers import MotionDirectory, read_motion
 from ..progress import progress_bar
 from .bullet import pybullet
@@ -32,15 +32,15 @@ def verify_motion(directory: str | Path, profile: str | Path | Profile | None = 
                   stabilizer: bool | None = None, progress: bool | None = None) -> VerifyReport:
     """Simulate the motion of ``directory``, check it, write ``directory/verify/``.
 
-    ``profile`` None takes the one the motion was planned with (plan.json ``inputs.profile``);
+    ``profile`` None takes the one the motion was planned with (its profile.yaml);
     ``stabilizer`` None the profile's choice; ``progress`` None shows a bar on stderr only when
     it is a terminal, False never. Raises InputError on a missing or corrupt motion directory,
     a robot whose URDF is not the one planned with, or an unknown profile.
     """
     motion = read_motion(directory)
     check_writable(motion.path / "verify")
-    chosen = profile if isinstance(profile, Profile) else resolve_profile(
-        profile or motion.record.inputs.profile)
+    chosen = (profile if isinstance(profile, Profile) else resolve_profile(profile) if profile
+              else planned_profile(motion))
     settings = chosen.verify if stabilizer is None else replace(chosen.verify,
                                                                 stabilizer=bool(stabilizer))
     config = planned_robot(motion)
