@@ -16,7 +16,8 @@ PyBullet runs in DIRECT mode (no window). Contact parameters, applied to every b
   motion, ZMP 63 mm RMS from the planner's multibody ZMP in single support, against 0.3 mm
   with the LCP solver (and 2.6 mm with PGS at 200 iterations, at twice the cost).
 
-The URDF's inertias are used as written (``URDF_USE_INERTIA_FROM_FILE``). PyBullet reports
+The URDF's inertias are used as written (``URDF_USE_INERTIA_FROM_FILE``), a link without one
+as massless (simulable_urdf.py). PyBullet reports
 the root link by its inertial frame (its CoM); ``root_inertial`` converts it to the WAIST
 frame of the plan. The masses PyBullet loads must be the planner's (Pinocchio's), body by
 body (``mass_differences``): the two URDF parsers differ on a <mass> value that is not a plain
@@ -45,7 +46,6 @@ from xml.etree import ElementTree
 import numpy as np
 import pinocchio as pin
 
-from ..config import packages
 from ..config.robot_config import SIDES, RobotConfig, Sole
 from ..constants import GRAVITY
 from ..errors import InputError
@@ -53,6 +53,7 @@ from ..motion.record import ObstacleRecord
 from ..robot.geometry import rpy_to_matrix, sole_corners_in_world
 from ..robot.posture import matrix_from_quaternion, quaternion_from_matrix
 from .bullet import pybullet, silenced
+from .simulable_urdf import check_simulable, simulable_urdf
 
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
@@ -138,7 +139,8 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
         ground = _ground(client, friction)
         box = _obstacle(client, obstacle, friction)
         try:
-            robot = p.loadURDF(str(urdf_path), flags=URDF_FLAGS, physicsClientId=client)
+            with simulable_urdf(urdf_path) as loaded_urdf:
+                robot = p.loadURDF(str(loaded_urdf), flags=URDF_FLAGS, physicsClientId=client)
         except p.error as exc:
             p.disconnect(physicsClientId=client)
             raise InputError(urdf_path, "", "a URDF that PyBullet can load", str(exc)) from None
@@ -228,26 +230,6 @@ class _Joint:
         xyz = origin.get("xyz", "0 0 0") if origin is not None else "0 0 0"
         return cls(element.get("type"), element.find("parent").get("link"),
                    element.find("child").get("link"), tuple(float(v) for v in xyz.split()))
-
-
-def check_simulable(urdf_path) -> None:
-    """InputError naming the link when the URDF would not simulate the robot the planner
-    planned: a link without an <inertial> (Pinocchio takes it as massless, PyBullet gives it
-    1 kg), or a collision mesh that is not found (relative to the URDF's folder, or a
-    package:// URI in a folder above it or an installed package), which PyBullet reports only
-    as "Cannot load URDF file"."""
-    root = ElementTree.parse(urdf_path).getroot()
-    for link in root.findall("link"):
-        name = link.get("name")
-        if link.find("inertial") is None:
-            raise InputError(urdf_path, f"link {name}", "an <inertial> (PyBullet gives a link "
-                             "without one 1 kg, which the planner's model does not have; a "
-                             "frame link takes mass 0)", "none")
-        for mesh in link.findall("collision/geometry/mesh"):
-            filename = mesh.get("filename", "")
-            if packages.mesh_file(Path(urdf_path), filename) is None:
-                raise InputError(urdf_path, f"link {name}", "collision meshes that exist",
-                                 filename)
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """The PyBullet world: the robot collides with itself, but not at rest and not across the
 bodies of one joint; it is refused when PyBullet would simulate another robot than the
-planner's (a link without an inertial, a mesh not found, a mass PyBullet reads otherwise)."""
+planner's (a mass PyBullet reads otherwise)."""
 
 import numpy as np
 import pytest
@@ -9,11 +9,11 @@ from stepover_cli.config import resolve_robot
 from stepover_cli.errors import InputError
 from stepover_cli.motion.record import ObstacleRecord, SafetyMargin
 from stepover_cli.verification.bullet import pybullet
+from stepover_cli.verification.simulable_urdf import check_simulable
 from stepover_cli.verification.world import (
     MASS_TOLERANCE,
     MassDifference,
     build_world,
-    check_simulable,
     joint_bodies,
     mass_differences,
     place_robot,
@@ -89,21 +89,6 @@ def test_talos_from_its_package_loads_with_its_meshes_and_mass():
         pybullet.disconnect(physicsClientId=client)
     model = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer())
     assert mass == pytest.approx(pin.computeTotalMass(model), abs=1e-6)
-
-
-@pytest.mark.parametrize("change, words", [
-    (lambda text: text.replace("<inertial>", "<!-- -->", 1).replace("</inertial>", "", 1),
-     r"link WAIST.*<inertial>.*1 kg"),
-    (lambda text: text.replace("meshes/shank_knee.obj", "meshes/no_such.obj"),
-     r"link RLEG_LINK3.*collision meshes that exist.*meshes/no_such\.obj"),
-])
-def test_a_urdf_that_would_not_simulate_the_planned_robot_is_named(tmp_path, change, words):
-    source = resolve_robot("hrp2").urdf_path
-    urdf = tmp_path / "robot.urdf"
-    urdf.write_text(change(source.read_text()))
-    (tmp_path / "meshes").symlink_to(source.parent / "meshes")
-    with pytest.raises(InputError, match=words):
-        check_simulable(urdf)
 
 
 @pytest.mark.parametrize("name", ["hrp2", "talos"])
