@@ -303,8 +303,8 @@ def robot_init(urdf, output, srdf, name, as_json):
     click.echo(f"wrote {info['robot_yaml']}: {found.mass:.2f} kg, CoM {found.com_height:.3f} m "
                f"above the soles at half-sitting (set preview.com_height to it in a profile)")
     if found.massless_links:
-        click.echo(f"links without an inertial (1 kg each in simulation): "
-                   f"{', '.join(found.massless_links)}")
+        click.echo("links without an inertial (massless, as the URDF specification reads "
+                   f"them): {', '.join(found.massless_links)}")
     for guess in found.guesses:
         click.echo(f"check {guess.field}: {guess.reason}")
 

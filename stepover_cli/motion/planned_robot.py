@@ -3,8 +3,14 @@ the profile it was planned with."""
 
 from __future__ import annotations
 
-from ..config import Profile, RobotConfig, load_profile, load_robot_config, resolve_profile
-from ..config import resolve_robot
+from ..config import (
+    Profile,
+    RobotConfig,
+    load_profile,
+    load_robot_config,
+    resolve_profile,
+    resolve_robot,
+)
 from ..errors import InputError
 from .plan_file import urdf_fingerprint
 from .readers import PLAN_FILE, PROFILE_FILE, MotionDirectory

@@ -594,5 +594,5 @@ def _arms_near_the_body(urdf: Path, tree: _Tree, legs: dict, upper: dict, q: np.
 
 
 def _massless_links(robot: yourdfpy.URDF) -> tuple[str, ...]:
-    """The links without an inertial (PyBullet gives each 1 kg)."""
+    """The links without an inertial (massless by the URDF specification)."""
     return tuple(sorted(link.name for link in robot.robot.links if link.inertial is None))

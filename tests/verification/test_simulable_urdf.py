@@ -11,13 +11,8 @@ from stepover_cli.errors import InputError
 from stepover_cli.verification.bullet import pybullet
 from stepover_cli.verification.simulable_urdf import check_simulable, simulable_urdf
 
-HAND_INERTIAL = """    <inertial>
-      <origin xyz="0.0 0.0 -0.04" rpy="0.0 -0.0 0.0"/>
-      <mass value="0.2"/>
-      <inertia ixx="0.000133333333" ixy="0.0" ixz="0.0" iyy="0.000133333333" iyz="0.0" izz="5.3333333e-05"/>
-    </inertial>
-"""
-"""HRP-2's right hand link's inertial (RARM_LINK6, 0.2 kg)."""
+HAND = '<link name="RARM_LINK6">'
+"""HRP-2's right hand link (0.2 kg)."""
 
 
 def _bullet_masses(urdf: Path) -> dict[str, float]:
@@ -45,9 +40,10 @@ def handless_hrp2(tmp_path) -> Path:
     left out."""
     source = resolve_robot("hrp2").urdf_path
     text = source.read_text()
-    assert HAND_INERTIAL in text
+    hand = text.index(HAND)
+    start, end = text.index("<inertial>", hand), text.index("</inertial>", hand)
     urdf = tmp_path / "robot.urdf"
-    urdf.write_text(text.replace(HAND_INERTIAL, "", 1))
+    urdf.write_text(text[:start] + text[end + len("</inertial>"):])
     (tmp_path / "meshes").symlink_to(source.parent / "meshes")
     return urdf
 
