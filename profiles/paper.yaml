@@ -108,6 +108,10 @@ step_over:                    # sections III-B and IV
                               # ahead of the second as it lifts off: both legs overstretch;
                               # [0.06, 0.06] steps over 0.02-0.10 m x 0.20 m too, but not
                               # 0.15 m x 0.15 m)
+  hip_rise: [0.0, 0.5]        # m the root rises above Z_hDS in the second step-over step and
+                              # the fraction of that step where it peaks, then goes to the
+                              # walking height at touch-down (planner/trajectories.py:
+                              # root_height; 0: none, the paper's hip)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m (HRP-2's generator; null: the robot's leg length, thigh +
                               # shank, times 1.0, HRP-2's 0.60 m over its 0.60 m leg)

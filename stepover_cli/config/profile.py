@@ -162,6 +162,8 @@ class StepOverSettings:
     zmp_lead: tuple[float, float] = spec((0.0, 0.0), check="non_negative", maximum=MAX_LENGTH,
                                          doc="two lengths >= 0 in metres")
     wide: WideObstacleSettings = field(default_factory=WideObstacleSettings)
+    hip_rise: tuple[float, float] = spec((0.0, 0.5), check="non_negative", maximum=MAX_LENGTH,
+                                         doc="a rise >= 0 in metres and a fraction")
 
 
 @dataclass(frozen=True)
@@ -281,6 +283,10 @@ def check_consistent(profile: Profile, source: str) -> None:
         if value < 2 * pre.dt - 1e-12:
             raise InputError(source, where, f"at least two sampling periods of preview.dt "
                              f"({2 * pre.dt:g} s)", value)
+    for where, (_, fraction) in (("step_over.hip_rise", over.hip_rise),):
+        if not 0.0 < fraction < 1.0:
+            raise InputError(source, where, "a rise in metres and a fraction of the second "
+                             "step-over step strictly between 0 and 1", over.hip_rise)
     feas = profile.feasibility
     if None not in (feas.step_length, feas.step_length_max) and \
             feas.step_length > feas.step_length_max:

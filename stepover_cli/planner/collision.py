@@ -300,6 +300,54 @@ def segment_box_depth(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox) 
     return np.maximum(depth.max(-1), 0.0)
 
 
+def segment_box_penetration(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox
+                            ) -> np.ndarray:
+    """How far (m) each segment must move to leave the safety box standing on the ground: the
+    shortest translation that separates it from the box (its penetration depth, the signed
+    distance inside), 0 for a segment outside it.
+
+    Unlike ``segment_box_depth``, which is the depth of the deepest point and so never more
+    than the box's half-width, this keeps growing as a shank lying across the box sinks
+    deeper: a segment through the whole box at height z is top - z deep.
+
+    Separating-axis theorem: the segment (direction d) and the box are convex, and the
+    shortest separating translation is along a face normal of their Minkowski difference:
+    the box's axes x, y, z and d x x, d x y, d x z (obstacle frame). Along each unit axis n
+    the overlap of their projections is min(box_max - seg_min, seg_max - box_min); the
+    penetration is the least overlap over the axes, 0 when one of them is negative (a
+    separating axis). The ground closes the box from below, so it is taken as reaching down
+    without end: no translation through the ground separates.
+
+    Args:
+        a_world, b_world: end points (..., 3) of the segments in the world frame (m).
+        box: the safety box.
+
+    Returns:
+        Array (...) of the penetrations (m), >= 0.
+    """
+    a = to_obstacle_frame(a_world, box)
+    b = to_obstacle_frame(b_world, box)
+    d = b - a
+    eye = np.eye(3)
+    crossed = np.cross(d[..., None, :], eye)
+    length = np.linalg.norm(crossed, axis=-1, keepdims=True)
+    usable = length[..., 0] > 1e-12 * np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-12)
+    axes = np.concatenate([np.broadcast_to(eye, crossed.shape),
+                           np.where(usable[..., None], crossed / np.where(length > 0, length, 1.0),
+                                    eye)], axis=-2)
+    half = np.array([box.half_width_x, box.half_length_y])
+    reach = np.abs(axes[..., :2]) @ half
+    nz = axes[..., 2]
+    with np.errstate(invalid="ignore"):
+        box_max = reach + np.where(nz > 0.0, nz * box.height_z, np.where(nz < 0.0, np.inf, 0.0))
+        box_min = -reach + np.where(nz < 0.0, nz * box.height_z,
+                                    np.where(nz > 0.0, -np.inf, 0.0))
+    pa = np.einsum("...i,...ki->...k", a, axes)
+    pb = np.einsum("...i,...ki->...k", b, axes)
+    overlap = np.minimum(box_max - np.minimum(pa, pb), np.maximum(pa, pb) - box_min)
+    return np.maximum(overlap.min(-1), 0.0)
+
+
 def segment_box_distance_bounds(a_world: np.ndarray, b_world: np.ndarray, box: SafetyBox
                                 ) -> tuple[np.ndarray, np.ndarray]:
     """Lower and upper bounds (M,) on each segment's distance to the box, closed forms.

@@ -43,7 +43,7 @@ from .bounds import (
 from .collision import (
     SafetyBox,
     safety_box,
-    segment_box_depth,
+    segment_box_penetration,
     segment_box_distance,
     segment_box_distance_bounds,
     segments_hit_box,
@@ -254,7 +254,7 @@ def reference(robot: Robot, profile: Profile, box: SafetyBox, ds: DoubleSupport,
     feet = feet_motion(steps, times, box, sole, walk.step_height, over)
     body = body_motion(steps, times, feet, walking_root_height, ds.root_height - over.root_drop,
                        ds.waist_yaw - box.yaw, over.chest_pitch,
-                       over.arm_pitch_back if over.arm_motion else 0.0)
+                       over.arm_pitch_back if over.arm_motion else 0.0, over.hip_rise)
     return Reference(times=times, zmp=zmp, feet=feet, body=body)
 
 
@@ -505,7 +505,8 @@ def assessment(robot: Robot, profile: Profile, box: SafetyBox, ref: Reference, s
 def box_margin(segments: Segments, times: np.ndarray, box: SafetyBox, profile: Profile
                ) -> Margin:
     """The safety box's margin (planner/bounds.py) of ``segments`` at ``times``: their signed
-    clearance to ``box`` (minus the depth they reach into it), CONTACT_TOLERANCE of touching
+    clearance to ``box`` (minus how deep they are inside it,
+    ``collision.segment_box_penetration``), CONTACT_TOLERANCE of touching
     allowed as ``guards`` allows it, over the larger safety margin. Only the segments whose
     distance bounds allow it to be the smallest are measured exactly (``motion_clearance``)."""
     lower, upper = segment_box_distance_bounds(segments.start, segments.end, box)
@@ -514,7 +515,7 @@ def box_margin(segments: Segments, times: np.ndarray, box: SafetyBox, profile: P
     to_box[near] = segment_box_distance(segments.start[near], segments.end[near], box)
     depth = np.zeros(lower.shape)
     inside = to_box == 0.0
-    depth[inside] = segment_box_depth(segments.start[inside], segments.end[inside], box)
+    depth[inside] = segment_box_penetration(segments.start[inside], segments.end[inside], box)
     signed = signed_box_clearance(to_box, depth)
     k, j = np.unravel_index(np.argmin(signed), signed.shape)
     return clearance_margin("safety box", [signed[k, j]], [segments.ids[j].label], [times[k]],

@@ -152,11 +152,18 @@ class BodyMotion:
 
 def body_motion(plan: FootstepPlan, times: np.ndarray, feet: FeetMotion,
                 walking_root_height: float, step_over_root_height: float,
-                waist_rotation: float, chest_pitch: float, arm_pitch_back: float) -> BodyMotion:
+                waist_rotation: float, chest_pitch: float, arm_pitch_back: float,
+                hip_rise: tuple[float, float] = (0.0, 0.5)) -> BodyMotion:
     """Section IV: the root ("hip" in the paper) goes down to Z_hDS during the first step-over
     step and back up during the second; the waist turns by ``waist_rotation`` (signed) and
     back with the same timing while the chest counter-rotates; the arms swing back by
-    ``arm_pitch_back``."""
+    ``arm_pitch_back``.
+
+    With ``hip_rise`` = (rise, fraction), rise > 0, the root goes on up during the second
+    step: from Z_hDS at the second leg's lift-off to Z_hDS + rise at that fraction of the
+    step, then to the walking height at touch-down, each a rest-to-rest cubic (section IV's
+    polynomials with position and velocity boundary conditions): the second leg's knee passes
+    over the obstacle higher while the stance leg, the hip nearing its foot, still reaches."""
     over1, over2 = plan.step("over1"), plan.step("over2")
 
     def profile(peak: float, rest: float = 0.0) -> np.ndarray:
@@ -165,6 +172,23 @@ def body_motion(plan: FootstepPlan, times: np.ndarray, feet: FeetMotion,
 
     turn = profile(waist_rotation)
     feet_yaw = np.angle(np.exp(1j * feet.yaw["right"]) + np.exp(1j * feet.yaw["left"]))
-    return BodyMotion(root_height=profile(step_over_root_height, walking_root_height),
+    return BodyMotion(root_height=root_height(times, over1, over2, walking_root_height,
+                                              step_over_root_height, hip_rise),
                       root_yaw=np.unwrap(feet_yaw) + turn, waist_rotation=turn, chest_yaw=-turn,
                       chest_pitch=profile(chest_pitch), arm_pitch=profile(arm_pitch_back))
+
+
+def root_height(times: np.ndarray, over1: Step, over2: Step, walking: float, double_support: float,
+                hip_rise: tuple[float, float]) -> np.ndarray:
+    """The root height (m above the ground) at ``times`` (s): ``walking`` down to
+    ``double_support`` (Z_hDS) over the first step-over step ``over1``, back over the second
+    ``over2``, through Z_hDS + rise at the fraction of ``over2`` that ``hip_rise`` =
+    (rise, fraction) gives when rise > 0 (``body_motion``)."""
+    rise, fraction = hip_rise
+    segments = [(over1.t_start, over1.t_end, double_support)]
+    if rise > 0.0:
+        peak = over2.t_start + fraction * (over2.t_end - over2.t_start)
+        segments += [(over2.t_start, peak, double_support + rise), (peak, over2.t_end, walking)]
+    else:
+        segments.append((over2.t_start, over2.t_end, walking))
+    return piecewise_profile(times, segments, walking)

@@ -13,6 +13,7 @@ from stepover_cli.planner.collision import (
     safety_box,
     segment_box_depth,
     segment_box_distance,
+    segment_box_penetration,
     segments_hit_box,
     segments_intersect_2d,
     segments_near_box,
@@ -215,3 +216,42 @@ def test_segment_box_depth_of_known_segments():
                   [-hx - 0.01, 0.0, top]])
     np.testing.assert_allclose(segment_box_depth(_world(a), _world(b), BOX), [0.01, 0.001, 0.0],
                                atol=1e-12)
+
+
+def test_segment_box_penetration_keeps_growing_past_the_half_width():
+    """A shank lying across the whole box at height z must rise top - z to leave it: the
+    penetration grows as it sinks, where the deepest point's depth stops at the half-width."""
+    hx, top = BOX.half_width_x, BOX.height_z
+    z = np.array([top - 0.01, top - 0.05, top - 0.08, top - 0.12])
+    a = np.column_stack([np.full(4, -hx - 0.2), np.zeros(4), z])
+    b = np.column_stack([np.full(4, hx + 0.2), np.zeros(4), z])
+    np.testing.assert_allclose(segment_box_penetration(_world(a), _world(b), BOX), top - z,
+                               atol=1e-12)
+    np.testing.assert_allclose(segment_box_depth(_world(a), _world(b), BOX),
+                               np.minimum(top - z, hx), atol=1e-12)
+
+
+def test_segment_box_penetration_is_the_shortest_separating_translation():
+    """On random segments above the ground: zero exactly where the segment misses the box;
+    never less than the deepest point's depth; no translation shorter than it, in any
+    direction that does not go into the ground, takes an entering segment out of the box;
+    and one of its separating axes, taken that far and a little more, does."""
+    a, b = random_segments(20261218, 0.15)
+    a[:, 2], b[:, 2] = np.abs(a[:, 2]), np.abs(b[:, 2])
+    pen = segment_box_penetration(_world(a), _world(b), BOX)
+    hits = segments_hit_box(_world(a), _world(b), BOX)
+    np.testing.assert_array_equal(pen > 0.0, hits)
+    assert np.all(pen >= segment_box_depth(_world(a), _world(b), BOX) - 1e-12)
+    inside = np.flatnonzero(pen > 0.005)[:200]
+    rng = np.random.default_rng(7)
+    directions = rng.normal(size=(64, 3))
+    directions[:, 2] = np.abs(directions[:, 2])
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    for k in inside:
+        shift = 0.99 * pen[k] * directions
+        assert segments_hit_box(_world(a[k] + shift), _world(b[k] + shift), BOX).all()
+    up = np.array([0.0, 0.0, 1.0])
+    lifted = segments_hit_box(_world(a[inside] + (pen[inside, None] + 1e-6) * up),
+                              _world(b[inside] + (pen[inside, None] + 1e-6) * up), BOX)
+    deep_in_z = pen[inside] >= BOX.height_z - np.minimum(a[inside, 2], b[inside, 2]) - 1e-9
+    assert not lifted[deep_in_z].any()
