@@ -220,7 +220,7 @@ class ParameterRecord:
     radians, m, s; a list for a tuple) and where it came from: "profile" (as given),
     "adapted" (set by the planner before any search) or "searched" (chosen by the search)."""
 
-    value: bool | int | float | str | tuple[float, ...]
+    value: bool | int | float | str | tuple[float, ...] | None
     source: str
 
 

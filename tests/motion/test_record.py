@@ -48,6 +48,16 @@ def test_record_to_dict_and_back_is_the_same_record(motion):
     assert PlanRecord.from_dict(json.loads(json.dumps(record.to_dict()))) == record
 
 
+def test_a_parameter_set_to_null_reads_back(document):
+    """A profile may switch a rule off with null (``step_over.tall.height: null``): plan.json
+    records the parameter as null, and the record reads it back as None."""
+    changed = copy.deepcopy(document)
+    changed["parameters"]["step_over.tall.height"] = {"source": "profile", "value": None}
+    record = PlanRecord.from_dict(changed)
+    assert record.parameters["step_over.tall.height"].value is None
+    assert PlanRecord.from_dict(record.to_dict()) == record
+
+
 def test_plan_json_names_the_urdf_by_its_sha256(document, motion):
     urdf = motion.path / motion.record.robot.urdf
     digest = hashlib.sha256(urdf.read_bytes()).hexdigest()
