@@ -23,3 +23,17 @@ def test_talos_thighs_never_touch_and_the_simulated_robot_is_the_planned_one(tal
     assert checks["self collision"].value == 0.0
     assert checks["obstacle contact"].value == 0.0
     assert talos_report.run["robot_weight"] == pytest.approx(90.272 * 9.80665, rel=1e-3)
+
+
+def test_talos_steps_over_its_tallest_sample_with_the_waist_its_hips_allow():
+    """0.20 m: the tall rule turns the waist further, by TALOS's profile no more than its rear
+    hip yaw can follow (20 deg inwards); the legs stay out of the safety box, above q_min."""
+    import math
+
+    import numpy as np
+
+    result = plan("talos-20x5")
+    assert result.profile.step_over.tall.waist_yaw == pytest.approx(math.radians(15.0))
+    assert result.plan.min_clearance_box >= 0.0
+    knee_min = result.robot.config.knee_min
+    assert min(np.min(k) for k in result.motion.knee.values()) >= knee_min
