@@ -47,14 +47,17 @@ update outside this or SLOPE_RANGE is dominated by the legs' IK noise and is not
 @dataclass(frozen=True, eq=False)
 class Start:
     """Where the CoM fit starts, per sample: the root's horizontal position (N, 2), world
-    frame, and the estimate of d(CoM)/d(root) (N, 2, 2) of its first step."""
+    frame, the estimate of d(CoM)/d(root) (N, 2, 2) of its first step, and the leg solutions
+    by side its legs start from (a previous fit's)."""
 
     root_xy: np.ndarray
     jacobian: np.ndarray
+    legs: dict[str, LegSolution]
 
     def cropped(self, keep) -> Start:
         """The start at the samples ``keep`` (a slice or an index array)."""
-        return Start(root_xy=self.root_xy[keep], jacobian=self.jacobian[keep])
+        return Start(root_xy=self.root_xy[keep], jacobian=self.jacobian[keep],
+                     legs={side: leg.cropped(keep) for side, leg in self.legs.items()})
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,11 +94,12 @@ class WholeBody:
     def start_for(self, com_shift: np.ndarray) -> Start:
         """The start of a fit of the CoM targets shifted by ``com_shift`` (N, 2): each root
         shifted by the Newton step of the estimate of d(CoM)/d(root), the estimate carried
-        on. The fit then needs fewer steps and lands elsewhere within TOLERANCE: on the
-        bundled samples, joint angles within 1e-7 rad (tolerance stated: 1e-6 rad) of a start
-        with the root shifted by the CoM shift itself and the slopes at INITIAL_SLOPE."""
+        on, the legs starting from this solution's. The fit then needs fewer steps and lands
+        elsewhere within TOLERANCE: on the bundled samples, joint angles within 1e-7 rad
+        (tolerance stated: 1e-6 rad) of a start with the root shifted by the CoM shift itself
+        and the slopes at INITIAL_SLOPE."""
         return Start(root_xy=self.q[:, :2] + _newton_step(self.jacobian, com_shift),
-                     jacobian=self.jacobian)
+                     jacobian=self.jacobian, legs=self.legs)
 
 
 def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
@@ -120,7 +124,8 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     new = run_starts(com_xy, root_height, root_yaw, joints,
                      *[feet.position[s] for s in robot.legs], *[feet.pitch[s] for s in robot.legs],
                      *[feet.yaw[s] for s in robot.legs],
-                     *([] if start is None else [start.root_xy, start.jacobian]))
+                     *([] if start is None else [start.root_xy, start.jacobian,
+                                                 *[leg.angles for leg in start.legs.values()]]))
     if not new.all():
         first = np.flatnonzero(new)
         part = solve_whole_body(
@@ -134,6 +139,9 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
                     else start.jacobian.copy())
     q = configuration(robot, np.column_stack([root_now, root_height]),
                       rotation_about("z", root_yaw), joints)
+    if start is not None:
+        for side, leg in robot.legs.items():
+            q[:, leg.joint_q] = start.legs[side].angles
     moving = locked_where_still(robot, q, sum((leg.joint_q for leg in robot.legs.values()), ()))
     legs = {side: None for side in robot.legs}
     com, jacobian, miss = np.empty((n, 3)), np.empty((n, 2, 2)), np.zeros(n)
@@ -142,12 +150,13 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
     q_now, root_rot, target = q.copy(), root_rotation(q), com_xy
     soles = {side: (feet.position[side], feet.rotation(side)) for side in robot.legs}
     previous = None
+    last = {side: None for side in robot.legs} if start is None else dict(start.legs)
     for _ in range(ITERATIONS):
         q_now[:, :2] = root_now
         for side, leg in robot.legs.items():
-            solution = solve_leg(robot, side, q_now, root_rot, *soles[side])
-            q_now[:, leg.joint_q] = solution.angles
-            legs[side] = _merge(legs[side], solution, active)
+            last[side] = solve_leg(robot, side, q_now, root_rot, *soles[side], last[side])
+            q_now[:, leg.joint_q] = last[side].angles
+            legs[side] = _merge(legs[side], last[side], active)
         com_now = com_positions(robot, q_now, moving)
         q[active], com[active] = q_now, com_now
         error = target - com_now[:, :2]
@@ -169,6 +178,7 @@ def solve_whole_body(robot: Robot, com_xy: np.ndarray, root_height: np.ndarray,
             active[keep], q_now[keep], root_rot[keep], target[keep], slope_now[keep],
             jacobian_now[keep])
         soles = {side: (xyz[keep], rot[keep]) for side, (xyz, rot) in soles.items()}
+        last = {side: solution.cropped(keep) for side, solution in last.items()}
     return WholeBody(q=q, legs=legs, com=com, jacobian=jacobian, miss=miss)
 
 

@@ -20,6 +20,7 @@ from ..errors import IKSolverError, InfeasibleError
 from .geometry import turned_about
 from .model import LegChain, LegGeometry, Robot
 from .posture import root_rotation
+from .se3_log import log6, right_jacobian_inverse
 
 REACH_TOLERANCE = 1e-12
 """m: a hip-to-ankle distance this much over the straight leg still counts as reachable."""
@@ -69,6 +70,31 @@ class IKError(InfeasibleError):
     """
 
 
+@dataclass(frozen=True, eq=False)
+class ChainEvaluations:
+    """The leg chain's kinematics where the numerical IK last evaluated each sample: its
+    angles (N, 6, chain order), the sole's placement in the chain's base (root) frame
+    (N, 4, 4) and the sole's frame Jacobian in the sole frame (N, 6, 6) there, as Pinocchio
+    computed them. A solve starting a sample at exactly these angles takes its first
+    evaluation from here: the numbers Pinocchio would compute again."""
+
+    angles: np.ndarray
+    sole: np.ndarray
+    jacobian: np.ndarray
+
+    def cropped(self, keep) -> ChainEvaluations:
+        """The evaluations of the samples ``keep`` (a slice or an index array)."""
+        return ChainEvaluations(self.angles[keep], self.sole[keep], self.jacobian[keep])
+
+    def replaced(self, rows: np.ndarray, part: ChainEvaluations) -> ChainEvaluations:
+        """These evaluations with the samples ``rows`` (an index array) replaced by
+        ``part``'s."""
+        fields = [getattr(self, name).copy() for name in ("angles", "sole", "jacobian")]
+        for values, new in zip(fields, (part.angles, part.sole, part.jacobian)):
+            values[rows] = new
+        return ChainEvaluations(*fields)
+
+
 @dataclass(frozen=True)
 class LegSolution:
     """Leg angles (N, 6) in the order hip yaw, roll, pitch, knee, ankle pitch, roll, and checks.
@@ -78,6 +104,8 @@ class LegSolution:
     from its target, in position and rotation. ``numerical`` says the numerical solver made
     it: a sample not ``reachable`` is then one it did not reach, not one proven out of reach
     (the closed form's: farther than the straight leg, or nearer than the folded one).
+    ``evaluations`` are the numerical solver's last, for a solve that starts from these
+    angles (``solve_numerical``'s ``known``); None for the closed form's.
     """
 
     angles: np.ndarray
@@ -86,6 +114,7 @@ class LegSolution:
     miss_distance: np.ndarray
     miss_angle: np.ndarray
     numerical: bool
+    evaluations: ChainEvaluations | None = None
 
     @property
     def knee(self) -> np.ndarray:
@@ -96,7 +125,9 @@ class LegSolution:
         """The solution at the samples ``keep`` (a slice or an index array)."""
         return LegSolution(angles=self.angles[keep], reachable=self.reachable[keep],
                            reach=self.reach[keep], miss_distance=self.miss_distance[keep],
-                           miss_angle=self.miss_angle[keep], numerical=self.numerical)
+                           miss_angle=self.miss_angle[keep], numerical=self.numerical,
+                           evaluations=None if self.evaluations is None
+                           else self.evaluations.cropped(keep))
 
     def replaced(self, rows: np.ndarray, part: LegSolution) -> LegSolution:
         """This solution with the samples ``rows`` (an index array) replaced by ``part``."""
@@ -105,7 +136,10 @@ class LegSolution:
             values = getattr(self, name).copy()
             values[rows] = getattr(part, name)
             fields[name] = values
-        return LegSolution(**fields, numerical=self.numerical or part.numerical)
+        both = self.evaluations is not None and part.evaluations is not None
+        return LegSolution(**fields, numerical=self.numerical or part.numerical,
+                           evaluations=self.evaluations.replaced(rows, part.evaluations)
+                           if both else None)
 
 
 def hip_from_ankle(leg: LegGeometry, root_xyz: np.ndarray, root_rot: np.ndarray,
@@ -153,12 +187,13 @@ rotation is kept). Frames: positions and rotations in the world.
 
 
 def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.ndarray,
-                    sole_rot: np.ndarray) -> LegSolution:
+                    sole_rot: np.ndarray, known: ChainEvaluations | None = None) -> LegSolution:
     """Leg IK of any leg layout: Levenberg-Marquardt on the leg chain, inside its ranges.
 
     ``q`` (N, nq) holds the root poses and each sample's start (its leg angles, e.g. a
     previous solution of the same sample; brought into the joint ranges). All samples are
-    solved together from their starts (``levenberg_marquardt``); then, in time order, a
+    solved together from their starts (``levenberg_marquardt``, which takes a sample's first
+    evaluation from ``known`` where that was made at its start); then, in time order, a
     sample after a reached one that is left unreached, or whose solution jumps (CONTINUITY)
     from both its start and the previous sample's solution, is solved again warm-started
     from the previous sample's solution, and the better of the two kept. A sample still
@@ -177,17 +212,18 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
     target_xyz = np.einsum("nji,nj->ni", root_rot, sole_xyz - q[:, :3])
     starts = in_range(q[:, list(leg.joint_q)][:, columns], lower, upper)
 
-    def solve(rows, start):
+    def solve(rows, start, known=None):
         return levenberg_marquardt(chain, lower, upper, target_xyz[rows], target_rot[rows],
-                                   start)
+                                   start, known)
 
-    theta, distance, angle = solve(slice(None), starts)
+    theta, distance, angle, evaluations = solve(slice(None), starts, known)
     reached = _reached(distance, angle)
     k = _doubtful(starts, theta, reached, 1)
     while k < len(theta):
         again = solve(slice(k, k + 1), theta[k - 1:k])
         if _better(again, theta[k - 1], theta[k], reached[k], distance[k]):
             theta[k], distance[k], angle[k] = again[0][0], again[1][0], again[2][0]
+            evaluations = evaluations.replaced(np.array([k]), again[3])
             reached[k] = _reached(distance[k], angle[k])
         k = _doubtful(starts, theta, reached, k + 1)
     held = np.flatnonzero(~reached & _at_a_limit(theta, lower, upper))
@@ -198,17 +234,20 @@ def solve_numerical(robot: Robot, leg: LegGeometry, q: np.ndarray, sole_xyz: np.
         rows = held[hit]
         theta[rows], distance[rows], angle[rows], reached[rows] = (
             past[0][hit], past[1][hit], past[2][hit], True)
+        evaluations = evaluations.replaced(rows, past[3].cropped(hit))
     angles = np.empty_like(theta)
     angles[:, columns] = theta
     span = hip_from_ankle(leg, q[:, :3], root_rot, sole_xyz, sole_rot)
     return LegSolution(angles=angles, reachable=reached,
                        reach=np.linalg.norm(span, axis=1) / (leg.thigh + leg.shank),
-                       miss_distance=distance, miss_angle=angle, numerical=True)
+                       miss_distance=distance, miss_angle=angle, numerical=True,
+                       evaluations=evaluations)
 
 
 def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
-                        target_xyz: np.ndarray, target_rot: np.ndarray, start: np.ndarray
-                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                        target_xyz: np.ndarray, target_rot: np.ndarray, start: np.ndarray,
+                        known: ChainEvaluations | None = None
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray, ChainEvaluations]:
     """The chain's angles (N, 6, chain order) placing its sole at the targets (N, 3),
     (N, 3, 3) in the chain's base (root) frame, from ``start`` (N, 6), all samples at once.
 
@@ -220,34 +259,43 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
     target takes short steps and a near one Gauss-Newton's), then wrapped and clipped into
     [lower, upper] (``in_range``). A sample stops at NUMERICAL_TOLERANCE, when it STALLED,
     when it rests on a limit (HELD, HELD_ITERATIONS), or
-    after NUMERICAL_ITERATIONS. Returns the angles and the sole's remaining distance (m) and
-    rotation (rad) from its target.
+    after NUMERICAL_ITERATIONS. Pinocchio places the sole and gives its Jacobian, one sample
+    at a time (at a sample's start, ``known``'s evaluation where it was made at exactly that
+    start); log6 and Jlog6 are taken over all samples at once (robot/se3_log.py). Returns
+    the angles, the sole's remaining distance (m) and rotation (rad) from its target, and
+    the last evaluation of each sample.
     """
     model, frame = chain.model, chain.sole_frame
     data = model.createData()
-    targets = [pin.SE3(rot, xyz) for rot, xyz in zip(target_rot, target_xyz)]
     theta = in_range(np.array(start, dtype=float), lower, upper)
     n = len(theta)
     error, offset = np.zeros((n, 6)), np.zeros((n, 3))
-    jacobian, jlog = np.zeros((n, 6, 6)), np.zeros((n, 6, 6))
+    sole, jacobian = np.zeros((n, 4, 4)), np.zeros((n, 6, 6))
+    evaluated = theta.copy()
+    fresh = np.arange(n)
+    if known is not None:
+        again = (known.angles == theta).all(axis=1)
+        sole[again], jacobian[again] = known.sole[again], known.jacobian[again]
+        fresh = fresh[~again]
     active = np.arange(n)
     size, slow = np.full(n, np.inf), np.zeros(n, dtype=int)
     for iteration in range(NUMERICAL_ITERATIONS + 1):
-        for k in active:
-            pin.computeJointJacobians(model, data, theta[k])
-            gap = pin.updateFramePlacement(model, data, frame).actInv(targets[k])
-            error[k] = pin.log6(gap).vector
-            offset[k] = gap.translation
-            jlog[k] = pin.Jlog6(gap.inverse())
-            jacobian[k] = pin.getFrameJacobian(model, data, frame, pin.LOCAL)
-        now = np.linalg.norm(error[active], axis=1)
+        _evaluate(model, data, frame, theta, fresh, sole, jacobian)
+        evaluated[active] = theta[active]
+        sole_rot_t = np.swapaxes(sole[active, :3, :3], 1, 2)
+        gap_rot = sole_rot_t @ target_rot[active]
+        gap_xyz = np.einsum("nij,nj->ni", sole_rot_t, target_xyz[active] - sole[active, :3, 3])
+        err = log6(gap_rot, gap_xyz)
+        error[active], offset[active] = err, gap_xyz
+        now = np.linalg.norm(err, axis=1)
         stuck = (now > HELD * size[active]) & _at_a_limit(theta[active], lower, upper)
         slow[active] = np.where(stuck, slow[active] + 1, 0)
         size[active] = now
-        active = active[(now >= NUMERICAL_TOLERANCE) & (slow[active] < HELD_ITERATIONS)]
+        going = (now >= NUMERICAL_TOLERANCE) & (slow[active] < HELD_ITERATIONS)
+        active, err = active[going], err[going]
         if iteration == NUMERICAL_ITERATIONS or not active.size:
             break
-        jac, err = -jlog[active] @ jacobian[active], error[active]
+        jac = -right_jacobian_inverse(-err) @ jacobian[active]
         jac_t = np.swapaxes(jac, 1, 2)
         damping = 0.5 * np.einsum("ni,ni->n", err, err) + NUMERICAL_DAMPING
         normal = jac_t @ jac + damping[:, None, None] * np.eye(6)
@@ -255,8 +303,22 @@ def levenberg_marquardt(chain: LegChain, lower: np.ndarray, upper: np.ndarray,
         moved = in_range(theta[active] + step, lower, upper)
         going = np.abs(moved - theta[active]).max(axis=1) > STALLED
         theta[active] = moved
-        active = active[going]
-    return theta, np.linalg.norm(offset, axis=1), np.linalg.norm(error[:, 3:], axis=1)
+        active = fresh = active[going]
+    return (theta, np.linalg.norm(offset, axis=1), np.linalg.norm(error[:, 3:], axis=1),
+            ChainEvaluations(evaluated, sole, jacobian))
+
+
+def _evaluate(model: pin.Model, data: pin.Data, frame: int, theta: np.ndarray,
+              rows: np.ndarray, sole: np.ndarray, jacobian: np.ndarray) -> None:
+    """Pinocchio's sole placement (4, 4) and frame Jacobian (6, 6, local frame) of the chain
+    at the angles ``theta[rows]``, written into ``sole[rows]`` and ``jacobian[rows]``."""
+    placements, jacobians = [], []
+    for angles in theta[rows]:
+        pin.forwardKinematics(model, data, angles)
+        placements.append(pin.updateFramePlacement(model, data, frame).homogeneous)
+        jacobians.append(pin.computeFrameJacobian(model, data, angles, frame, pin.LOCAL))
+    if len(rows):
+        sole[rows], jacobian[rows] = placements, jacobians
 
 
 def in_range(angles: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
