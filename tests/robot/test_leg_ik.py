@@ -1,6 +1,7 @@
 """Leg inverse kinematics against Pinocchio's forward kinematics: the closed form on HRP-2,
 the numerical IK on HRP-2 with JVRC-1's leg chain (tests/robot/conftest.py)."""
 
+import dataclasses
 import pickle
 
 import numpy as np
@@ -327,3 +328,46 @@ def test_the_papers_step_over_feet_on_pitch_first_legs(paper_plan, straight_pitc
         closed_form_miss = max(closed_form_miss,
                                sole_miss(robot, q, leg, wrong.angles, xyz, rot)[0])
     assert closed_form_miss > 0.05
+
+
+def test_a_solve_from_the_previous_solution_reuses_its_last_evaluations(jvrc1_ordered,
+                                                                       monkeypatch):
+    """As the whole-body fit does: the roots moved by a millimetre, the legs solved again
+    from the previous solution. Lent that solution's evaluations, the solver gives the same
+    angles to the bit with one Pinocchio evaluation fewer per sample; evaluations made at
+    other angles are not used."""
+    import stepover_cli.robot.leg_ik as leg_ik
+
+    robot, side = jvrc1_ordered, "left"
+    leg = robot.legs[side]
+    q = random_poses(robot, 100, seed=21)
+    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
+    first = solve_leg(robot, side, half_sitting_starts(robot, q), root_rotation(q), xyz[:, 0],
+                      rot[:, 0])
+    moved = q.copy()
+    moved[:, :2] += 1e-3
+    moved[:, list(leg.joint_q)] = first.angles
+    counted = []
+    evaluate = leg_ik._evaluate
+
+    def counting(model, data, frame, theta, rows, sole, jacobian):
+        counted.append(len(rows))
+        return evaluate(model, data, frame, theta, rows, sole, jacobian)
+
+    monkeypatch.setattr(leg_ik, "_evaluate", counting)
+
+    def solved(previous):
+        counted.clear()
+        sol = solve_leg(robot, side, moved, root_rotation(moved), xyz[:, 0], rot[:, 0],
+                        previous)
+        return sol, sum(counted)
+
+    alone, evaluations = solved(None)
+    lent, fewer = solved(first)
+    assert alone.reachable.all() and np.array_equal(lent.angles, alone.angles)
+    assert np.array_equal(lent.miss_distance, alone.miss_distance)
+    assert fewer == evaluations - len(q)
+    assert max(sole_miss(robot, moved, leg, lent.angles, xyz[:, 0], rot[:, 0])) < REACHED
+    elsewhere = dataclasses.replace(first.evaluations, angles=first.evaluations.angles + 1e-9)
+    other, same = solved(dataclasses.replace(first, evaluations=elsewhere))
+    assert np.array_equal(other.angles, alone.angles) and same == evaluations
