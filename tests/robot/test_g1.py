@@ -146,7 +146,7 @@ def test_g1_soles_stand_on_their_footholds(g1_plan):
                                                            for s in SIDES])
     standing = stance(g1_plan.plan.footsteps, motion.times)
     expected = footholds(g1_plan.plan.footsteps, motion.times)
-    for k, side in enumerate(SIDES):
+    for k in range(len(SIDES)):
         on = standing[:, k]
         assert np.abs(xyz[on, k, :2] - expected[k, on]).max() < 1e-6
         assert np.abs(xyz[on, k, 2]).max() < 1e-6
