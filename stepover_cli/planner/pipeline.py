@@ -43,9 +43,9 @@ from .bounds import (
 from .collision import (
     SafetyBox,
     safety_box,
-    segment_box_penetration,
     segment_box_distance,
     segment_box_distance_bounds,
+    segment_box_penetration,
     segments_hit_box,
     segments_near_box,
 )
