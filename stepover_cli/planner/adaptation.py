@@ -35,12 +35,14 @@ the effective profile written beside a motion plans the same motion again:
   motion is planned again, up to that many times.
 - **A tall obstacle's timing and waist turn** (``step_over.tall``). From ``tall.height`` on,
   the step-over steps last ``tall.single_support`` and the waist turns by ``tall.waist_yaw``
-  (``for_obstacle``), before the double support is searched.
+  (``for_obstacle``), before the double support is searched. The parameter search starts
+  from these values with the rule switched off (``with_rules_spent``), so its own single
+  support and waist turn are planned as it chose them.
 - **A wide obstacle's ZMP lead** (``step_over.wide``). From ``wide.width`` on, the ZMP of the
   step-over single supports is led by ``wide.zmp_lead`` (``step_over.zmp_lead``: forward
   on the rear foot while the first leg swings, back on the front foot while the second
   swings), so that the hip comes nearer to the landing foot and stays nearer to the lifting
-  one (``for_obstacle``).
+  one (``for_obstacle``); likewise switched off under the search's own ZMP lead.
 
 Frames: the swings are world-frame knots (trajectories.swing_knots_in_world); heights are
 above the ground z = 0.
@@ -117,6 +119,22 @@ def for_obstacle(profile: Profile, obstacle_height: float, obstacle_width: float
         over = dataclasses.replace(over, zmp_lead=wide.zmp_lead)
     return profile if over == profile.step_over else dataclasses.replace(profile,
                                                                           step_over=over)
+
+
+def with_rules_spent(profile: Profile, obstacle_height: float, obstacle_width: float
+                     ) -> Profile:
+    """``for_obstacle``'s profile with each rule that applied switched off (``tall.height``,
+    ``wide.width`` null): it plans the same motion as ``profile``, and a value set in it in
+    place of a rule's (the parameter search's single support, waist turn or ZMP lead) is
+    planned as set, not overwritten by the rule (``obstacle_height`` O_h, ``obstacle_width``
+    O_w, m)."""
+    over, tall, wide = profile.step_over, profile.step_over.tall, profile.step_over.wide
+    adapted = for_obstacle(profile, obstacle_height, obstacle_width).step_over
+    if tall.height is not None and obstacle_height >= tall.height:
+        adapted = dataclasses.replace(adapted, tall=dataclasses.replace(tall, height=None))
+    if wide.width is not None and obstacle_width >= wide.width:
+        adapted = dataclasses.replace(adapted, wide=dataclasses.replace(wide, width=None))
+    return profile if adapted == over else dataclasses.replace(profile, step_over=adapted)
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 from ...config import Obstacle, Profile
 from ...errors import InfeasibleError, SolverError
 from ...robot import Robot
+from ..adaptation import with_rules_spent
 from ..pipeline import Plan, plan_motion
 from ..robot_fit import fitted
 from .space import STEP_OVER_SPACE
@@ -48,7 +49,10 @@ class Chosen:
 def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
                   progress: Callable[[float], None] | None = None) -> Chosen:
     """``plan_motion`` with ``profile`` fitted to the robot (planner/robot_fit.py); when it is
-    refused for a bound a parameter can move and ``profile.search.budget`` > 0, the search.
+    refused for a bound a parameter can move and ``profile.search.budget`` > 0, the search,
+    from ``profile`` with its tall and wide rules' values and the rules switched off
+    (adaptation.py: with_rules_spent), so that a searched single support, waist turn or ZMP
+    lead is planned as searched (plan.json: "searched") and not replaced by a rule's.
     InfeasibleError naming the profile's own refusal and the search's closest attempt when no
     trial keeps every bound."""
     profile, warnings = fitted(profile, robot)
@@ -61,8 +65,9 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
     from .optimise import search
 
     settings = profile.search
-    start = replace(profile, feasibility=replace(profile.feasibility,
-                                                 motion_attempts=settings.attempts))
+    start = with_rules_spent(replace(profile, feasibility=replace(
+        profile.feasibility, motion_attempts=settings.attempts)), obstacle.height,
+        obstacle.width)
     result = search(lambda candidate: _evaluate(robot, obstacle, candidate), start,
                     STEP_OVER_SPACE, settings.budget, settings.seed, settings.sampler,
                     "feasible", progress)

@@ -129,9 +129,50 @@ STEP_OVER_SPACE: tuple[Dimension, ...] = (
     Choice(("step_over", "zmp_at_sole_centre"), (True, False),
            "ZMP reference at the middle of the sole (section IV, against the knee "
            "overstretch) or beneath the ankle"),
+    Parameter(("step_over", "root_drop"), 0.0, 0.08, False, "m",
+              "hip lowering: how far the root goes below Z_hDS through the step-over steps "
+              "(section IV: the hip low through the landing; profile 0, the adaptive motion's "
+              "eq. (H) adds to it; range chosen: 0.08 m, most of HRP-2's generator's 0.095 m "
+              "root-height span again, past which the knees fold beyond their range)"),
+    Parameter(("step_over", "zmp_lead", 0), 0.0, 0.11, False, "m",
+              "ZMP placement: lead forward along the rear foot while the first leg swings "
+              "(profile 0, wide obstacles 0.06 m; 0.11 m: with the reference at the sole's "
+              "middle, HRP-2's sole, 0.14 m ankle to tip, keeps the led ZMP 1 cm, verify's "
+              "zmp_margin_min, inside its toe)"),
+    Parameter(("step_over", "zmp_lead", 1), 0.0, 0.11, False, "m",
+              "ZMP placement: lead back along the front foot while the second leg swings "
+              "(profile 0, wide obstacles 0.08 m; 0.11 m: with the reference at the sole's "
+              "middle, 0.02 m ahead of HRP-2's ankle, 0.10 m ankle to heel, keeps it 1 cm "
+              "inside the heel; beneath the ankle a lead past 0.10 m is refused, a failed "
+              "trial)"),
+    Parameter(("step_over", "hip_rise", 0), 0.0, 0.12, False, "m",
+              "hip lead through the second step: the root's rise above Z_hDS in the second "
+              "step-over step (profile 0, the paper's hip; range chosen: 0.12 m takes the root "
+              "from the lowest double support of HRP-2's generator, 0.095 m below walking, "
+              "with a few cm of drop, back to the walking height)"),
+    Parameter(("step_over", "hip_rise", 1), 0.1, 0.9, False, "1",
+              "where in the second step-over step the rising root peaks (profile 0.5; the "
+              "profile wants a fraction strictly inside the step; range chosen: each side of "
+              "the peak at least a tenth of the step)"),
+    Parameter(("step_over", "trailing", "lift", 0), 0.1, 0.9, False, "1",
+              "the second leg's lift point (planner/foot_splines.py: lift_point): its time "
+              "as a fraction of lift-off to P1 (profile none, the adaptive motion's "
+              "step_over.lift_point 0.3; range chosen: at least a tenth of that part from "
+              "either end, as the spline needs distinct knots)"),
+    Parameter(("step_over", "trailing", "lift", 1), 0.0, 0.10, False, "m",
+              "the second leg's lift point: how far behind its lift-off point the foot "
+              "rises (adaptive motion 0.06 m; range chosen: 0.10 m, under half of HRP-2's "
+              "0.23 m normal step, the rear foot's room behind the obstacle)"),
+    Parameter(("step_over", "trailing", "lift", 2), 0.0, 1.0, False, "1",
+              "the second leg's lift point: its height as a fraction of Z_P1 (0: none, the "
+              "paper's data sets; adaptive motion 0.54; 1: as high as P1 itself)"),
 )
 """Every step-over parameter the issue lists that a profile holds, the double support's step
-among them (its root height follows from the search of section III-A at that step)."""
+among them (its root height follows from the search of section III-A at that step), the hip
+lowering and lead, the ZMP placement and the second leg's lift point. A searched value
+wins over the tall and wide rules of planner/adaptation.py (choose.py: their values are the
+start's, the rules switched off); the adaptive motion's rounds still build on it (the root
+drop of eq. (H) is added to the searched one; a searched lift point is kept)."""
 
 
 def value_of(profile: Any, path: Path) -> Any:
