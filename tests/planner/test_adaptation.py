@@ -21,6 +21,7 @@ from stepover_cli.planner.adaptation import (
     _in_degrees,
     adapted_rotations,
     for_obstacle,
+    with_rules_spent,
 )
 from stepover_cli.planner.collision import segment_box_depth
 from stepover_cli.planner.feasibility import search
@@ -308,6 +309,35 @@ def test_obstacles_from_the_wide_width_on_lead_the_zmp_and_nothing_else():
     assert for_obstacle(never, 0.05, 0.30) == never
     led = for_obstacle(PAPER, 0.05, 0.30)
     assert for_obstacle(led, 0.05, 0.30) == led
+
+
+def test_a_value_set_in_place_of_a_spent_rule_is_planned_as_set():
+    """The search's start: the tall and wide rules' values with the rules off. Planning it
+    takes the same single support, waist turn and lead as the rules give; a single support,
+    waist turn and lead set in it afterwards (the search's) stay, where the rules would have
+    overwritten them."""
+    tall, wide = PAPER.step_over.tall, PAPER.step_over.wide
+    spent = with_rules_spent(PAPER, 0.25, 0.30)
+    assert for_obstacle(spent, 0.25, 0.30) == spent
+    assert dataclasses.replace(spent.step_over, tall=tall, wide=wide) == \
+        for_obstacle(PAPER, 0.25, 0.30).step_over
+    assert (spent.step_over.tall.height, spent.step_over.wide.width) == (None, None)
+    searched = dataclasses.replace(spent, step_over=dataclasses.replace(
+        spent.step_over, single_support=2.1, waist_yaw=math.radians(40.0),
+        zmp_lead=(0.09, 0.1)))
+    over = for_obstacle(searched, 0.25, 0.30).step_over
+    assert (over.single_support, over.waist_yaw, over.zmp_lead) == (
+        2.1, math.radians(40.0), (0.09, 0.1))
+    unspent = dataclasses.replace(searched, step_over=dataclasses.replace(
+        searched.step_over, tall=tall, wide=wide))
+    assert for_obstacle(unspent, 0.25, 0.30).step_over.single_support == tall.single_support
+
+
+def test_only_a_rule_that_applies_is_spent():
+    assert with_rules_spent(PAPER, 0.15, 0.05) is PAPER
+    tall_only = with_rules_spent(PAPER, 0.20, 0.05).step_over
+    assert tall_only.tall.height is None and tall_only.wide == PAPER.step_over.wide
+    assert tall_only.zmp_lead == PAPER.step_over.zmp_lead
 
 
 WIDE_LOW = Obstacle(height=0.02, width=0.20, length=1.0, position=(0.8, 0.0))

@@ -148,7 +148,9 @@ from stepover_cli.planner.search.space import STEP_OVER_SPACE
 start = load_profile({profile!r})
 def evaluate(profile):
     over = profile.step_over
-    return -abs(over.single_support - 2.2) - (0.0 if over.zmp_at_sole_centre else 0.1), None
+    return (-abs(over.single_support - 2.2) - (0.0 if over.zmp_at_sole_centre else 0.1)
+            - abs(over.hip_rise[0] - 0.08) - abs(over.zmp_lead[1] - 0.09)
+            - abs(over.root_drop - 0.03) - abs(over.trailing.lift[2] - 0.8)), None
 for sampler in ("tpe", "cmaes"):
     result = search(evaluate, start, STEP_OVER_SPACE, 15, 3, sampler, "budget", None)
     print([(t.values, t.objective) for t in result.trials])
@@ -162,3 +164,4 @@ def test_the_same_seed_gives_the_same_trials_in_another_process():
                               check=True, cwd=ROOT, env={**os.environ, "PYTHONHASHSEED": seed}
                               ).stdout for seed in ("1", "2")]
     assert outputs[0] == outputs[1] and outputs[0].count("\n") == 2
+    assert "step_over.hip_rise[1]" in outputs[0] and "step_over.trailing.lift[0]" in outputs[0]

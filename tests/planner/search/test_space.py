@@ -5,8 +5,12 @@ from pathlib import Path
 
 import pytest
 
-from stepover_cli.config import load_profile
+from stepover_cli.config import load_profile, resolve_profile
 from stepover_cli.config.profile import Profile
+from stepover_cli.config.profile_yaml import profile_to_yaml
+from stepover_cli.planner.foot_splines import lift_point
+from stepover_cli.planner.pipeline import check_zmp_lead
+from stepover_cli.errors import InputError
 from stepover_cli.planner.search.sources import parameter_sources
 from stepover_cli.planner.search.space import STEP_OVER_SPACE, Choice, apply, value_of
 from stepover_cli.robot.posture import half_sitting_joints
@@ -47,6 +51,8 @@ def test_every_range_is_a_range_and_holds_the_paper_value():
         assert d.low < d.high and (d.low > 0 or not d.log)
         if start is None:  # a field the paper leaves to the planner (the pinned step)
             continue
+        if d.path[-2:] == ("lift", 0) and value_of(PAPER, d.path[:-1])[2] == 0.0:
+            continue  # no lift point (height 0): its time is no value of the motion
         assert d.to_profile(d.low) <= start <= d.to_profile(d.high), d.name
         assert d.unit in ("s", "m", "deg", "1") and d.doc
 
@@ -91,3 +97,68 @@ def test_every_corner_of_the_space_is_a_profile_the_loader_accepts():
     shortest[BY_NAME["step_over.leading.time_factors[0]"]] = 0.5
     for corner in (lows, highs, shortest):
         apply(PAPER, corner)
+
+
+NEW = {"step_over.root_drop": ("step_over", "root_drop"),
+       "step_over.zmp_lead[0]": ("step_over", "zmp_lead", 0),
+       "step_over.zmp_lead[1]": ("step_over", "zmp_lead", 1),
+       "step_over.hip_rise[0]": ("step_over", "hip_rise", 0),
+       "step_over.hip_rise[1]": ("step_over", "hip_rise", 1),
+       "step_over.trailing.lift[0]": ("step_over", "trailing", "lift", 0),
+       "step_over.trailing.lift[1]": ("step_over", "trailing", "lift", 1),
+       "step_over.trailing.lift[2]": ("step_over", "trailing", "lift", 2)}
+"""The hip lowering and lead, the ZMP placement and the second leg's lift point: by name,
+the profile field each one sets."""
+
+
+def test_the_hip_the_zmp_placement_and_the_lift_point_are_searched():
+    assert {name: BY_NAME[name].path for name in NEW} == NEW
+
+
+def test_a_trials_hip_zmp_and_lift_values_read_back_from_yaml_bit_for_bit(tmp_path):
+    """Values as a sampler draws them (no round figures), written as the effective profile
+    beside a motion, read back as the same numbers in the fields the dimensions name."""
+    values = {BY_NAME["step_over.root_drop"]: 0.034917623841,
+              BY_NAME["step_over.zmp_lead[0]"]: 0.0966012387,
+              BY_NAME["step_over.zmp_lead[1]"]: 0.093511110001,
+              BY_NAME["step_over.hip_rise[0]"]: 0.08160000000000001,
+              BY_NAME["step_over.hip_rise[1]"]: 0.28049999999999997,
+              BY_NAME["step_over.trailing.lift[0]"]: 0.6027,
+              BY_NAME["step_over.trailing.lift[1]"]: 0.0582,
+              BY_NAME["step_over.trailing.lift[2]"]: 0.7778}
+    searched = apply(PAPER, values)
+    path = tmp_path / "profile.yaml"
+    path.write_text(profile_to_yaml(searched), encoding="utf-8")
+    back = load_profile(path)
+    assert back.step_over == searched.step_over
+    for d, value in values.items():
+        assert value_of(back, d.path) == value, d.name
+    assert back.step_over.trailing.lift == (0.6027, 0.0582, 0.7778)
+    assert back.step_over.leading.lift == PAPER.step_over.leading.lift
+
+
+def test_the_zmp_lead_range_keeps_the_zmp_on_hrp2s_sole_centred_and_refused_under_the_ankle(hrp2):
+    """The largest leads keep the led ZMP 1 cm inside HRP-2's 0.24 m sole from its middle;
+    from beneath the ankle the 0.11 m back lead passes its heel (0.10 m), an input refusal."""
+    sole = hrp2.config.sole
+    high = {BY_NAME["step_over.zmp_lead[0]"]: 0.11, BY_NAME["step_over.zmp_lead[1]"]: 0.11}
+    centred = apply(PAPER, high)
+    check_zmp_lead(sole, centred)
+    assert sole.ankle_to_tip - (sole.centre_x + 0.11) == pytest.approx(0.01)
+    assert (sole.centre_x - 0.11) + sole.heel_to_ankle == pytest.approx(0.01)
+    under_ankle = apply(PAPER, {**high, BY_NAME["step_over.zmp_at_sole_centre"]: False})
+    with pytest.raises(InputError, match="step_over.zmp_lead"):
+        check_zmp_lead(sole, under_ankle)
+
+
+def test_every_lift_point_of_the_space_lies_inside_lift_off_to_p1_behind_the_foot():
+    """The lift point's knot (planner/foot_splines.py) falls strictly between t0 and t1, no
+    further forward than the lift-off point and no higher than P1, for every corner."""
+    t0, t1, x_start, z_p1 = 4.0, 4.6, 0.35, 0.28
+    names = [f"step_over.trailing.lift[{i}]" for i in range(3)]
+    for corner in ((0.1, 0.0, 1e-6), (0.9, 0.10, 1.0), (0.1, 0.10, 1.0), (0.9, 0.0, 1e-6)):
+        leg = apply(PAPER, {BY_NAME[n]: v for n, v in zip(names, corner)}).step_over.trailing
+        t, x, z = lift_point(t0, t1, x_start, z_p1, leg)
+        assert t0 < t < t1 and x <= x_start and 0.0 < z <= z_p1
+    assert lift_point(t0, t1, x_start, z_p1, PAPER.step_over.trailing) is None
+
