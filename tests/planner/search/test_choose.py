@@ -8,8 +8,8 @@ import pytest
 
 from stepover_cli.config import Obstacle, resolve_profile
 from stepover_cli.errors import InfeasibleError
-from stepover_cli.planner.pipeline import pinned
 from stepover_cli.planner.adaptation import for_obstacle
+from stepover_cli.planner.pipeline import pinned
 from stepover_cli.planner.search import optimise
 from stepover_cli.planner.search.choose import plan_choosing
 from stepover_cli.planner.search.optimise import SearchResult

@@ -5,12 +5,12 @@ from pathlib import Path
 
 import pytest
 
-from stepover_cli.config import load_profile, resolve_profile
+from stepover_cli.config import load_profile
 from stepover_cli.config.profile import Profile
 from stepover_cli.config.profile_yaml import profile_to_yaml
+from stepover_cli.errors import InputError
 from stepover_cli.planner.foot_splines import lift_point
 from stepover_cli.planner.pipeline import check_zmp_lead
-from stepover_cli.errors import InputError
 from stepover_cli.planner.search.sources import parameter_sources
 from stepover_cli.planner.search.space import STEP_OVER_SPACE, Choice, apply, value_of
 from stepover_cli.robot.posture import half_sitting_joints
