@@ -342,7 +342,8 @@ def test_the_last_pass_solves_only_what_is_kept(planned):
 
 
 def test_the_safety_box_margin_is_the_depth_inside_it_over_the_safety_margin():
-    """A vertical segment dipping 10 mm into the top of a 0.20 x 0.05 m obstacle's safety
+    """The depth is the shortest translation that takes the segment out of the box. A
+    vertical segment dipping 10 mm into the top of a 0.20 x 0.05 m obstacle's safety
     box (S_h = S_w = 3 cm) at one sample and 20 mm above it at the other is 20 mm from the
     obstacle at its worst: signed clearance -10 mm, margin (-10 + 1) / 30 with the 1 mm of
     touching the guard allows; lifted 5 mm above the box it is +5 mm, margin 6 / 30."""
@@ -369,16 +370,17 @@ def test_the_safety_box_margin_is_the_depth_inside_it_over_the_safety_margin():
     outside = box_margin(shin([top + 0.005, top + 0.02]), times, box, paper)
     assert outside.value == pytest.approx(0.005, abs=1e-6)
     assert outside.margin == pytest.approx(0.006 / 0.03, abs=1e-4)
-    # Across the near top edge at 45 deg, 2 mm deep at its deepest: inside the box's corner
-    # sliver, farther than the margins from the obstacle, it is still 2 mm inside the box,
-    # as the guard's entry test sees it.
+    # Across the near top edge at 45 deg, 4 mm below the corner along z: inside the box's
+    # corner sliver, farther than the margins from the obstacle, it is still inside the box,
+    # as the guard's entry test sees it, by the 4 / sqrt(2) mm it must move square to itself
+    # to clear the corner (its deepest point is 2 mm from the top and the near face).
     near_x = box.position_xy[0] - box.half_width_x
     across = Segments(np.array([[[near_x - 0.05, 0.0, top - 0.004 - 0.05]]]),
                       np.array([[[near_x + 0.05, 0.0, top - 0.004 + 0.05]]]),
                       (SegmentId("left", "shin", 3),))
     sliver = box_margin(across, times[:1], box, paper)
-    assert sliver.value == pytest.approx(-0.002, abs=1e-9)
-    assert sliver.margin == pytest.approx((-0.002 + 0.001) / 0.03, abs=1e-6)
+    assert sliver.value == pytest.approx(-0.004 / math.sqrt(2), abs=1e-9)
+    assert sliver.margin == pytest.approx((-0.004 / math.sqrt(2) + 0.001) / 0.03, abs=1e-6)
 
 
 def test_the_assessment_bounds_the_zmp_by_the_standing_soles(hrp2, monkeypatch):
