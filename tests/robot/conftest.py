@@ -10,6 +10,8 @@ masses and shapes, by their place in the chain.
 
 from pathlib import Path
 
+import numpy as np
+import pinocchio as pin
 import pytest
 import yaml
 
@@ -102,3 +104,14 @@ def soleless_hrp2(tmp_path_factory):
     """HRP-2 without sole links in its URDF, its sole frames made from robot.yaml."""
     directory = soleless_robot_dir(tmp_path_factory.mktemp("soleless"))
     return load_robot(load_robot_config(directory / "robot.yaml"))
+
+
+def motion_q(result):
+    """The configurations q (N, nq) of a planned motion: its root poses and joint angles."""
+    robot, motion = result.robot, result.plan.motion
+    q = np.tile(pin.neutral(robot.model), (len(motion.times), 1))
+    q[:, :3] = motion.root_xyz
+    for k, rpy in enumerate(motion.root_rpy):
+        q[k, 3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs()
+    q[:, robot.pos_index] = motion.joints
+    return q

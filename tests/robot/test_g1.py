@@ -18,6 +18,8 @@ from stepover_cli.robot.geometry import SIDES, leg_and_sole_segments, sole_corne
 from stepover_cli.robot.leg_ik import NUMERICAL_REACHED
 from stepover_cli.robot.posture import com_positions, frame_placements, half_sitting_joints, stand
 
+from .conftest import motion_q
+
 SAMPLE = "g1-05x5"
 HIP_TILT_DEG = 10.0
 """G1's hip yaw and roll axes lean this far from z and x, about y (its URDF)."""
@@ -118,16 +120,6 @@ def test_numerical_ik_inverts_the_legs_forward_kinematics(g1, side):
 @pytest.fixture(scope="module")
 def g1_plan():
     return plan(SAMPLE)
-
-
-def motion_q(result):
-    robot, motion = result.robot, result.plan.motion
-    q = np.tile(pin.neutral(robot.model), (len(motion.times), 1))
-    q[:, :3] = motion.root_xyz
-    for k, rpy in enumerate(motion.root_rpy):
-        q[k, 3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs()
-    q[:, robot.pos_index] = motion.joints
-    return q
 
 
 def footholds(steps, times):

@@ -19,6 +19,8 @@ from stepover_cli.robot import load_robot
 from stepover_cli.robot.geometry import leg_and_sole_segments, sole_corners_xy
 from stepover_cli.robot.leg_volumes import leg_volumes
 
+from .conftest import motion_q
+
 POSES = 60
 """Random configurations on which the volumes' boxes are checked."""
 SAMPLE = "talos-10x5"
@@ -75,16 +77,6 @@ def test_each_volume_lies_in_its_box(name):
 @pytest.fixture(scope="module")
 def talos_plan():
     return plan(SAMPLE)
-
-
-def motion_q(result):
-    robot, motion = result.robot, result.plan.motion
-    q = np.tile(pin.neutral(robot.model), (len(motion.times), 1))
-    q[:, :3] = motion.root_xyz
-    for k, rpy in enumerate(motion.root_rpy):
-        q[k, 3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs()
-    q[:, robot.pos_index] = motion.joints
-    return q
 
 
 def test_talos_legs_keep_their_volumes_apart(talos_plan):
