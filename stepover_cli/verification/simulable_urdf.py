@@ -24,11 +24,16 @@ ZERO_INERTIA = {name: "0" for name in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 
 def check_simulable(urdf_path) -> None:
     """InputError naming the link when the URDF would not simulate the robot the planner
-    planned: a root link without an <inertial> (a massless base is fixed in place by
-    PyBullet), or a collision mesh that is not found (relative to the URDF's folder, or a
-    package:// URI in a folder above it or an installed package), which PyBullet reports only
-    as "Cannot load URDF file"."""
-    root = ElementTree.parse(urdf_path).getroot()
+    planned (``_check``)."""
+    _check(ElementTree.parse(urdf_path).getroot(), Path(urdf_path))
+
+
+def _check(root: ElementTree.Element, urdf_path: Path) -> None:
+    """InputError naming the link of the URDF ``root`` (read from ``urdf_path``): a root link
+    without an <inertial> (a massless base is fixed in place by PyBullet), or a collision
+    mesh that is not found (relative to the URDF's folder, or a package:// URI in a folder
+    above it or an installed package), which PyBullet reports only as "Cannot load URDF
+    file"."""
     children = {joint.find("child").get("link") for joint in root.findall("joint")}
     for link in root.findall("link"):
         name = link.get("name")
@@ -37,7 +42,7 @@ def check_simulable(urdf_path) -> None:
                              "(PyBullet fixes a massless base in place)", "none")
         for mesh in link.findall("collision/geometry/mesh"):
             filename = mesh.get("filename", "")
-            if packages.mesh_file(Path(urdf_path), filename) is None:
+            if packages.mesh_file(urdf_path, filename) is None:
                 raise InputError(urdf_path, f"link {name}", "collision meshes that exist",
                                  filename)
 
@@ -45,9 +50,11 @@ def check_simulable(urdf_path) -> None:
 @contextmanager
 def simulable_urdf(urdf_path) -> Iterator[Path]:
     """The path of the URDF to load into PyBullet while the context lasts: ``urdf_path``
-    itself when every link has an <inertial>, else a temporary copy (module docstring)."""
+    itself when every link has an <inertial>, else a temporary copy (module docstring).
+    InputError first when it would not simulate the planned robot (``check_simulable``)."""
     urdf_path = Path(urdf_path)
     tree = ElementTree.parse(urdf_path)
+    _check(tree.getroot(), urdf_path)
     bare = [link for link in tree.getroot().findall("link") if link.find("inertial") is None]
     if not bare:
         yield urdf_path

@@ -52,7 +52,7 @@ from ..motion.record import ObstacleRecord
 from ..robot.geometry import rpy_to_matrix, sole_corners_in_world
 from ..robot.posture import matrix_from_quaternion, quaternion_from_matrix
 from .bullet import pybullet, silenced
-from .simulable_urdf import check_simulable, simulable_urdf
+from .simulable_urdf import simulable_urdf
 
 CONSTRAINT_FORCE_MIXING = 1e-6
 """Regularisation of the LCP solver (PyBullet's globalCFM)."""
@@ -127,9 +127,8 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
     world frame, ``height``, ``width`` (along the walking direction) and ``length`` (m): the
     box of its real size, not of its safety margins.
     """
-    check_simulable(urdf_path)
     p = pybullet
-    with silenced(1):
+    with simulable_urdf(urdf_path) as loaded_urdf, silenced(1):
         client = p.connect(p.DIRECT)
         p.setGravity(0.0, 0.0, -GRAVITY, physicsClientId=client)
         p.setTimeStep(time_step, physicsClientId=client)
@@ -138,8 +137,7 @@ def build_world(urdf_path, config: RobotConfig, obstacle: ObstacleRecord, fricti
         ground = _ground(client, friction)
         box = _obstacle(client, obstacle, friction)
         try:
-            with simulable_urdf(urdf_path) as loaded_urdf:
-                robot = p.loadURDF(str(loaded_urdf), flags=URDF_FLAGS, physicsClientId=client)
+            robot = p.loadURDF(str(loaded_urdf), flags=URDF_FLAGS, physicsClientId=client)
         except p.error as exc:
             p.disconnect(physicsClientId=client)
             raise InputError(urdf_path, "", "a URDF that PyBullet can load", str(exc)) from None

@@ -91,3 +91,5 @@ def test_a_urdf_that_would_not_simulate_the_planned_robot_is_named(tmp_path, cha
     (tmp_path / "meshes").symlink_to(source.parent / "meshes")
     with pytest.raises(InputError, match=words):
         check_simulable(urdf)
+    with pytest.raises(InputError, match=words), simulable_urdf(urdf):
+        pass
