@@ -16,7 +16,8 @@ import pytest
 import yaml
 
 from stepover_cli.config.robot_config import load_robot_config
-from stepover_cli.robot import load_robot
+from stepover_cli.robot import load_robot, root_rotation, solve_leg
+from stepover_cli.robot.posture import frame_placements
 from stepover_cli.robot.urdf_builder import load_params, write_robot
 
 HRP2_DIR = Path(__file__).resolve().parents[2] / "robots" / "hrp2"
@@ -115,3 +116,16 @@ def motion_q(result):
         q[k, 3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs()
     q[:, robot.pos_index] = motion.joints
     return q
+
+
+def sole_round_trip(robot, side: str, q: np.ndarray, start: np.ndarray):
+    """The leg IK solved from ``start`` (N, nq) for the soles of ``q`` (N, nq): the solution,
+    the target sole poses and the poses the solution's angles put the sole at (world frame,
+    positions (N, 3) and rotations (N, 3, 3))."""
+    leg = robot.legs[side]
+    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
+    solution = solve_leg(robot, side, start, root_rotation(start), xyz[:, 0], rot[:, 0])
+    solved = start.copy()
+    solved[:, list(leg.joint_q)] = solution.angles
+    xyz2, rot2 = frame_placements(robot, solved, [leg.sole_frame])
+    return solution, (xyz, rot), (xyz2, rot2)

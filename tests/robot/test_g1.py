@@ -13,12 +13,12 @@ from stepover_cli import plan
 from stepover_cli.config import resolve_robot
 from stepover_cli.planner.bounds import stance
 from stepover_cli.planner.pipeline import CONTACT_TOLERANCE
-from stepover_cli.robot import load_robot, root_rotation, solve_leg
+from stepover_cli.robot import load_robot
 from stepover_cli.robot.geometry import SIDES, leg_and_sole_segments, sole_corners_xy
 from stepover_cli.robot.leg_ik import NUMERICAL_REACHED
 from stepover_cli.robot.posture import com_positions, frame_placements, half_sitting_joints, stand
 
-from .conftest import motion_q
+from .conftest import motion_q, sole_round_trip
 
 SAMPLE = "g1-05x5"
 HIP_TILT_DEG = 10.0
@@ -107,12 +107,8 @@ def test_numerical_ik_inverts_the_legs_forward_kinematics(g1, side):
     start = q.copy()
     q[:, list(leg.joint_q)] += rng.uniform(-0.3, 0.3, (n, 6)) * np.array([1, 0.5, 1, 1, 1, 0.5])
     q[:, list(leg.joint_q)] = np.clip(q[:, list(leg.joint_q)], leg.lower, leg.upper)
-    xyz, rot = frame_placements(g1, q, [leg.sole_frame])
-    solution = solve_leg(g1, side, start, root_rotation(start), xyz[:, 0], rot[:, 0])
+    solution, (xyz, rot), (xyz2, rot2) = sole_round_trip(g1, side, q, start)
     assert solution.reachable.all()
-    solved = start.copy()
-    solved[:, list(leg.joint_q)] = solution.angles
-    xyz2, rot2 = frame_placements(g1, solved, [leg.sole_frame])
     assert np.linalg.norm(xyz2 - xyz, axis=-1).max() < NUMERICAL_REACHED
     assert np.abs(rot2 - rot).max() < NUMERICAL_REACHED
 

@@ -26,6 +26,8 @@ from stepover_cli.robot.geometry import rpy_to_matrix
 from stepover_cli.robot.leg_ik import in_range
 from stepover_cli.robot.posture import configuration, frame_placements, half_sitting_joints, stand
 
+from .conftest import sole_round_trip
+
 
 @pytest.fixture(scope="module")
 def robot():
@@ -51,12 +53,8 @@ def test_closed_form_round_trip(robot, side):
     q = random_poses(robot, 3000, seed=1 if side == "right" else 2)
     leg = robot.legs[side]
     assert leg.closed_form
-    xyz, rot = frame_placements(robot, q, [leg.sole_frame])
-    sol = solve_leg(robot, side, q, root_rotation(q), xyz[:, 0], rot[:, 0])
+    sol, (xyz, rot), (xyz2, rot2) = sole_round_trip(robot, side, q, q)
     assert sol.reachable.all()
-    q2 = q.copy()
-    q2[:, list(leg.joint_q)] = sol.angles
-    xyz2, rot2 = frame_placements(robot, q2, [leg.sole_frame])
     assert np.abs(xyz2 - xyz).max() < 1e-9
     assert np.abs(rot2 - rot).max() < 1e-9
     assert np.abs(sol.angles - q[:, list(leg.joint_q)]).max() < 1e-7
