@@ -162,5 +162,6 @@ search:                       # section VI: automatic choice of the step-over pa
   budget: 0                   # trials when the profile's motion breaks a bound (0: none; the
                               # paper's parameters are fixed; --search-budget N sets it)
   seed: 0                     # Optuna sampler seed: the same input gives the same motion
-  sampler: tpe                # tpe or cmaes
+  sampler: tpe                # tpe (over the whole space) or cmaes (around the start, the
+                              # adaptive motion's values or a given profile.yaml's)
   attempts: 3                 # feasible double supports tried in each trial (chosen)

@@ -17,7 +17,7 @@ from ...robot import Robot
 from ..adaptation import with_rules_spent
 from ..pipeline import Plan, plan_motion
 from ..robot_fit import fitted
-from .space import STEP_OVER_SPACE
+from .space import STEP_OVER_SPACE, Dimension
 
 if TYPE_CHECKING:
     from .optimise import SearchResult
@@ -69,7 +69,7 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
         profile.feasibility, motion_attempts=settings.attempts)), obstacle.height,
         obstacle.width)
     result = search(lambda candidate: _evaluate(robot, obstacle, candidate), start,
-                    STEP_OVER_SPACE, settings.budget, settings.seed, settings.sampler,
+                    space_for(robot), settings.budget, settings.seed, settings.sampler,
                     "feasible", progress)
     if not result.feasible:
         raise InfeasibleError(
@@ -78,6 +78,16 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
             f"{result.best_payload}", bound=refused.bound, joint=refused.joint,
             margin=refused.margin)
     return Chosen(result.best_payload, profile, result.best_profile, result, warnings)
+
+
+def space_for(robot: Robot) -> tuple[Dimension, ...]:
+    """STEP_OVER_SPACE without the chest's turns the robot has no joint for (the waist yaw
+    without a chest yaw, the chest pitch without a chest pitch: planner/robot_fit.py refuses
+    them), nor the arms' swing without shoulder pitches."""
+    moves = {("step_over", "waist_yaw"): robot.chest_joint("yaw") is not None,
+             ("step_over", "chest_pitch"): robot.chest_joint("pitch") is not None,
+             ("step_over", "arm_pitch_back"): bool(robot.shoulder_pitches)}
+    return tuple(d for d in STEP_OVER_SPACE if moves.get(d.path, True))
 
 
 def _evaluate(robot: Robot, obstacle: Obstacle, profile: Profile) -> tuple[float, object]:

@@ -1,8 +1,9 @@
-"""The automatic parameter choice: an Optuna study over the step-over parameters.
+"""The automatic parameter choice: a search over the step-over parameters.
 
 The objective is the motion's worst normalised margin to every bound the planner guards
-(>= 0 when every bound holds; larger is better), which the study maximises: TPE (Bergstra
-et al. 2011) or CMA-ES (Hansen 2016, through ``cmaes``). Trial 0 is the start profile
+(>= 0 when every bound holds; larger is better), which the search maximises: Optuna's TPE
+(Bergstra et al. 2011) over the whole space, or CMA-ES (Hansen 2016, the ``cmaes`` library)
+around the start, the adaptive motion's own choice. Trial 0 is the start profile
 itself; the search stops at the first trial inside every bound (``until="feasible"``) or
 runs the whole budget for the largest margin (``until="budget"``).
 
@@ -18,6 +19,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Literal
 
+import cmaes
+import numpy as np
 import optuna
 
 from ...config.profile import Profile
@@ -28,6 +31,10 @@ from .space import Choice, Dimension, Parameter, apply, value_of
 Evaluate = Callable[[Profile], tuple[float, Any]]
 """A profile -> (objective, payload); a failed attempt gives (-inf, the reason)."""
 
+CMA_SIGMA0 = 0.1
+"""CMA-ES's initial step size, a fraction of each range (every range scaled to [0, 1], on
+a log scale where the dimension is; Optuna's CMA-ES starts at 1/6 from the middle): a search
+around the start rather than over the whole space (chosen)."""
 FAILED_OBJECTIVE = -1.0e3
 """What the sampler is told of a failed attempt (no motion, or a NaN objective): below
 every motion's margin, yet finite (both samplers rank trials; CMA-ES needs finite values)."""
@@ -74,17 +81,16 @@ def search(evaluate: Evaluate, start: Profile, space: tuple[Dimension, ...], bud
         raise ValueError(f"a search needs a budget of at least one trial, got {budget}")
     if until not in ("feasible", "budget"):
         raise ValueError(f"until {until!r}: 'feasible' or 'budget'")
+    if sampler not in ("tpe", "cmaes"):
+        raise ValueError(f"sampler {sampler!r}: 'tpe' or 'cmaes'")
     verbosity = optuna.logging.get_verbosity()
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     try:
-        study = optuna.create_study(direction="maximize", sampler=_sampler(sampler, seed))
         starting = {d.name: _start_value(start, d) for d in space}
-        study.enqueue_trial({name: value for (name, value), d in zip(starting.items(), space)
-                             if value is not None
-                             and (isinstance(d, Parameter) or value in d.options)})
+        proposer = (_Cma if sampler == "cmaes" else _Tpe)(space, starting, seed)
         trials, best = [], None
         for number in range(budget):
-            trial, profile, objective, payload = _run(study, evaluate, start, space, number,
+            trial, profile, objective, payload = _run(proposer, evaluate, start, space, number,
                                                       starting)
             trials.append(trial)
             if best is None or objective > best[1]:
@@ -103,14 +109,77 @@ def search(evaluate: Evaluate, start: Profile, space: tuple[Dimension, ...], bud
                         until=until, budget=budget)
 
 
-def _sampler(name: str, seed: int) -> optuna.samplers.BaseSampler:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        if name == "tpe":
-            return optuna.samplers.TPESampler(seed=seed, multivariate=True)
-        if name == "cmaes":
-            return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
-    raise ValueError(f"sampler {name!r}: 'tpe' or 'cmaes'")
+class _Tpe:
+    """Optuna's multivariate TPE over the whole space, trial 0 enqueued at the start's
+    values (those it can take: out-of-range numbers with a warning, silenced; a choice that
+    is no option, or a field the start leaves unset, is left to the sampler)."""
+
+    def __init__(self, space: tuple[Dimension, ...], starting: Mapping[str, Any], seed: int):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True)
+        self.study = optuna.create_study(direction="maximize", sampler=sampler)
+        self.study.enqueue_trial({d.name: starting[d.name] for d in space
+                                  if starting[d.name] is not None
+                                  and (isinstance(d, Parameter) or starting[d.name] in d.options)})
+        self.space = space
+
+    def ask(self) -> tuple[Any, dict[Dimension, Any]]:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            asked = self.study.ask()
+            return asked, {d: _suggest(asked, d) for d in self.space}
+
+    def tell(self, asked: Any, objective: float) -> None:
+        self.study.tell(asked, objective)
+
+
+class _Cma:
+    """CMA-ES around the start: its mean the start's values, each range scaled to [0, 1]
+    (a value outside its range clipped onto it, an unset one the range's middle), its step
+    size CMA_SIGMA0 and its population the library's default, 4 + 3 ln n; each choice held
+    at the start's option (CMA-ES samples numbers; a choice drawn at random would be noise
+    to its ranking), the first option when the start's is none of them. Told a whole
+    generation at a time, as the method wants."""
+
+    def __init__(self, space: tuple[Dimension, ...], starting: Mapping[str, Any], seed: int):
+        self.numbers = [d for d in space if isinstance(d, Parameter)]
+        self.held = {d: starting[d.name] if starting[d.name] in d.options else d.options[0]
+                     for d in space if isinstance(d, Choice)}
+        mean = np.array([_unit(d, starting[d.name]) for d in self.numbers])
+        bounds = np.tile([0.0, 1.0], (len(self.numbers), 1))
+        self.cma = cmaes.CMA(mean=mean, sigma=CMA_SIGMA0, bounds=bounds, seed=seed)
+        self.told: list[tuple[np.ndarray, float]] = []
+
+    def ask(self) -> tuple[Any, dict[Dimension, Any]]:
+        x = self.cma.ask()
+        values = {d: _from_unit(d, u) for d, u in zip(self.numbers, x)}
+        return x, {**values, **self.held}
+
+    def tell(self, x: np.ndarray, objective: float) -> None:
+        self.told.append((x, -objective))
+        if len(self.told) == self.cma.population_size:
+            self.cma.tell(self.told)
+            self.told = []
+
+
+def _unit(dimension: Parameter, value: float | None) -> float:
+    """``value`` (the dimension's unit) on its range scaled to [0, 1] (log-scaled where the
+    dimension is), clipped onto it; 0.5 when it is None."""
+    if value is None:
+        return 0.5
+    low, high, v = dimension.low, dimension.high, min(max(float(value), dimension.low),
+                                                      dimension.high)
+    if dimension.log:
+        low, high, v = math.log(low), math.log(high), math.log(v)
+    return (v - low) / (high - low)
+
+
+def _from_unit(dimension: Parameter, u: float) -> float:
+    """The dimension's value (its unit) at ``u`` in [0, 1] of its (log-)range."""
+    if dimension.log:
+        return math.exp(math.log(dimension.low) + u * math.log(dimension.high / dimension.low))
+    return dimension.low + u * (dimension.high - dimension.low)
 
 
 def _start_value(start: Profile, dimension: Dimension) -> Any:
@@ -124,18 +193,14 @@ def _start_value(start: Profile, dimension: Dimension) -> Any:
         return math.degrees(value)
 
 
-def _run(study: optuna.Study, evaluate: Evaluate, start: Profile, space: tuple[Dimension, ...],
-         number: int, starting: Mapping[str, Any]) -> tuple[Trial, Profile, float, Any]:
-    """Ask the study for trial ``number``, evaluate it and tell the study its objective.
+def _run(proposer: _Tpe | _Cma, evaluate: Evaluate, start: Profile,
+         space: tuple[Dimension, ...], number: int, starting: Mapping[str, Any]
+         ) -> tuple[Trial, Profile, float, Any]:
+    """Ask ``proposer`` for trial ``number``, evaluate it and tell it the objective.
 
     Trial 0 evaluates ``start`` itself and records its values (``starting``), which may lie
-    outside the space: the study was given those it can take (out-of-range numbers with a
-    warning, silenced; a choice that is no option, or a field the start leaves unset, is
-    left to the sampler)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)
-        asked = study.ask()
-        values = {d: _suggest(asked, d) for d in space}
+    outside the space."""
+    asked, values = proposer.ask()
     if number == 0:
         values = {d: starting[d.name] for d in space}
     try:
@@ -145,7 +210,7 @@ def _run(study: optuna.Study, evaluate: Evaluate, start: Profile, space: tuple[D
         profile, objective, payload = start, -math.inf, str(exc)
     failed = not objective > -math.inf
     objective = -math.inf if failed else float(objective)
-    study.tell(asked, FAILED_OBJECTIVE if failed else max(objective, FAILED_OBJECTIVE))
+    proposer.tell(asked, FAILED_OBJECTIVE if failed else max(objective, FAILED_OBJECTIVE))
     trial = Trial(number=number, values={d.name: v for d, v in values.items()},
                   objective=objective, failure=str(payload) if failed else None)
     return trial, profile, objective, payload

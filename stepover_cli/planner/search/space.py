@@ -123,6 +123,11 @@ STEP_OVER_SPACE: tuple[Dimension, ...] = (
     Parameter(("step_over", "waist_yaw"), 0.0, 45.0, False, "deg",
               "waist yaw over the obstacle, the chest turning back by as much (paper 25 deg, "
               "section III-B; 45 deg: HRP-2's chest yaw range, CHEST_JOINT0 +-45 deg)"),
+    Parameter(("step_over", "chest_pitch"), 0.0, 20.0, False, "deg",
+              "chest pitch forward during the step-over, which carries the upper body's CoM "
+              "towards the landing foot like the arms' swing back (profile 0 deg; range "
+              "chosen: under half of HRP-2's 45 deg forward range, CHEST_JOINT1 -10 to 45 deg, "
+              "which keeps the head and arms clear of the front leg)"),
     Parameter(("step_over", "arm_pitch_back"), 0.0, 45.0, False, "deg",
               "shoulder pitch added backwards during the step-over (Fig. 5; profile 30 deg; "
               "45 deg: the half-sitting 15 deg to the shoulder's 60 deg limit, ARM_JOINT0)"),

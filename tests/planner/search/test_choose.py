@@ -11,7 +11,7 @@ from stepover_cli.errors import InfeasibleError
 from stepover_cli.planner.adaptation import for_obstacle
 from stepover_cli.planner.pipeline import pinned
 from stepover_cli.planner.search import optimise
-from stepover_cli.planner.search.choose import plan_choosing
+from stepover_cli.planner.search.choose import plan_choosing, space_for
 from stepover_cli.planner.search.optimise import SearchResult
 from stepover_cli.planner.search.sources import parameter_sources
 from stepover_cli.planner.search.space import STEP_OVER_SPACE, apply
@@ -93,3 +93,13 @@ def test_the_search_starts_from_the_rules_values_with_the_rules_off(hrp2, monkey
     assert sources["step_over.zmp_lead"] == {"value": [0.09, over.wide.zmp_lead[1]],
                                              "source": "searched"}
     assert effective.step_over.waist_yaw == pytest.approx(math.radians(40.0))
+
+
+def test_the_space_leaves_out_the_turns_a_robot_has_no_joint_for(hrp2):
+    names = {d.name for d in space_for(hrp2)}
+    assert names == {d.name for d in STEP_OVER_SPACE}
+    bare = dataclasses.replace(hrp2, chest={"yaw": hrp2.chest["yaw"]}, shoulder_pitches=())
+    left_out = {d.name for d in STEP_OVER_SPACE} - {d.name for d in space_for(bare)}
+    assert left_out == {"step_over.chest_pitch", "step_over.arm_pitch_back"}
+    assert "step_over.waist_yaw" not in {d.name for d in space_for(
+        dataclasses.replace(bare, chest={}))}

@@ -95,6 +95,39 @@ def test_every_trial_keeps_inside_the_bounds_of_the_space(sampler):
                 assert d.to_profile(d.low) <= value <= d.to_profile(d.high), d.name
 
 
+def in_unit(d, value):
+    """A dimension's profile value on its range scaled to [0, 1] (log-scaled where it is)."""
+    here, low, high = (math.degrees(value) if d.unit == "deg" else value), d.low, d.high
+    if d.log:
+        here, low, high = math.log(here), math.log(low), math.log(high)
+    return (here - low) / (high - low)
+
+
+def test_cma_es_searches_around_the_start_and_holds_its_choices():
+    seen = []
+    run(lambda p: (seen.append(p), far_margin(p))[1], "cmaes", 4, budget=15)
+    numbers = [d for d in STEP_OVER_SPACE if not isinstance(d, Choice)
+               and value_of(PAPER, d.path) is not None
+               and 0.0 <= in_unit(d, value_of(PAPER, d.path)) <= 1.0]
+    assert len(numbers) > 20
+    for profile in seen[1:]:
+        for d in STEP_OVER_SPACE:
+            if isinstance(d, Choice):
+                assert value_of(profile, d.path) == value_of(PAPER, d.path), d.name
+        # the first generation: each start value moved by N(0, 0.1) of its range
+        moved = [in_unit(d, value_of(profile, d.path)) - in_unit(d, value_of(PAPER, d.path))
+                 for d in numbers]
+        assert max(map(abs, moved)) < 0.5 and 0.03 < math.sqrt(
+            sum(m * m for m in moved) / len(moved)) < 0.2
+
+
+def test_cma_es_climbs_from_the_start_towards_the_feasible_point():
+    result = run(far_margin, "cmaes", 6, budget=120)
+    objectives = [t.objective for t in result.trials]
+    assert max(objectives[-14:]) > max(objectives[:15])
+    assert result.best_objective > -0.1
+
+
 def test_a_failed_attempt_keeps_its_reason_and_ranks_below_every_motion():
     def evaluate(profile):
         if profile.step_over.zmp_at_sole_centre:
