@@ -129,6 +129,26 @@ def test_yawed_off_centre_obstacle():
     assert min(v.min() for v in result.motion.knee.values()) >= result.robot.config.knee_min
 
 
+def test_a_quarter_metre_obstacle_is_stepped_over_with_its_profile():
+    """0.25 m x 0.05 m, beyond the paper's 0.20 m: planned with profiles/paper-25x5.yaml (the
+    search's choice, its double support pinned) and no search, every leg joint inside its
+    range and speed reserve, the knees above q_min, the legs outside the safety box."""
+    from stepover_cli import plan
+    from stepover_cli.planner.bounds import joint_speeds
+
+    result = plan(ROOT / "samples" / "paper-25x5.yaml")
+    assert result.search is None and result.plan.obstacle.height == 0.25
+    assert result.plan.min_clearance_box >= 0.0 and result.plan.min_clearance_obstacle > 0.029
+    robot, q = result.robot, motion_q(result)
+    assert min(v.min() for v in result.motion.knee.values()) >= robot.config.knee_min
+    angles = q[:, robot.pos_index]
+    assert np.all(angles >= robot.model.lowerPositionLimit[robot.pos_index] - 1e-9)
+    assert np.all(angles <= robot.model.upperPositionLimit[robot.pos_index] + 1e-9)
+    use = np.abs(joint_speeds(robot, q, result.motion.times)) \
+        / robot.model.velocityLimit[robot.v_index]
+    assert use.max() <= result.profile.verify.joint_utilisation_max
+
+
 def test_joint_speeds_within_the_urdf_limits(planned):
     """The guard of the planner: HRP-2's motors reached their speed limits at 0.20 m."""
     result, _ = planned
