@@ -1,8 +1,8 @@
 # A 0.25 m x 0.05 m step-over for HRP-2: the paper's profile with the step-over parameters
 # the planner's search chose for samples/paper-25x5.yaml (beyond the paper's 0.20 m). Every
 # field not set here is the paper's (profiles/paper.yaml); no limit or margin is changed.
-# Found by the parameter search (planner/search: an offline TPE study, then CMA-ES, seed 0,
-# around its best point: 31 trials), and checked by stepover verify. With the double support
+# Found by the parameter search (planner/search: a long TPE study, then CMA-ES around its
+# best point, seed 0), and checked by stepover verify. With the double support
 # pinned, planning with it needs no search: stepover plan samples/paper-25x5.yaml.
 name: paper-25x5
 step_over:
