@@ -12,6 +12,9 @@ walking:
                               # 0.21 m plans 0.05 and 0.10 m and 0.197 m 0.15 m not (0.4 deg
                               # past); 0.19 m plans 0.05-0.15 m. `stepover plan` warns that
                               # it is 47 mm from G1's own (planner/robot_fit.py: 4 cm)
+step_over:
+  towering:
+    height: null              # none: its values are a step-over of HRP-2, not of G1
 feasibility:
   step_length_max: null       # G1's own: HRP-2's 0.60 m and 0.095 m scaled by its leg length
   root_height_span: null

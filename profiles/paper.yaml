@@ -112,6 +112,37 @@ step_over:                    # sections III-B and IV
                               # the fraction of that step where it peaks, then goes to the
                               # walking height at touch-down (planner/trajectories.py:
                               # root_height; 0: none, the paper's hip)
+  towering:                   # obstacles higher than blend_from step over with every value
+                              # below blended in linearly with the height, from the
+                              # profile's own (after the tall and wide rules; the second
+                              # leg's lift from lift_point) at blend_from to these at height,
+                              # held above it (planner/adaptation.py: towered)
+    height: 0.25              # m of O_h (null: none; these values: a 0.25 m x 0.05 m
+                              # step-over found by the parameter search, which verify passes;
+                              # the paper tuned its 0.20 m by hand, section IV)
+    blend_from: 0.20          # m of O_h (chosen: the paper's simulated 0.20 m, which the
+                              # tall rule already steps over)
+    single_support: 1.984613  # s
+    double_support: 0.05065   # s
+    leading:
+      time_factors: [3.12162, 4.81604, 1.14841, 4.72981]
+      omega1_deg: 20.11624
+      omega2_deg: 9.316862
+      lift: [0.0, 0.0, 0.0]
+    trailing:
+      time_factors: [3.00921, 1.47252, 0.709695, 2.78945]
+      omega1_deg: -18.592513
+      omega2_deg: -10.223714
+      lift: [0.569904, 0.054139, 0.813492]
+    swing_cap_above_box: 0.048792  # m
+    waist_yaw_deg: 39.197626  # (HRP-2's chest yaw turns +-45 deg)
+    chest_pitch_deg: 5.296177 # forward (HRP-2's chest pitch: -10 to 45 deg)
+    arm_pitch_back_deg: 36.081535
+    root_drop: 0.036804       # m
+    zmp_lead: [0.100956, 0.086997]  # m
+    hip_rise: [0.075882, 0.302347]  # m, fraction
+    root_height_span: 0.151915  # m, feasibility.root_height_span
+    step_length_extra: 0.200902  # m, feasibility.step_length_extra (0.550902 m over 0.05 m)
 feasibility:                  # section III-A
   step_length_max: 0.60       # m (HRP-2's generator; null: the robot's leg length, thigh +
                               # shank, times 1.0, HRP-2's 0.60 m over its 0.60 m leg)
@@ -123,6 +154,8 @@ feasibility:                  # section III-A
   delta_ds_table: true        # build the delta_DS look-up table with the preview controller
   motion_attempts: 12         # feasible double supports tried until the motion keeps every
                               # bound (Fig. 1's feedback to the planner; chosen)
+  step_length_extra: 0.0      # m the steps searched start beyond the minimal one (0: the
+                              # paper's search; the towering rule raises it)
   step_length: null           # m: X_aDS pinned (null: searched); the profile.yaml beside a
                               # motion pins the double support the planner chose
   root_height: null           # m: Z_hDS pinned (null: searched)

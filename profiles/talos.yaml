@@ -14,6 +14,8 @@ step_over:
   tall:
     waist_yaw_deg: 15.0       # the same for tall obstacles: the paper profile's 35 deg there
                               # takes the rear hip yaw out of its range in every double support
+  towering:
+    height: null              # none: its values are a step-over of HRP-2, not of TALOS
 feasibility:
   step_length_max: 0.60       # HRP-2's (the paper profile's), not TALOS's own 0.705 m (null:
   root_height_span: 0.095     # its 0.705 m leg scaled as HRP-2's, 0.705 and 0.112 m): on that

@@ -123,6 +123,42 @@ class TallObstacleSettings:
 
 
 @dataclass(frozen=True)
+class TowerSettings:
+    """The step-over of an obstacle higher than ``blend_from`` (O_h; ``height`` null: none
+    is): each value below goes linearly from the profile's own (after the tall and wide
+    rules) at ``blend_from`` to this one at ``height``, and is held beyond it
+    (planner/adaptation.py: for_obstacle). The defaults are a 0.25 m x 0.05 m step-over of
+    HRP-2 that the parameter search found and verify passes (profiles/paper.yaml)."""
+
+    height: float | None = spec(0.25, check="positive", maximum=MAX_LENGTH,
+                                doc="null, or a positive length in metres")
+    blend_from: float = length(0.20)
+    single_support: float = duration(1.984613)
+    double_support: float = duration(0.05065)
+    leading: LegSwingSettings = field(default_factory=lambda: LegSwingSettings(
+        (3.12162, 4.81604, 1.14841, 4.72981), math.radians(20.11624),
+        math.radians(9.316862)))
+    trailing: LegSwingSettings = field(default_factory=lambda: LegSwingSettings(
+        (3.00921, 1.47252, 0.709695, 2.78945), math.radians(-18.592513),
+        math.radians(-10.223714), (0.569904, 0.054139, 0.813492)))
+    swing_cap_above_box: float = spec(0.048792, check="non_negative", maximum=MAX_LENGTH,
+                                      doc="a length >= 0 in metres")
+    waist_yaw: float = spec(39.197626, deg=True, doc="an angle in degrees")
+    chest_pitch: float = spec(5.296177, deg=True, doc="an angle in degrees")
+    arm_pitch_back: float = spec(36.081535, deg=True, doc="an angle in degrees")
+    root_drop: float = spec(0.036804, check="non_negative", maximum=MAX_LENGTH,
+                            doc="a length >= 0 in metres")
+    zmp_lead: tuple[float, float] = spec((0.100956, 0.086997), check="non_negative",
+                                         maximum=MAX_LENGTH, doc="two lengths >= 0 in metres")
+    hip_rise: tuple[float, float] = spec((0.075882, 0.302347), check="non_negative",
+                                         maximum=MAX_LENGTH,
+                                         doc="a rise >= 0 in metres and a fraction")
+    root_height_span: float = length(0.151915)
+    step_length_extra: float = spec(0.200902, check="non_negative", maximum=MAX_LENGTH,
+                                    doc="a length >= 0 in metres")
+
+
+@dataclass(frozen=True)
 class WideObstacleSettings:
     """The step-over of an obstacle at least ``width`` wide (O_w; null: none is): its
     ZMP led by ``zmp_lead`` in place of the step-over's own (planner/adaptation.py:
@@ -164,6 +200,7 @@ class StepOverSettings:
     wide: WideObstacleSettings = field(default_factory=WideObstacleSettings)
     hip_rise: tuple[float, float] = spec((0.0, 0.5), check="non_negative", maximum=MAX_LENGTH,
                                          doc="a rise >= 0 in metres and a fraction")
+    towering: TowerSettings = field(default_factory=TowerSettings)
 
 
 @dataclass(frozen=True)
@@ -179,6 +216,8 @@ class FeasibilitySettings:
     delta_ds_fallback: float = spec(0.5, check="fraction")
     delta_ds_table: bool = spec(True)
     motion_attempts: int = spec(12, minimum=1, maximum=1000)
+    step_length_extra: float = spec(0.0, check="non_negative", maximum=MAX_LENGTH,
+                                    doc="a length >= 0 in metres")
     step_length: float | None = spec(None, check="positive", maximum=MAX_LENGTH,
                                      doc=f"null, or a positive length in metres, at most "
                                          f"{MAX_LENGTH:g}")
@@ -279,11 +318,18 @@ def check_consistent(profile: Profile, source: str) -> None:
         raise InputError(source, "preview.preview_time", f"from one to {MAX_PREVIEW_SAMPLES} "
                          f"sampling periods of preview.dt ({pre.dt:g} s)", pre.preview_time)
     for where, value in (("walking.double_support", walk.double_support),
-                         ("step_over.double_support", over.double_support)):
+                         ("step_over.double_support", over.double_support),
+                         ("step_over.towering.double_support", over.towering.double_support)):
         if value < 2 * pre.dt - 1e-12:
             raise InputError(source, where, f"at least two sampling periods of preview.dt "
                              f"({2 * pre.dt:g} s)", value)
-    for where, (_, fraction) in (("step_over.hip_rise", over.hip_rise),):
+    tower = over.towering
+    if tower.height is not None and tower.height <= tower.blend_from:
+        raise InputError(source, "step_over.towering.height", "null, or a height above "
+                         f"step_over.towering.blend_from ({tower.blend_from:g} m)",
+                         tower.height)
+    for where, (_, fraction) in (("step_over.hip_rise", over.hip_rise),
+                                 ("step_over.towering.hip_rise", tower.hip_rise)):
         if not 0.0 < fraction < 1.0:
             raise InputError(source, where, "a rise in metres and a fraction of the second "
                              "step-over step strictly between 0 and 1", over.hip_rise)

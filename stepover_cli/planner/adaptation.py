@@ -55,7 +55,7 @@ import math
 
 import numpy as np
 
-from ..config.profile import LegSwingSettings, Profile
+from ..config.profile import LegSwingSettings, Profile, TowerSettings
 from ..config.robot_config import LEG_ROLES, Sole
 from ..robot import Robot, root_rotation, solve_leg
 from ..robot.geometry import leg_and_sole_segments, sole_corners_in_world, sole_rotation
@@ -117,8 +117,79 @@ def for_obstacle(profile: Profile, obstacle_height: float, obstacle_width: float
                                    waist_yaw=tall.waist_yaw)
     if wide.width is not None and obstacle_width >= wide.width:
         over = dataclasses.replace(over, zmp_lead=wide.zmp_lead)
-    return profile if over == profile.step_over else dataclasses.replace(profile,
-                                                                          step_over=over)
+    ruled = profile if over == profile.step_over else dataclasses.replace(profile,
+                                                                           step_over=over)
+    return towered(ruled, obstacle_height)
+
+
+def towered(profile: Profile, obstacle_height: float) -> Profile:
+    """``profile`` with its step-over values blended towards ``step_over.towering``'s for an
+    obstacle higher than ``towering.blend_from`` (``obstacle_height``, O_h, m): each value
+    v = v_0 + w (v_T - v_0), w = (O_h - blend_from) / (height - blend_from) held at 1 above
+    ``towering.height``, v_0 the profile's own (the second leg's lift point, when the
+    profile has none, the adaptive motion's ``step_over.lift_point``, which every obstacle
+    this tall takes), and the search's shortest step raised by as much
+    (``feasibility.step_length_extra``); unchanged at or below ``blend_from``. The rules are
+    then spent (``tall.height``, ``wide.width``, ``towering.height`` null), so that the
+    result, written beside the motion, plans the same motion again.
+
+    The paper reached 0.20 m with "fine tuning of several parameters" (section IV); a taller
+    obstacle needs more of the same at once: a longer and slower step, the hip rising
+    through the second step and the ZMP led on both feet, the waist, chest and arms
+    turned further. One set of these found for the tallest obstacle and blended in with the
+    height keeps the motion continuous in the obstacle, where a threshold would jump."""
+    over, feas, tower = profile.step_over, profile.feasibility, profile.step_over.towering
+    if tower.height is None or obstacle_height <= tower.blend_from:
+        return profile
+    w = min((obstacle_height - tower.blend_from) / (tower.height - tower.blend_from), 1.0)
+
+    def mix(own, target):
+        if isinstance(own, tuple):
+            return tuple(mix(a, b) for a, b in zip(own, target))
+        return float(own + w * (target - own))
+
+    def swing(own: LegSwingSettings, target: LegSwingSettings, lift) -> LegSwingSettings:
+        return LegSwingSettings(mix(own.time_factors, target.time_factors),
+                                _in_degrees(mix(own.omega1, target.omega1)),
+                                _in_degrees(mix(own.omega2, target.omega2)),
+                                mix(lift, target.lift))
+
+    trailing_lift = over.trailing.lift if over.trailing.lift[2] > 0.0 else over.lift_point
+    blended = {name: mix(getattr(over, name), getattr(tower, name))
+               for name in ("single_support", "double_support", "swing_cap_above_box",
+                            "root_drop", "zmp_lead", "hip_rise")}
+    blended |= {name: _in_degrees(mix(getattr(over, name), getattr(tower, name)))
+                for name in ("waist_yaw", "chest_pitch", "arm_pitch_back")}
+    over = dataclasses.replace(
+        over, **blended, leading=swing(over.leading, tower.leading, over.leading.lift),
+        trailing=swing(over.trailing, tower.trailing, trailing_lift),
+        tall=dataclasses.replace(over.tall, height=None),
+        wide=dataclasses.replace(over.wide, width=None),
+        towering=dataclasses.replace(tower, height=None))
+    span = (None if feas.root_height_span is None
+            else mix(feas.root_height_span, tower.root_height_span))
+    feas = dataclasses.replace(feas, root_height_span=span, step_length_extra=mix(
+        feas.step_length_extra, tower.step_length_extra))
+    return dataclasses.replace(profile, step_over=over, feasibility=feas)
+
+
+TOWERING_STEPS = 10
+"""Steps of the towering blend from ``blend_from`` to ``height``: a refused blend gives way to
+the next taller one (``towering_heights``; chosen: 5 mm apart over 0.20-0.25 m)."""
+
+
+def towering_heights(tower: TowerSettings, obstacle_height: float) -> list[float]:
+    """The obstacle heights (m) whose towering blends are planned in turn for an obstacle
+    ``obstacle_height`` (O_h) high: O_h itself, then, in the blend, every TOWERING_STEPS-th
+    of it above O_h up to ``tower.height``. A taller obstacle's step-over also clears this
+    one (its safety box is the real one's) with more room: where the blend for O_h breaks a
+    bound by a little (the bounds are not monotone in every value), one of those usually
+    keeps them all (Fig. 1's feedback, along the blend)."""
+    if tower.height is None or not tower.blend_from < obstacle_height < tower.height:
+        return [obstacle_height]
+    step = (tower.height - tower.blend_from) / TOWERING_STEPS
+    taller = [tower.blend_from + k * step for k in range(1, TOWERING_STEPS + 1)]
+    return [obstacle_height] + [h for h in taller if h > obstacle_height + 1e-9]
 
 
 def with_rules_spent(profile: Profile, obstacle_height: float, obstacle_width: float
@@ -129,12 +200,15 @@ def with_rules_spent(profile: Profile, obstacle_height: float, obstacle_width: f
     planned as set, not overwritten by the rule (``obstacle_height`` O_h, ``obstacle_width``
     O_w, m)."""
     over, tall, wide = profile.step_over, profile.step_over.tall, profile.step_over.wide
-    adapted = for_obstacle(profile, obstacle_height, obstacle_width).step_over
+    ruled = for_obstacle(profile, obstacle_height, obstacle_width)
+    adapted = ruled.step_over
     if tall.height is not None and obstacle_height >= tall.height:
         adapted = dataclasses.replace(adapted, tall=dataclasses.replace(tall, height=None))
     if wide.width is not None and obstacle_width >= wide.width:
         adapted = dataclasses.replace(adapted, wide=dataclasses.replace(wide, width=None))
-    return profile if adapted == over else dataclasses.replace(profile, step_over=adapted)
+    if adapted == over and ruled.feasibility == profile.feasibility:
+        return profile
+    return dataclasses.replace(ruled, step_over=adapted)
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,

@@ -131,9 +131,12 @@ def minimal_step_length(box: SafetyBox, sole: Sole) -> float:
 
 def _grid(problem: FeasibilityProblem) -> tuple[np.ndarray, np.ndarray]:
     """The step lengths and root heights searched: a pinned one alone (``settings.step_length``,
-    ``settings.root_height``), else the section III-A grid."""
+    ``settings.root_height``), else the section III-A grid, its steps from the minimal one
+    plus ``settings.step_length_extra`` (at most ``step_length_max``) up."""
     settings = problem.settings
-    lengths = np.linspace(problem.minimal_step_length, settings.step_length_max,
+    shortest = min(problem.minimal_step_length + settings.step_length_extra,
+                   settings.step_length_max)
+    lengths = np.linspace(shortest, settings.step_length_max,
                           settings.step_length_increments + 1)
     heights = problem.walking_root_height - np.linspace(0.0, settings.root_height_span,
                                                         settings.root_height_increments + 1)

@@ -23,7 +23,7 @@ from ..robot import LegSolution, Robot
 from ..robot.geometry import SOLE_CORNERS, Segments, leg_and_sole_segments
 from ..robot.leg_ik import BOUND_TOLERANCE
 from ..robot.posture import com_positions, half_sitting_joints, stand
-from .adaptation import adapted_rotations, for_obstacle, refined
+from .adaptation import adapted_rotations, for_obstacle, refined, towering_heights
 from .bounds import (
     Assessment,
     Margin,
@@ -317,12 +317,30 @@ def guards(robot: Robot, obstacle: Obstacle, box: SafetyBox, q: np.ndarray, time
 
 
 def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
-    """Plan the step over ``obstacle``; raises InfeasibleError with the binding reason, and
+    """Plan the step over ``obstacle``, with the profile's tall, wide and towering rules
+    (planner/adaptation.py: for_obstacle; a refused towering blend gives way to the next
+    taller one, towering_heights); raises InfeasibleError with the binding reason, and
     InputError when the profile's feet standing side by side would touch."""
     check_stance_width(robot.config.sole, profile.walking.step_width,
                        profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)
-    profile = for_obstacle(profile, obstacle.height, obstacle.width)
+    refusals: list[StepoverError] = []
+    for height in towering_heights(profile.step_over.towering, obstacle.height):
+        try:
+            return _plan_ruled(robot, obstacle, for_obstacle(profile, height, obstacle.width))
+        except (InfeasibleError, SolverError) as exc:
+            refusals.append(exc)
+    infeasible = [e for e in refusals if isinstance(e, InfeasibleError)]
+    if len(refusals) == 1 or not infeasible:
+        raise refusals[-1]
+    closest = max(infeasible, key=lambda e: -np.inf if e.margin is None else e.margin)
+    raise InfeasibleError(f"{closest} (the closest of the towering step-overs blended for "
+                          f"{len(refusals)} heights from {obstacle.height:.3f} m up)",
+                          bound=closest.bound, joint=closest.joint, margin=closest.margin)
+
+
+def _plan_ruled(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
+    """``plan_motion`` with ``profile``'s tall, wide and towering rules applied."""
     check_zmp_lead(robot.config.support_polygon, profile)
     crossing = crossing_frame(obstacle, profile, robot.config.sole)
     still = standing(robot)

@@ -25,8 +25,9 @@ TALOS: 0.705 m) and ``feasibility.root_height_span`` = ROOT_HEIGHT_SPAN_RATIO l 
 0.095 m, TALOS: 0.112 m). A profile's value more than RANGE_TOLERANCE of the robot's from
 it is reported. ``step_over.arm_motion`` needs a shoulder pitch on either arm
 (robot/roles.py): a profile asking for the arm swing on a robot without (or without arms) is
-refused; likewise a waist turn (``step_over.waist_yaw_deg``, and ``step_over.tall``'s when it
-applies) on a robot whose chest has no yaw joint to turn the upper body back, and a chest
+refused; likewise a waist turn (``step_over.waist_yaw_deg``, and ``step_over.tall``'s and
+``step_over.towering``'s when they
+apply) on a robot whose chest has no yaw joint to turn the upper body back, and a chest
 pitch on one whose chest has no pitch joint: such a profile sets them to 0.
 """
 
@@ -138,8 +139,12 @@ def _check_chest(profile: Profile, robot: Robot) -> None:
     turns = [("step_over.waist_yaw_deg", over.waist_yaw)]
     if over.tall.height is not None:
         turns.append(("step_over.tall.waist_yaw_deg", over.tall.waist_yaw))
+    pitches = [("step_over.chest_pitch_deg", over.chest_pitch)]
+    if over.towering.height is not None:
+        turns.append(("step_over.towering.waist_yaw_deg", over.towering.waist_yaw))
+        pitches.append(("step_over.towering.chest_pitch_deg", over.towering.chest_pitch))
     needs = [(field, value, "yaw", "z") for field, value in turns]
-    needs.append(("step_over.chest_pitch_deg", over.chest_pitch, "pitch", "y"))
+    needs += [(field, value, "pitch", "y") for field, value in pitches]
     for field, value, role, axis in needs:
         if value != 0.0 and robot.chest_joint(role) is None:
             raise InputError(profile.source, field, f"0: {name}'s chest has no {role} joint "

@@ -282,7 +282,7 @@ PAPER_SIMULATION = Obstacle(height=0.20, width=0.05, length=1.0, position=(0.8, 
 
 def test_obstacles_from_the_tall_height_on_take_the_tall_step_over():
     tall = PAPER.step_over.tall
-    for height, changed in ((tall.height - 1e-3, False), (tall.height, True), (0.25, True)):
+    for height, changed in ((tall.height - 1e-3, False), (tall.height, True), (0.20, True)):
         over = for_obstacle(PAPER, height, 0.05).step_over
         assert (over.single_support, over.waist_yaw) == (
             (tall.single_support, tall.waist_yaw) if changed
@@ -291,7 +291,7 @@ def test_obstacles_from_the_tall_height_on_take_the_tall_step_over():
                                    waist_yaw=PAPER.step_over.waist_yaw) == PAPER.step_over
     never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
         PAPER.step_over, tall=dataclasses.replace(tall, height=None)))
-    assert for_obstacle(never, 0.25, 0.05) == never
+    assert for_obstacle(never, 0.20, 0.05) == never
 
 
 def test_obstacles_from_the_wide_width_on_lead_the_zmp_and_nothing_else():
@@ -301,7 +301,7 @@ def test_obstacles_from_the_wide_width_on_lead_the_zmp_and_nothing_else():
         over = for_obstacle(PAPER, 0.05, width).step_over
         assert over.zmp_lead == (wide.zmp_lead if changed else (0.0, 0.0))
         assert dataclasses.replace(over, zmp_lead=(0.0, 0.0)) == PAPER.step_over
-    both = for_obstacle(PAPER, 0.25, 0.30).step_over
+    both = for_obstacle(PAPER, 0.20, 0.30).step_over
     assert (both.single_support, both.zmp_lead) == (PAPER.step_over.tall.single_support,
                                                     wide.zmp_lead)
     never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
@@ -317,20 +317,20 @@ def test_a_value_set_in_place_of_a_spent_rule_is_planned_as_set():
     waist turn and lead set in it afterwards (the search's) stay, where the rules would have
     overwritten them."""
     tall, wide = PAPER.step_over.tall, PAPER.step_over.wide
-    spent = with_rules_spent(PAPER, 0.25, 0.30)
-    assert for_obstacle(spent, 0.25, 0.30) == spent
+    spent = with_rules_spent(PAPER, 0.20, 0.30)
+    assert for_obstacle(spent, 0.20, 0.30) == spent
     assert dataclasses.replace(spent.step_over, tall=tall, wide=wide) == \
-        for_obstacle(PAPER, 0.25, 0.30).step_over
+        for_obstacle(PAPER, 0.20, 0.30).step_over
     assert (spent.step_over.tall.height, spent.step_over.wide.width) == (None, None)
     searched = dataclasses.replace(spent, step_over=dataclasses.replace(
         spent.step_over, single_support=2.1, waist_yaw=math.radians(40.0),
         zmp_lead=(0.09, 0.1)))
-    over = for_obstacle(searched, 0.25, 0.30).step_over
+    over = for_obstacle(searched, 0.20, 0.30).step_over
     assert (over.single_support, over.waist_yaw, over.zmp_lead) == (
         2.1, math.radians(40.0), (0.09, 0.1))
     unspent = dataclasses.replace(searched, step_over=dataclasses.replace(
         searched.step_over, tall=tall, wide=wide))
-    assert for_obstacle(unspent, 0.25, 0.30).step_over.single_support == tall.single_support
+    assert for_obstacle(unspent, 0.20, 0.30).step_over.single_support == tall.single_support
 
 
 def test_only_a_rule_that_applies_is_spent():
@@ -338,6 +338,44 @@ def test_only_a_rule_that_applies_is_spent():
     tall_only = with_rules_spent(PAPER, 0.20, 0.05).step_over
     assert tall_only.tall.height is None and tall_only.wide == PAPER.step_over.wide
     assert tall_only.zmp_lead == PAPER.step_over.zmp_lead
+
+
+def test_a_towering_obstacle_blends_the_step_over_in_with_its_height():
+    """Above towering.blend_from every value goes linearly from the tall rule's (the paper's
+    where it sets none; the second leg's lift from the adaptive lift point) to the towering
+    one, reached at towering.height and held above; the rules spent, so the effective
+    profile plans the same again; at blend_from nothing blends."""
+    tower, over = PAPER.step_over.towering, PAPER.step_over
+    at_start = for_obstacle(PAPER, tower.blend_from, 0.05)
+    assert at_start.step_over.single_support == over.tall.single_support
+    assert at_start.step_over.towering == tower
+    for height in (tower.height, tower.height + 0.05):
+        top = for_obstacle(PAPER, height, 0.05)
+        o = top.step_over
+        assert (o.single_support, o.double_support, o.root_drop) == pytest.approx(
+            (tower.single_support, tower.double_support, tower.root_drop), abs=1e-12)
+        assert o.waist_yaw == pytest.approx(tower.waist_yaw, abs=1e-12)
+        assert o.trailing.lift == pytest.approx(tower.trailing.lift, abs=1e-12)
+        assert o.leading.time_factors == pytest.approx(tower.leading.time_factors, abs=1e-12)
+        assert top.feasibility.step_length_extra == pytest.approx(tower.step_length_extra)
+        assert (o.tall.height, o.wide.width, o.towering.height) == (None, None, None)
+        assert for_obstacle(top, height, 0.05) == top
+    halfway = for_obstacle(PAPER, 0.5 * (tower.blend_from + tower.height), 0.05)
+    o = halfway.step_over
+    assert o.single_support == pytest.approx(0.5 * (over.tall.single_support
+                                                   + tower.single_support))
+    assert o.waist_yaw == pytest.approx(0.5 * (over.tall.waist_yaw + tower.waist_yaw))
+    assert o.trailing.lift == pytest.approx(tuple(0.5 * (a + b) for a, b in zip(
+        over.lift_point, tower.trailing.lift)))
+    assert halfway.feasibility.root_height_span == pytest.approx(
+        0.5 * (PAPER.feasibility.root_height_span + tower.root_height_span))
+    for angle in (o.waist_yaw, o.chest_pitch, o.arm_pitch_back, o.leading.omega1,
+                  o.trailing.omega2):
+        assert math.radians(degrees_reading_back(angle, "blended")) == angle
+    assert with_rules_spent(PAPER, 0.24, 0.05) == for_obstacle(PAPER, 0.24, 0.05)
+    never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
+        over, towering=dataclasses.replace(tower, height=None)))
+    assert for_obstacle(never, 0.25, 0.05).step_over.single_support == over.tall.single_support
 
 
 WIDE_LOW = Obstacle(height=0.02, width=0.20, length=1.0, position=(0.8, 0.0))

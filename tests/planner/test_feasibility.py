@@ -92,6 +92,21 @@ def test_search_order_shortest_step_then_highest_root(hrp2):
     assert keys == sorted(keys)
 
 
+def test_an_extra_step_starts_the_search_that_much_beyond_the_minimal_step(hrp2):
+    base = problem(hrp2)
+    extra = dataclasses.replace(base, settings=dataclasses.replace(
+        base.settings, step_length_extra=0.15))
+    found = search(hrp2, extra, limit=50)
+    lengths = sorted({d.step_length for d in found})
+    assert lengths[0] == pytest.approx(base.minimal_step_length + 0.15)
+    assert lengths[-1] <= base.settings.step_length_max + 1e-12
+    assert min(d.step_length for d in search(hrp2, base, limit=50)) < lengths[0]
+    beyond = dataclasses.replace(base, settings=dataclasses.replace(
+        base.settings, step_length_extra=1.0))
+    assert {d.step_length for d in search(hrp2, beyond, limit=5)} == {
+        base.settings.step_length_max}
+
+
 def test_the_first_leg_over_follows_the_obstacles_turn_unless_the_profile_names_it(hrp2):
     assert [problem(hrp2, yaw_deg=yaw).front_side for yaw in (30.0, 0.0, -30.0)] == \
         ["right", "right", "left"]

@@ -129,10 +129,10 @@ def test_yawed_off_centre_obstacle():
     assert min(v.min() for v in result.motion.knee.values()) >= result.robot.config.knee_min
 
 
-def test_a_quarter_metre_obstacle_is_stepped_over_with_its_profile():
-    """0.25 m x 0.05 m, beyond the paper's 0.20 m: planned with profiles/paper-25x5.yaml (the
-    search's choice, its double support pinned) and no search, every leg joint inside its
-    range and speed reserve, the knees above q_min, the legs outside the safety box."""
+def test_a_quarter_metre_obstacle_is_stepped_over():
+    """0.25 m x 0.05 m, beyond the paper's 0.20 m: planned with the paper profile's towering
+    rule and no search, every leg joint inside its range and speed reserve, the knees above
+    q_min, the legs outside the safety box."""
     from stepover_cli import plan
     from stepover_cli.planner.bounds import joint_speeds
 
