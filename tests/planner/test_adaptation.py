@@ -21,6 +21,7 @@ from stepover_cli.planner.adaptation import (
     _in_degrees,
     adapted_rotations,
     for_obstacle,
+    towering_heights,
     with_rules_spent,
 )
 from stepover_cli.planner.collision import segment_box_depth
@@ -376,6 +377,46 @@ def test_a_towering_obstacle_blends_the_step_over_in_with_its_height():
     never = dataclasses.replace(PAPER, step_over=dataclasses.replace(
         over, towering=dataclasses.replace(tower, height=None)))
     assert for_obstacle(never, 0.25, 0.05).step_over.single_support == over.tall.single_support
+
+
+def test_the_towering_blends_tried_go_from_the_obstacles_height_up_to_the_towering_one():
+    tower = PAPER.step_over.towering
+    assert towering_heights(tower, 0.22) == pytest.approx(
+        [0.22, 0.225, 0.23, 0.235, 0.24, 0.245, 0.25])
+    for outside in (0.15, tower.blend_from, tower.height, 0.30):
+        assert towering_heights(tower, outside) == [outside]
+    assert towering_heights(dataclasses.replace(tower, height=None), 0.22) == [0.22]
+
+
+def test_a_refused_blend_gives_way_to_the_next_taller_and_the_closest_refusal_is_named(
+        hrp2, monkeypatch):
+    tried = []
+
+    def refusing(robot, obstacle, profile):
+        tried.append(profile.step_over.single_support)
+        raise InfeasibleError(f"refused {len(tried)}", bound="joint range",
+                              margin=-0.1 if len(tried) == 3 else -0.5)
+
+    monkeypatch.setattr(pipeline, "_plan_ruled", refusing)
+    obstacle = Obstacle(height=0.23, width=0.05, length=1.0, position=(0.8, 0.0))
+    with pytest.raises(InfeasibleError) as caught:
+        pipeline.plan_motion(hrp2, obstacle, PAPER)
+    assert tried == sorted(tried) and len(tried) == 5
+    assert tried[0] == pytest.approx(for_obstacle(PAPER, 0.23, 0.05).step_over.single_support)
+    assert tried[-1] == pytest.approx(PAPER.step_over.towering.single_support)
+    assert str(caught.value).startswith("refused 3 (the closest of the towering step-overs "
+                                        "blended for 5 heights from 0.230 m up)")
+    assert caught.value.margin == -0.1
+
+
+def test_the_effective_profile_of_a_towering_motion_plans_the_same_files(tmp_path):
+    first = plan("paper-25x5", output=tmp_path / "a", name="m")
+    over = first.profile.step_over
+    assert (over.tall.height, over.towering.height) == (None, None)
+    assert over.single_support == PAPER.step_over.towering.single_support
+    plan("paper-25x5", output=tmp_path / "b", name="m", profile=tmp_path / "a" / "profile.yaml")
+    for f in ("m.pos", "m.zmp", "m.waist", "timeseries.csv", "profile.yaml"):
+        assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
 
 
 WIDE_LOW = Obstacle(height=0.02, width=0.20, length=1.0, position=(0.8, 0.0))
