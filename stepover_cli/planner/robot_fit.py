@@ -96,11 +96,13 @@ def search_ranges(robot: Robot) -> dict[str, float]:
             "root_height_span": round(ROOT_HEIGHT_SPAN_RATIO * length, 9)}
 
 
-def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
+def fitted(profile: Profile, robot: Robot, obstacle_height: float | None = None
+           ) -> tuple[Profile, tuple[str, ...]]:
     """``profile`` with its robot figures resolved, and a warning per figure of the profile
     that disagrees with the robot. InputError when the profile asks the robot for what it
     cannot do: the arm swing without shoulder pitches, a pinned step longer than the
-    robot's longest."""
+    robot's longest, a chest turn without its joint (the towering rule's too when an
+    obstacle ``obstacle_height`` (m) high takes it)."""
     warnings = []
     profile, range_warnings = _fitted_ranges(profile, robot)
     warnings += range_warnings
@@ -109,7 +111,7 @@ def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
         raise InputError(profile.source, "step_over.arm_motion", f"false: {robot.config.name}'s "
                          "shoulders have no pitch joint (a joint about y at the shoulder of "
                          "either arm) for the arm swing", True)
-    _check_chest(profile, robot)
+    _check_chest(profile, robot, obstacle_height)
     own = com_height(robot)
     given = profile.preview.com_height
     if given is None:
@@ -131,16 +133,19 @@ def fitted(profile: Profile, robot: Robot) -> tuple[Profile, tuple[str, ...]]:
     return profile, tuple(warnings)
 
 
-def _check_chest(profile: Profile, robot: Robot) -> None:
+def _check_chest(profile: Profile, robot: Robot, obstacle_height: float | None) -> None:
     """InputError naming the profile's field when it turns the waist (the upper body turned
     back by the chest yaw) on a robot without a chest yaw joint, or pitches the chest on one
-    without a chest pitch joint (robot/roles.py)."""
+    without a chest pitch joint (robot/roles.py); the towering rule's turns only for an
+    obstacle ``obstacle_height`` (m) high that takes it, so that the lower ones still plan."""
     over, name = profile.step_over, robot.config.name
     turns = [("step_over.waist_yaw_deg", over.waist_yaw)]
     if over.tall.height is not None:
         turns.append(("step_over.tall.waist_yaw_deg", over.tall.waist_yaw))
     pitches = [("step_over.chest_pitch_deg", over.chest_pitch)]
-    if over.towering.height is not None:
+    tower = over.towering
+    if tower.height is not None and obstacle_height is not None \
+            and obstacle_height > tower.blend_from:
         turns.append(("step_over.towering.waist_yaw_deg", over.towering.waist_yaw))
         pitches.append(("step_over.towering.chest_pitch_deg", over.towering.chest_pitch))
     needs = [(field, value, "yaw", "z") for field, value in turns]

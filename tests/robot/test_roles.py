@@ -80,6 +80,9 @@ def test_a_chest_with_only_a_yaw_turns_the_waist_back_and_refuses_a_chest_pitch(
     robot = load_robot(load_robot_config(hrp2_yaml(yaw_only_chest)))
     assert robot.chest_joint("yaw") == "CHEST_JOINT0" and robot.chest_joint("pitch") is None
     fitted(Profile(), robot)                                      # the paper's pitch: 0
+    fitted(Profile(), robot, 0.20)                # below the towering rule's blend
+    with pytest.raises(InputError, match=r"step_over\.towering\.chest_pitch_deg: expected 0"):
+        fitted(Profile(), robot, 0.22)
     pitched = Profile()
     pitched = dataclasses.replace(pitched, step_over=dataclasses.replace(
         pitched.step_over, chest_pitch=np.radians(5.0)))

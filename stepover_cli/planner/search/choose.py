@@ -55,7 +55,7 @@ def plan_choosing(robot: Robot, obstacle: Obstacle, profile: Profile,
     lead is planned as searched (plan.json: "searched") and not replaced by a rule's.
     InfeasibleError naming the profile's own refusal and the search's closest attempt when no
     trial keeps every bound."""
-    profile, warnings = fitted(profile, robot)
+    profile, warnings = fitted(profile, robot, obstacle.height)
     try:
         return Chosen(plan_motion(robot, obstacle, profile), profile, profile, None, warnings)
     except InfeasibleError as exc:
