@@ -7,7 +7,8 @@ cell that does not with its outcome and binding bound:
   - every obstacle 0.02-0.15 m high and 0.02-0.10 m wide, yawed -30, 0 and +30 deg and
     offset sideways by -0.10, 0 and +0.10 m;
   - the paper's simulation result, 0.20 m x 0.05 m;
-  - beyond the paper: 0.25 m x 0.05 m, and boxes 0.20 m wide up to 0.10 m high.
+  - beyond the paper: 0.25 m x 0.05 m, and boxes 0.20 m wide up to 0.10 m high;
+  - the towering rule's blend between them: 0.21-0.25 m x 0.02-0.05 m.
 
 Run: python bench/bench_envelope.py [OUTPUT_FOLDER]   (cells already in the folder are kept)
 """
@@ -27,6 +28,8 @@ TARGETS = (
       "--yaw-deg", "-30,0,30", "--lateral", "-0.1,0,0.1"]),
     ("the paper's simulation result, 0.20 m x 0.05 m", ["--heights", "0.20", "--widths", "0.05"]),
     ("0.25 m x 0.05 m", ["--heights", "0.25", "--widths", "0.05"]),
+    ("the towering blend, 0.21-0.25 m x 0.02-0.05 m",
+     ["--heights", "0.21,0.22,0.23,0.24,0.25", "--widths", "0.02,0.035,0.05"]),
     ("0.20 m wide, up to 0.10 m high", ["--heights", "0.02,0.05,0.10", "--widths", "0.20"]),
 )
 
