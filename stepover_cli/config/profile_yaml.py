@@ -47,6 +47,8 @@ def _section(settings: Any, depth: int, prefix: str) -> list[str]:
 
 
 def _scalar(value: Any, deg: bool, where: str) -> str:
+    if value is None:
+        return "null"
     if isinstance(value, tuple):
         return "[" + ", ".join(_scalar(v, deg, where) for v in value) + "]"
     if isinstance(value, bool):

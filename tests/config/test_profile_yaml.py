@@ -44,6 +44,18 @@ def test_every_field_in_the_nesting_of_the_paper_profile_angles_in_degrees():
     assert written["preview"]["r_input"] == 1e-9
 
 
+def test_an_unset_field_is_written_null_and_reads_back_unset(tmp_path):
+    from dataclasses import replace
+
+    over = PAPER.step_over
+    spent = replace(PAPER, step_over=replace(
+        over, tall=replace(over.tall, height=None),
+        towering=replace(over.towering, height=None)))
+    text = profile_to_yaml(spent)
+    assert "    height: null\n" in text and "!!null" not in text
+    assert read_back(text, tmp_path) == spent
+
+
 def test_an_angle_is_written_as_the_degrees_that_convert_to_it_exactly():
     for degrees in (25.0, 30.0, -20.0, 1e-7, 44.99999):
         assert math.radians(degrees_reading_back(math.radians(degrees), "x")) == \
