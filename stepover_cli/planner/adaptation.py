@@ -97,7 +97,8 @@ def for_obstacle(profile: Profile, obstacle_height: float, obstacle_width: float
     """``profile`` with its step-over's single support and waist turn those of
     ``step_over.tall`` when the obstacle is at least ``tall.height`` high
     (``obstacle_height``, O_h, m), and its ZMP lead that of ``step_over.wide`` when it is at
-    least ``wide.width`` wide (``obstacle_width``, O_w, m); unchanged otherwise.
+    least ``wide.width`` wide (``obstacle_width``, O_w, m), then the towering blend over one
+    higher than ``towering.blend_from`` (``towered``); unchanged otherwise.
 
     The paper tunes its parameters by hand around the 0.15 m obstacle and notes that "some
     rules for proper parameter selection still have to be developed" (section IV); these are
@@ -142,35 +143,39 @@ def towered(profile: Profile, obstacle_height: float) -> Profile:
     if tower.height is None or obstacle_height <= tower.blend_from:
         return profile
     w = min((obstacle_height - tower.blend_from) / (tower.height - tower.blend_from), 1.0)
-
-    def mix(own, target):
-        if isinstance(own, tuple):
-            return tuple(mix(a, b) for a, b in zip(own, target))
-        return float(own + w * (target - own))
-
-    def swing(own: LegSwingSettings, target: LegSwingSettings, lift) -> LegSwingSettings:
-        return LegSwingSettings(mix(own.time_factors, target.time_factors),
-                                _in_degrees(mix(own.omega1, target.omega1)),
-                                _in_degrees(mix(own.omega2, target.omega2)),
-                                mix(lift, target.lift))
-
-    trailing_lift = over.trailing.lift if over.trailing.lift[2] > 0.0 else over.lift_point
-    blended = {name: mix(getattr(over, name), getattr(tower, name))
-               for name in ("single_support", "double_support", "swing_cap_above_box",
-                            "root_drop", "zmp_lead", "hip_rise")}
-    blended |= {name: _in_degrees(mix(getattr(over, name), getattr(tower, name)))
-                for name in ("waist_yaw", "chest_pitch", "arm_pitch_back")}
+    if over.trailing.lift[2] == 0.0:
+        over = dataclasses.replace(over, trailing=dataclasses.replace(over.trailing,
+                                                                      lift=over.lift_point))
+    values = {f.name: _blend(getattr(over if hasattr(over, f.name) else feas, f.name),
+                             getattr(tower, f.name), w, f.metadata.get("deg", False))
+              for f in dataclasses.fields(TowerSettings) if f.name not in TOWER_RULE}
     over = dataclasses.replace(
-        over, **blended, leading=swing(over.leading, tower.leading, over.leading.lift),
-        trailing=swing(over.trailing, tower.trailing, trailing_lift),
+        over, **{k: v for k, v in values.items() if hasattr(over, k)},
         tall=dataclasses.replace(over.tall, height=None),
         wide=dataclasses.replace(over.wide, width=None),
         towering=dataclasses.replace(tower, height=None))
-    span = (None if feas.root_height_span is None
-            else mix(feas.root_height_span, tower.root_height_span))
-    feas = dataclasses.replace(feas, root_height_span=span, step_length_extra=mix(
-        feas.step_length_extra, tower.step_length_extra))
+    feas = dataclasses.replace(feas, **{k: v for k, v in values.items() if hasattr(feas, k)})
     return dataclasses.replace(profile, step_over=over, feasibility=feas)
+
+
+TOWER_RULE = ("height", "blend_from")
+"""The fields of ``step_over.towering`` that say where it applies; every other one is a value
+of the step-over (or of ``feasibility``) of the same name that ``towered`` blends."""
+
+
+def _blend(own, target, w: float, deg: bool):
+    """own + w (target - own), field by field through settings and tuples; an angle (``deg``,
+    rad) as profile.yaml holds it exactly (``_in_degrees``); None (the robot's) stays None."""
+    if own is None:
+        return None
+    if dataclasses.is_dataclass(own):
+        return dataclasses.replace(own, **{
+            f.name: _blend(getattr(own, f.name), getattr(target, f.name), w,
+                           f.metadata.get("deg", False)) for f in dataclasses.fields(own)})
+    if isinstance(own, tuple):
+        return tuple(_blend(a, b, w, deg) for a, b in zip(own, target))
+    value = float(own + w * (target - own))
+    return _in_degrees(value) if deg else value
 
 
 TOWERING_STEPS = 10
@@ -199,16 +204,15 @@ def with_rules_spent(profile: Profile, obstacle_height: float, obstacle_width: f
     place of a rule's (the parameter search's single support, waist turn or ZMP lead) is
     planned as set, not overwritten by the rule (``obstacle_height`` O_h, ``obstacle_width``
     O_w, m)."""
-    over, tall, wide = profile.step_over, profile.step_over.tall, profile.step_over.wide
+    tall, wide = profile.step_over.tall, profile.step_over.wide
     ruled = for_obstacle(profile, obstacle_height, obstacle_width)
     adapted = ruled.step_over
     if tall.height is not None and obstacle_height >= tall.height:
         adapted = dataclasses.replace(adapted, tall=dataclasses.replace(tall, height=None))
     if wide.width is not None and obstacle_width >= wide.width:
         adapted = dataclasses.replace(adapted, wide=dataclasses.replace(wide, width=None))
-    if adapted == over and ruled.feasibility == profile.feasibility:
-        return profile
-    return dataclasses.replace(ruled, step_over=adapted)
+    spent = dataclasses.replace(ruled, step_over=adapted)
+    return profile if spent == profile else spent
 
 
 def adapted_rotations(steps: FootstepPlan, box: SafetyBox, sole: Sole, times: np.ndarray,

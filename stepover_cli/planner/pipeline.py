@@ -324,27 +324,35 @@ def plan_motion(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
     check_stance_width(robot.config.sole, profile.walking.step_width,
                        profile.margins.leg_clearance, profile.source)
     check_on_path(obstacle, profile.walking.step_width)
+    still, preview = standing(robot), gains(profile.preview)
     refusals: list[StepoverError] = []
     for height in towering_heights(profile.step_over.towering, obstacle.height):
         try:
-            return _plan_ruled(robot, obstacle, for_obstacle(profile, height, obstacle.width))
+            return _plan_ruled(robot, obstacle, for_obstacle(profile, height, obstacle.width),
+                               still, preview)
         except (InfeasibleError, SolverError) as exc:
             refusals.append(exc)
-    infeasible = [e for e in refusals if isinstance(e, InfeasibleError)]
-    if len(refusals) == 1 or not infeasible:
-        raise refusals[-1]
-    closest = max(infeasible, key=lambda e: -np.inf if e.margin is None else e.margin)
+    closest = _closest(refusals)
+    if len(refusals) == 1 or not isinstance(closest, InfeasibleError):
+        raise closest
     raise InfeasibleError(f"{closest} (the closest of the towering step-overs blended for "
                           f"{len(refusals)} heights from {obstacle.height:.3f} m up)",
                           bound=closest.bound, joint=closest.joint, margin=closest.margin)
 
 
-def _plan_ruled(robot: Robot, obstacle: Obstacle, profile: Profile) -> Plan:
-    """``plan_motion`` with ``profile``'s tall, wide and towering rules applied."""
+def _closest(refusals: list[StepoverError]) -> StepoverError:
+    """The refusal that came closest: the largest normalised margin of its worst violation
+    (planner/bounds.py), the first of equals; the last one when none has a margin."""
+    assessed = [e for e in refusals if getattr(e, "margin", None) is not None]
+    return max(assessed, key=lambda e: e.margin) if assessed else refusals[-1]
+
+
+def _plan_ruled(robot: Robot, obstacle: Obstacle, profile: Profile, still: Standing,
+                preview: PreviewGains) -> Plan:
+    """``plan_motion`` with ``profile``'s tall, wide and towering rules applied, the robot
+    standing as ``still`` and the preview gains ``preview`` (the profile's)."""
     check_zmp_lead(robot.config.support_polygon, profile)
     crossing = crossing_frame(obstacle, profile, robot.config.sole)
-    still = standing(robot)
-    preview = gains(profile.preview)
     table = delta_ds_table(robot, profile, preview, crossing.box, still.com_ahead_of_root)
     problem = feasibility_problem(robot, profile, crossing, still.root_height, table)
     candidates = search(robot, problem, profile.feasibility.motion_attempts)
@@ -368,8 +376,8 @@ def _no_motion(failures: list[tuple[DoubleSupport, StepoverError]]) -> StepoverE
     the bound they broke, and the attempt that came closest (the largest normalised margin
     of its worst violation, planner/bounds.py; else the last one)."""
     counts = Counter(getattr(exc, "bound", None) or "solver failure" for _, exc in failures)
-    assessed = [(ds, exc) for ds, exc in failures if getattr(exc, "margin", None) is not None]
-    ds, exc = max(assessed, key=lambda f: f[1].margin) if assessed else failures[-1]
+    exc = _closest([e for _, e in failures])
+    ds = next(d for d, e in failures if e is exc)
     tally = ", ".join(f"{n} {kind}" for kind, n in counts.most_common())
     text = (f"no feasible double support gives a feasible motion ({len(failures)} tried: "
             f"{tally}); the closest, step {ds.step_length:.3f} m, root {ds.root_height:.3f} m: "

@@ -392,7 +392,7 @@ def test_a_refused_blend_gives_way_to_the_next_taller_and_the_closest_refusal_is
         hrp2, monkeypatch):
     tried = []
 
-    def refusing(robot, obstacle, profile):
+    def refusing(robot, obstacle, profile, still, preview):
         tried.append(profile.step_over.single_support)
         raise InfeasibleError(f"refused {len(tried)}", bound="joint range",
                               margin=-0.1 if len(tried) == 3 else -0.5)
