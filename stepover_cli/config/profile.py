@@ -157,6 +157,10 @@ class TowerSettings:
     step_length_extra: float = spec(0.200902, check="non_negative", maximum=MAX_LENGTH,
                                     doc="a length >= 0 in metres")
 
+    def blends(self, obstacle_height: float) -> bool:
+        """Whether an obstacle ``obstacle_height`` (m) high takes the blend."""
+        return self.height is not None and obstacle_height > self.blend_from
+
 
 @dataclass(frozen=True)
 class WideObstacleSettings:
@@ -328,11 +332,11 @@ def check_consistent(profile: Profile, source: str) -> None:
         raise InputError(source, "step_over.towering.height", "null, or a height above "
                          f"step_over.towering.blend_from ({tower.blend_from:g} m)",
                          tower.height)
-    for where, (_, fraction) in (("step_over.hip_rise", over.hip_rise),
-                                 ("step_over.towering.hip_rise", tower.hip_rise)):
-        if not 0.0 < fraction < 1.0:
+    for where, hip_rise in (("step_over.hip_rise", over.hip_rise),
+                            ("step_over.towering.hip_rise", tower.hip_rise)):
+        if not 0.0 < hip_rise[1] < 1.0:
             raise InputError(source, where, "a rise in metres and a fraction of the second "
-                             "step-over step strictly between 0 and 1", over.hip_rise)
+                             "step-over step strictly between 0 and 1", hip_rise)
     feas = profile.feasibility
     if None not in (feas.step_length, feas.step_length_max) and \
             feas.step_length > feas.step_length_max:

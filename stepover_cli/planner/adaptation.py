@@ -140,7 +140,7 @@ def towered(profile: Profile, obstacle_height: float) -> Profile:
     turned further. One set of these found for the tallest obstacle and blended in with the
     height keeps the motion continuous in the obstacle, where a threshold would jump."""
     over, feas, tower = profile.step_over, profile.feasibility, profile.step_over.towering
-    if tower.height is None or obstacle_height <= tower.blend_from:
+    if not tower.blends(obstacle_height):
         return profile
     w = min((obstacle_height - tower.blend_from) / (tower.height - tower.blend_from), 1.0)
     if over.trailing.lift[2] == 0.0:
@@ -190,7 +190,7 @@ def towering_heights(tower: TowerSettings, obstacle_height: float) -> list[float
     one (its safety box is the real one's) with more room: where the blend for O_h breaks a
     bound by a little (the bounds are not monotone in every value), one of those usually
     keeps them all (Fig. 1's feedback, along the blend)."""
-    if tower.height is None or not tower.blend_from < obstacle_height < tower.height:
+    if not tower.blends(obstacle_height) or obstacle_height >= tower.height:
         return [obstacle_height]
     step = (tower.height - tower.blend_from) / TOWERING_STEPS
     taller = [tower.blend_from + k * step for k in range(1, TOWERING_STEPS + 1)]

@@ -144,10 +144,9 @@ def _check_chest(profile: Profile, robot: Robot, obstacle_height: float | None) 
         turns.append(("step_over.tall.waist_yaw_deg", over.tall.waist_yaw))
     pitches = [("step_over.chest_pitch_deg", over.chest_pitch)]
     tower = over.towering
-    if tower.height is not None and obstacle_height is not None \
-            and obstacle_height > tower.blend_from:
-        turns.append(("step_over.towering.waist_yaw_deg", over.towering.waist_yaw))
-        pitches.append(("step_over.towering.chest_pitch_deg", over.towering.chest_pitch))
+    if obstacle_height is not None and tower.blends(obstacle_height):
+        turns.append(("step_over.towering.waist_yaw_deg", tower.waist_yaw))
+        pitches.append(("step_over.towering.chest_pitch_deg", tower.chest_pitch))
     needs = [(field, value, "yaw", "z") for field, value in turns]
     needs += [(field, value, "pitch", "y") for field, value in pitches]
     for field, value, role, axis in needs:

@@ -146,6 +146,10 @@ def test_unknown_robot_and_profile_names():
     ("verify:\n  sim_rate: 1.0e+9\n", "verify.sim_rate"),
     ("feasibility:\n  motion_attempts: 0\n", "feasibility.motion_attempts"),
     ("walking:\n  recovery_steps: 1\n", "walking.recovery_steps"),
+    ("step_over:\n  towering:\n    hip_rise: [0.05, 1.0]\n",
+     "step_over.towering.hip_rise: expected a rise in metres and a fraction.*got \\(0.05, 1.0\\)"),
+    ("step_over:\n  towering:\n    height: 0.19\n",
+     "step_over.towering.height: expected null, or a height above"),
 ])
 def test_profile_bounds_are_input_errors(tmp_path, text, field):
     path = tmp_path / "p.yaml"
